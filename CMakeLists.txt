@@ -1,0 +1,53 @@
+# Symmetry_axis_correspondence: a header-only CGAL add-on package.
+cmake_minimum_required(VERSION 3.16)
+project(Symmetry_axis_correspondence VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+option(SYMAXIS_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SYMAXIS_BUILD_EXAMPLES "Build the examples and the symaxis program" ON)
+option(SYMAXIS_BUILD_BENCHMARKS "Build the benchmark drivers" ON)
+option(SYMAXIS_SANITIZE "Build tests with AddressSanitizer and UBSan" OFF)
+set(SYMAXIS_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder of the shared benchmark meshes (tests that need it skip when it is absent)")
+
+include(GNUInstallDirs)
+
+find_program(SYMAXIS_CCACHE ccache)
+if(SYMAXIS_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${SYMAXIS_CCACHE}")
+endif()
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(Threads REQUIRED)
+
+# The package itself: headers only.
+add_library(Symmetry_axis_correspondence INTERFACE)
+add_library(CGAL::Symmetry_axis_correspondence ALIAS Symmetry_axis_correspondence)
+target_include_directories(Symmetry_axis_correspondence INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(Symmetry_axis_correspondence INTERFACE
+  CGAL::CGAL Eigen3::Eigen TBB::tbb Threads::Threads)
+target_compile_definitions(Symmetry_axis_correspondence INTERFACE
+  CGAL_EIGEN3_ENABLED CGAL_LINKED_WITH_TBB)
+target_compile_features(Symmetry_axis_correspondence INTERFACE cxx_std_17)
+
+include(cmake/Install.cmake)
+
+if(SYMAXIS_BUILD_EXAMPLES)
+  add_subdirectory(examples/Symmetry_axis_correspondence)
+endif()
+if(SYMAXIS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test/Symmetry_axis_correspondence)
+endif()
+if(SYMAXIS_BUILD_BENCHMARKS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/benchmark/Symmetry_axis_correspondence/CMakeLists.txt")
+  add_subdirectory(benchmark/Symmetry_axis_correspondence)
+endif()

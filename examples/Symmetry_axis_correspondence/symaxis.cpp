@@ -1,0 +1,72 @@
+// symaxis: the command-line program of the Symmetry_axis_correspondence package.
+//
+//   symaxis info MESH [--vertices N]     input report, work mesh, time of each step
+//
+// Exit codes: 0 success, 1 bad command line, 2 bad input (message on stderr),
+// 3 no reflective symmetry (subcommands that need one), 4 internal error.
+
+#include "symaxis/command_info.h"
+#include "symaxis/common.h"
+
+#include <CGAL/Symmetry_axis_correspondence/Input_error.h>
+
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Command
+{
+  const char* name;
+  const char* summary;
+  int (*run)(const std::vector<std::string>&);
+};
+
+const Command commands[] = {
+  {"info", "MESH [--vertices N]   report on the input and its work mesh", &symaxis::run_info},
+};
+
+void print_usage(std::ostream& out)
+{
+  out << "usage: symaxis COMMAND [ARGS]\n\ncommands:\n";
+  for (const Command& c : commands)
+    out << "  " << c.name << " " << c.summary << "\n";
+  out << "\nexit codes: 0 success, 1 bad command line, 2 bad input, 3 no symmetry, 4 internal error\n";
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  if (argc < 2) {
+    print_usage(std::cerr);
+    return symaxis::exit_usage;
+  }
+  const std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    print_usage(std::cout);
+    return symaxis::exit_ok;
+  }
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  for (const Command& c : commands) {
+    if (name != c.name)
+      continue;
+    try {
+      return c.run(args);
+    } catch (const symaxis::Usage_error& e) {
+      std::cerr << "symaxis " << name << ": " << e.what() << "\n";
+      return symaxis::exit_usage;
+    } catch (const CGAL::Symmetry_axis_correspondence::Input_error& e) {
+      std::cerr << "symaxis " << name << ": error: " << e.what() << "\n";
+      return symaxis::exit_bad_input;
+    } catch (const std::exception& e) {
+      std::cerr << "symaxis " << name << ": internal error: " << e.what() << "\n";
+      return symaxis::exit_internal_error;
+    }
+  }
+  std::cerr << "symaxis: unknown command '" << name << "'\n";
+  print_usage(std::cerr);
+  return symaxis::exit_usage;
+}

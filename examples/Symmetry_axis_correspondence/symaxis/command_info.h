@@ -1,0 +1,100 @@
+// symaxis info MESH: the input report, the work mesh and the time of each step.
+#ifndef SYMAXIS_COMMAND_INFO_H
+#define SYMAXIS_COMMAND_INFO_H
+
+#include "common.h"
+
+#include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
+#include <CGAL/Symmetry_axis_correspondence/read_input.h>
+
+#include <iomanip>
+#include <iostream>
+
+namespace symaxis {
+
+inline void print_input_report(std::ostream& out,
+                               const CGAL::Symmetry_axis_correspondence::Input_report& r)
+{
+  const auto& c = r.classification;
+  out << "input: " << r.file << " (" << r.format << ")\n"
+      << "  file:        " << r.number_of_input_points << " points, " << r.number_of_input_polygons
+      << " polygons\n"
+      << "  repairs:     " << r.number_of_polygons_triangulated << " polygons triangulated, "
+      << r.number_of_merged_points << " duplicate points merged, "
+      << r.number_of_degenerate_faces_removed << " degenerate faces dropped, "
+      << r.number_of_duplicate_faces_removed << " duplicate faces dropped\n"
+      << "  surface:     " << c.number_of_vertices << " vertices, " << c.number_of_edges
+      << " edges, " << c.number_of_faces << " triangles, area " << std::setprecision(6) << r.area
+      << "\n"
+      << "  topology:    " << (c.is_closed() ? "closed" : "open") << ", "
+      << (c.is_connected() ? "connected" : "not connected") << ", "
+      << (c.is_manifold() ? "manifold" : "non-manifold") << ", V-E+F = "
+      << c.euler_characteristic << ", genus "
+      << (c.genus >= 0 ? std::to_string(c.genus) : std::string("undefined")) << "\n"
+      << "  components:  " << c.number_of_components << "\n"
+      << "  boundary:    " << c.number_of_boundary_edges << " edges in "
+      << c.number_of_boundary_loops << " loops\n"
+      << "  non-manifold: " << c.number_of_non_manifold_edges << " edges, "
+      << c.number_of_non_manifold_vertices << " vertices\n";
+  if (r.number_of_points_duplicated > 0) {
+    const auto& m = r.mesh_classification;
+    out << "  mesh:        " << r.number_of_points_duplicated
+        << " non-manifold vertices split: " << (m.is_closed() ? "closed" : "open") << ", "
+        << (m.is_manifold() ? "manifold" : "non-manifold") << ", V-E+F = "
+        << m.euler_characteristic << ", genus "
+        << (m.genus >= 0 ? std::to_string(m.genus) : std::string("undefined")) << "\n";
+  }
+  if (c.number_of_isolated_vertices > 0)
+    out << "  unused:      " << c.number_of_isolated_vertices << " points used by no face\n";
+}
+
+inline void print_timings(std::ostream& out,
+                          const std::vector<std::pair<std::string, double>>& timings,
+                          const std::string& prefix)
+{
+  for (const auto& t : timings)
+    out << "  " << std::left << std::setw(24) << (prefix + t.first) << std::right << std::fixed
+        << std::setprecision(3) << t.second << " s\n";
+  out.unsetf(std::ios::fixed);
+}
+
+inline int run_info(const std::vector<std::string>& argv)
+{
+  namespace SAC = CGAL::Symmetry_axis_correspondence;
+  const Arguments args(argv, {}, {"vertices"});
+  if (args.positional().size() != 1)
+    throw Usage_error("usage: symaxis info MESH [--vertices N]");
+  const long target = args.get_integer("vertices", 10000);
+  if (target < 4)
+    throw Usage_error("--vertices must be at least 4");
+
+  Mesh input;
+  const SAC::Input_report report = SAC::read_input(args.positional()[0], input);
+  print_input_report(std::cout, report);
+
+  std::cout << "work mesh: ";
+  if (!report.is_closed_genus_zero_manifold()) {
+    std::cout << "needs the genus-zero shrink-wrap (the input is not a closed connected "
+                 "manifold of genus zero)\n";
+  } else {
+    const SAC::Work_mesh<Mesh> work(input,
+                                    SAC::parameters::number_of_work_vertices(std::size_t(target)));
+    std::cout << num_vertices(work.mesh()) << " vertices, " << num_faces(work.mesh())
+              << " triangles ("
+              << (work.is_remeshed() ? "isotropically remeshed, edge length " +
+                                         std::to_string(work.target_edge_length())
+                                     : std::string("the input, untouched"))
+              << ")\n";
+    std::cout << "timings:\n";
+    print_timings(std::cout, report.timings, "");
+    print_timings(std::cout, work.timings(), "work mesh: ");
+    return exit_ok;
+  }
+  std::cout << "timings:\n";
+  print_timings(std::cout, report.timings, "");
+  return exit_ok;
+}
+
+} // namespace symaxis
+
+#endif // SYMAXIS_COMMAND_INFO_H

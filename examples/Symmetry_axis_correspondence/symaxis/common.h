@@ -1,0 +1,85 @@
+// Shared pieces of the symaxis subcommands: types, argument parsing, exit codes.
+#ifndef SYMAXIS_COMMON_H
+#define SYMAXIS_COMMON_H
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace symaxis {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+
+/// Exit codes of every subcommand (a contract: see README.md).
+enum Exit_code {
+  exit_ok = 0,          ///< success
+  exit_usage = 1,       ///< bad command line
+  exit_bad_input = 2,   ///< the input cannot be used (message on stderr)
+  exit_no_symmetry = 3, ///< the surface has no reflective symmetry (axes, map)
+  exit_internal_error = 4 ///< a failure of the program itself (please report it)
+};
+
+struct Usage_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+/// Command-line arguments: positional ones, and options "--name value" or "--flag".
+class Arguments
+{
+public:
+  Arguments(const std::vector<std::string>& args, const std::vector<std::string>& flags,
+            const std::vector<std::string>& options)
+  {
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      const std::string& a = args[i];
+      if (a.size() > 2 && a.compare(0, 2, "--") == 0) {
+        const std::string name = a.substr(2);
+        if (std::find(flags.begin(), flags.end(), name) != flags.end())
+          m_values[name] = "1";
+        else if (std::find(options.begin(), options.end(), name) != options.end()) {
+          if (i + 1 >= args.size())
+            throw Usage_error("option --" + name + " needs a value");
+          m_values[name] = args[++i];
+        } else
+          throw Usage_error("unknown option " + a);
+      } else
+        m_positional.push_back(a);
+    }
+  }
+  const std::vector<std::string>& positional() const { return m_positional; }
+  bool has(const std::string& name) const { return m_values.count(name) != 0; }
+  std::string get(const std::string& name, const std::string& fallback) const
+  {
+    auto it = m_values.find(name);
+    return it == m_values.end() ? fallback : it->second;
+  }
+  long get_integer(const std::string& name, long fallback) const
+  {
+    if (!has(name))
+      return fallback;
+    const std::string v = get(name, "");
+    char* end = nullptr;
+    const long x = std::strtol(v.c_str(), &end, 10);
+    if (end == v.c_str() || *end != '\0')
+      throw Usage_error("--" + name + " expects an integer, got '" + v + "'");
+    return x;
+  }
+
+private:
+  std::vector<std::string> m_positional;
+  std::map<std::string, std::string> m_values;
+};
+
+} // namespace symaxis
+
+#endif // SYMAXIS_COMMON_H

@@ -1,0 +1,258 @@
+// Copyright (c) 2026 The Symmetry_axis_correspondence authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_WORK_MESH_H
+#define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_WORK_MESH_H
+
+#include <CGAL/Symmetry_axis_correspondence/Input_error.h>
+#include <CGAL/Symmetry_axis_correspondence/Mesh_classification.h>
+#include <CGAL/Symmetry_axis_correspondence/parameters.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/locate.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Real_timer.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#ifdef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_VERBOSE
+#include <iostream>
+#endif
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_axis_correspondence {
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief The mesh every stage of the pipeline works on, with the correspondence between its
+/// points and the user's input mesh in both directions.
+///
+/// For a closed, connected, manifold, genus-zero input, the work mesh is a copy isotropically
+/// remeshed (`CGAL::Polygon_mesh_processing::isotropic_remeshing()`) to about
+/// `number_of_work_vertices` vertices, or the untouched copy when the input already has within
+/// `work_mesh_tolerance` of that many vertices. Each input vertex is located on the work mesh
+/// (face and barycentric coordinates: exact for an untouched copy, the closest point otherwise)
+/// and each work vertex on the input, so maps found on the work mesh can be reported on the
+/// user's own vertices. Other inputs need a genus-zero shrink-wrap, which this class refuses
+/// with an `Input_error` of kind `Input_problem::unsupported_surface`.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` and `MutableFaceGraph` with an internal
+///   vertex point property map; the work mesh has the same type.
+template <class TriangleMesh>
+class Work_mesh
+{
+public:
+  /// vertex descriptor of the meshes
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  /// face descriptor of the meshes
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  /// a point on a mesh: a face and barycentric coordinates in it
+  using Face_location = CGAL::Polygon_mesh_processing::Face_location<TriangleMesh, double>;
+  /// the point type
+  using Point = typename boost::property_traits<
+    typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type;
+
+  /// \brief builds the work mesh of `input`.
+  /// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters".
+  /// \param input a closed, connected, manifold, genus-zero triangle mesh.
+  /// \param np optional named parameters among the following:
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{number_of_work_vertices}
+  ///     \cgalParamDescription{the number of vertices to remesh to}
+  ///     \cgalParamType{`std::size_t`}
+  ///     \cgalParamDefault{10000}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{work_mesh_tolerance}
+  ///     \cgalParamDescription{inputs within this relative difference of the target vertex
+  ///       count are used untouched}
+  ///     \cgalParamType{`double`}
+  ///     \cgalParamDefault{0.3}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{number_of_remeshing_iterations}
+  ///     \cgalParamDescription{iterations of each isotropic remeshing pass}
+  ///     \cgalParamType{`unsigned int`}
+  ///     \cgalParamDefault{3}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
+  /// \throws Input_error when `input` is not a closed connected manifold of genus zero.
+  template <class CGAL_NP_TEMPLATE_PARAMETERS>
+  explicit Work_mesh(const TriangleMesh& input,
+                     const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+    : m_input(input)
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    namespace PMP = CGAL::Polygon_mesh_processing;
+
+    m_target = choose_parameter(get_parameter(np, internal_np::number_of_work_vertices),
+                                std::size_t(10000));
+    const double tolerance =
+      choose_parameter(get_parameter(np, internal_np::work_mesh_tolerance), 0.3);
+    const unsigned int iterations =
+      choose_parameter(get_parameter(np, internal_np::number_of_remeshing_iterations), 3u);
+
+    CGAL::Real_timer timer;
+    timer.start();
+    const Mesh_classification c = classify_mesh(input);
+    if (!c.is_closed_genus_zero_manifold())
+      throw Input_error("", Input_problem::unsupported_surface,
+                        "the surface is not a closed connected manifold of genus zero (" +
+                          std::to_string(c.number_of_components) + " components, " +
+                          std::to_string(c.number_of_boundary_edges) + " boundary edges, " +
+                          std::to_string(c.number_of_non_manifold_edges) +
+                          " non-manifold edges, genus " + std::to_string(c.genus) +
+                          "): it needs the genus-zero shrink-wrap");
+    m_area = CGAL::to_double(PMP::area(input));
+
+    const std::size_t n_in = num_vertices(input);
+    const double ratio = double(n_in) / double(m_target);
+    std::vector<std::pair<vertex_descriptor, vertex_descriptor>> v2v;
+    CGAL::copy_face_graph(input, m_work,
+                          CGAL::parameters::vertex_to_vertex_output_iterator(std::back_inserter(v2v)));
+    m_timings.emplace_back("copy", timer.time());
+    timer.reset();
+
+    if (std::abs(ratio - 1.0) > tolerance && m_target >= 4) {
+      m_remeshed = true;
+      double best_length = 0;
+      // equilateral triangles, F = 2V: area = 2V * (sqrt(3)/4) L^2
+      m_edge_length = std::sqrt(2.0 * m_area / (std::sqrt(3.0) * double(m_target)));
+      // The vertex count is a step function of the edge length (remeshing thresholds at 4/5
+      // and 4/3 of it), so search the length: scale by sqrt(count/target) until the target is
+      // bracketed, then bisect geometrically; keep the closest result.
+      double too_fine = 0, too_coarse = 0, best_error = -1;
+      for (int pass = 0; pass < 5; ++pass) {
+        TriangleMesh trial;
+        CGAL::copy_face_graph(input, trial);
+        PMP::isotropic_remeshing(faces(trial), m_edge_length, trial,
+                                 CGAL::parameters::number_of_iterations(iterations));
+        // count by iteration: num_vertices() of a Surface_mesh includes removed vertices
+        const double got = double(std::distance(vertices(trial).begin(), vertices(trial).end()));
+        const double error = std::abs(got / double(m_target) - 1.0);
+#ifdef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_VERBOSE
+        std::cerr << "remeshing pass " << pass << ": edge length " << m_edge_length << " -> "
+                  << got << " vertices\n";
+#endif
+        if (best_error < 0 || error < best_error) {
+          best_error = error;
+          best_length = m_edge_length;
+          m_work = TriangleMesh();
+          CGAL::copy_face_graph(trial, m_work); // a compact copy, without removed elements
+        }
+        if (error < 0.05)
+          break;
+        if (got > double(m_target))
+          too_fine = m_edge_length;
+        else
+          too_coarse = m_edge_length;
+        m_edge_length = (too_fine > 0 && too_coarse > 0)
+                          ? std::sqrt(too_fine * too_coarse)
+                          : m_edge_length * std::sqrt(got / double(m_target));
+      }
+      m_edge_length = best_length;
+      const Mesh_classification cw = classify_mesh(m_work);
+      if (!cw.is_closed_genus_zero_manifold()) {
+        // remeshing must never change the topology; keep the input if it did
+        m_remeshed = false;
+        m_work = TriangleMesh();
+        v2v.clear();
+        CGAL::copy_face_graph(input, m_work,
+                              CGAL::parameters::vertex_to_vertex_output_iterator(std::back_inserter(v2v)));
+      }
+      m_timings.emplace_back("remesh", timer.time());
+      timer.reset();
+    }
+
+    auto vim_in = CGAL::get_initialized_vertex_index_map(input);
+    auto vim_w = CGAL::get_initialized_vertex_index_map(m_work);
+    m_input_on_work.resize(n_in);
+    m_work_on_input.resize(num_vertices(m_work));
+    if (!m_remeshed) {
+      for (const auto& p : v2v) {
+        m_input_on_work[get(vim_in, p.first)] = PMP::locate_vertex<double>(p.second, m_work);
+        m_work_on_input[get(vim_w, p.second)] = PMP::locate_vertex<double>(p.first, input);
+      }
+    } else {
+      Tree tree_w, tree_in;
+      PMP::build_AABB_tree(m_work, tree_w);
+      PMP::build_AABB_tree(input, tree_in);
+      auto vpm_in = get(CGAL::vertex_point, input);
+      auto vpm_w = get(CGAL::vertex_point, m_work);
+      for (vertex_descriptor v : vertices(input)) {
+        const auto loc = PMP::locate_with_AABB_tree(get(vpm_in, v), tree_w, m_work);
+        m_input_on_work[get(vim_in, v)] = loc;
+        m_deviation = (std::max)(m_deviation, std::sqrt(CGAL::to_double(CGAL::squared_distance(
+                                                  get(vpm_in, v), PMP::construct_point(loc, m_work)))));
+      }
+      for (vertex_descriptor w : vertices(m_work))
+        m_work_on_input[get(vim_w, w)] = PMP::locate_with_AABB_tree(get(vpm_w, w), tree_in, input);
+    }
+    m_timings.emplace_back("locate", timer.time());
+  }
+
+  /// the work mesh.
+  const TriangleMesh& mesh() const { return m_work; }
+  /// the input mesh it was built from (a reference: it must outlive this object).
+  const TriangleMesh& input_mesh() const { return m_input; }
+  /// true when the work mesh was remeshed, false when it is an untouched copy of the input.
+  bool is_remeshed() const { return m_remeshed; }
+  /// the requested number of vertices.
+  std::size_t target_number_of_vertices() const { return m_target; }
+  /// the edge length of the last remeshing pass (0 when not remeshed).
+  double target_edge_length() const { return m_edge_length; }
+  /// the largest distance from an input vertex to the work mesh (0 when not remeshed): the
+  /// remeshing tolerance of the locations.
+  double deviation() const { return m_deviation; }
+  /// total area of the input.
+  double input_area() const { return m_area; }
+
+  /// location on the work mesh of the input vertex of index `i` (in `vertices(input)` order).
+  const Face_location& input_vertex_location(std::size_t i) const { return m_input_on_work[i]; }
+  /// location on the input mesh of the work vertex of index `i` (in `vertices(mesh())` order).
+  const Face_location& work_vertex_location(std::size_t i) const { return m_work_on_input[i]; }
+
+  /// the point of the work mesh at `loc`.
+  Point point_on_work_mesh(const Face_location& loc) const
+  {
+    return CGAL::Polygon_mesh_processing::construct_point(loc, m_work);
+  }
+  /// the point of the input mesh at `loc`.
+  Point point_on_input_mesh(const Face_location& loc) const
+  {
+    return CGAL::Polygon_mesh_processing::construct_point(loc, m_input);
+  }
+
+  /// seconds of each construction step (copy, remesh, locate).
+  const std::vector<std::pair<std::string, double>>& timings() const { return m_timings; }
+
+private:
+  using VPM = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type;
+  using GT = typename CGAL::Kernel_traits<Point>::Kernel;
+  using Tree = CGAL::AABB_tree<
+    CGAL::AABB_traits<GT, CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VPM>>>;
+
+  const TriangleMesh& m_input;
+  TriangleMesh m_work;
+  bool m_remeshed = false;
+  std::size_t m_target = 10000;
+  double m_edge_length = 0;
+  double m_area = 0;
+  double m_deviation = 0;
+  std::vector<Face_location> m_input_on_work;
+  std::vector<Face_location> m_work_on_input;
+  std::vector<std::pair<std::string, double>> m_timings;
+};
+
+} // namespace Symmetry_axis_correspondence
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_AXIS_CORRESPONDENCE_WORK_MESH_H

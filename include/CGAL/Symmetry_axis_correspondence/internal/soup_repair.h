@@ -1,0 +1,154 @@
+// Copyright (c) 2026 The Symmetry_axis_correspondence authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_SOUP_REPAIR_H
+#define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_SOUP_REPAIR_H
+
+// Turns a validated polygon soup into a clean triangle soup: polygons triangulated, duplicate
+// boundary points merged (exact equality, keeping the map from input points), degenerate and
+// duplicate triangles dropped.
+
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
+#include <CGAL/utility.h>
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <map>
+#include <set>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_axis_correspondence {
+namespace internal {
+
+struct Soup_repair_counts
+{
+  std::size_t merged_points = 0;
+  std::size_t triangulated_polygons = 0;
+  std::size_t degenerate_faces = 0;
+  std::size_t duplicate_faces = 0;
+};
+
+// `point_map[i]` receives the index in `points_out` of input point i.
+template <class Point, class Polygon>
+Soup_repair_counts repair_soup(const std::vector<Point>& points, const std::vector<Polygon>& polygons,
+                               std::vector<Point>& points_out,
+                               std::vector<std::array<std::size_t, 3>>& triangles,
+                               std::vector<std::size_t>& point_map)
+{
+  using K = typename CGAL::Kernel_traits<Point>::Kernel;
+  Soup_repair_counts counts;
+
+  // 1. triangulate on the file's own indices, dropping repeated consecutive vertices first
+  const typename K::Collinear_3 collinear = K().collinear_3_object();
+  std::vector<std::array<std::size_t, 3>> raw;
+  for (const Polygon& poly : polygons) {
+    std::vector<std::size_t> p;
+    for (auto id : poly) {
+      const std::size_t m = std::size_t(id);
+      if (p.empty() || points[p.back()] != points[m])
+        p.push_back(m);
+    }
+    while (p.size() > 1 && points[p.front()] == points[p.back()])
+      p.pop_back();
+    if (p.size() < 3) {
+      ++counts.degenerate_faces;
+      continue;
+    }
+    if (p.size() == 3) {
+      raw.push_back({p[0], p[1], p[2]});
+      continue;
+    }
+    ++counts.triangulated_polygons;
+    if (p.size() == 4) { // split a quad along its shorter diagonal
+      const double d02 = CGAL::to_double(CGAL::squared_distance(points[p[0]], points[p[2]]));
+      const double d13 = CGAL::to_double(CGAL::squared_distance(points[p[1]], points[p[3]]));
+      if (d02 <= d13) {
+        raw.push_back({p[0], p[1], p[2]});
+        raw.push_back({p[0], p[2], p[3]});
+      } else {
+        raw.push_back({p[0], p[1], p[3]});
+        raw.push_back({p[1], p[2], p[3]});
+      }
+      continue;
+    }
+    // general polygon: minimum-area triangulation of its boundary (handles non-planar polygons)
+    std::vector<Point> boundary;
+    for (std::size_t id : p)
+      boundary.push_back(points[id]);
+    std::vector<CGAL::Triple<int, int, int>> tris;
+    CGAL::Polygon_mesh_processing::triangulate_hole_polyline(boundary, std::back_inserter(tris));
+    if (tris.size() + 2 == p.size()) {
+      for (const auto& t : tris)
+        raw.push_back({p[std::size_t(t.first)], p[std::size_t(t.second)], p[std::size_t(t.third)]});
+    } else { // fan as the last resort
+      for (std::size_t k = 1; k + 1 < p.size(); ++k)
+        raw.push_back({p[0], p[k], p[k + 1]});
+    }
+  }
+
+  // 2. merge points of identical coordinates, as stitching does: only points on a boundary edge
+  // of the unmerged soup (or used by no face). Coincident points inside a manifold surface are a
+  // pinch the file means to keep; merging them would make a non-manifold vertex.
+  std::vector<char> mergeable(points.size(), 1);
+  {
+    std::map<std::pair<std::size_t, std::size_t>, int> edge_count;
+    for (const auto& t : raw)
+      for (int k = 0; k < 3; ++k) {
+        const std::size_t a = t[k], b = t[(k + 1) % 3];
+        ++edge_count[std::make_pair(std::min(a, b), std::max(a, b))];
+      }
+    for (const auto& t : raw)
+      for (std::size_t id : t)
+        mergeable[id] = 0;
+    for (const auto& e : edge_count)
+      if (e.second == 1)
+        mergeable[e.first.first] = mergeable[e.first.second] = 1;
+  }
+  std::map<Point, std::size_t> seen; // first mergeable occurrence of each position
+  point_map.resize(points.size());
+  points_out.clear();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (mergeable[i]) {
+      auto it = seen.find(points[i]);
+      if (it != seen.end()) {
+        point_map[i] = it->second;
+        ++counts.merged_points;
+        continue;
+      }
+      seen.emplace(points[i], points_out.size());
+    }
+    point_map[i] = points_out.size();
+    points_out.push_back(points[i]);
+  }
+  for (auto& t : raw)
+    for (std::size_t& id : t)
+      id = point_map[id];
+
+  // 3. drop degenerate triangles (repeated or collinear vertices) and duplicates
+  std::set<std::array<std::size_t, 3>> unique;
+  triangles.clear();
+  for (const auto& t : raw) {
+    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0] ||
+        collinear(points_out[t[0]], points_out[t[1]], points_out[t[2]])) {
+      ++counts.degenerate_faces;
+      continue;
+    }
+    std::array<std::size_t, 3> key = t;
+    std::sort(key.begin(), key.end());
+    if (!unique.insert(key).second) {
+      ++counts.duplicate_faces;
+      continue;
+    }
+    triangles.push_back(t);
+  }
+  return counts;
+}
+
+} // namespace internal
+} // namespace Symmetry_axis_correspondence
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_SOUP_REPAIR_H

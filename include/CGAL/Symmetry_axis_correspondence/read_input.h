@@ -1,0 +1,263 @@
+// Copyright (c) 2026 The Symmetry_axis_correspondence authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_READ_INPUT_H
+#define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_READ_INPUT_H
+
+#include <CGAL/Symmetry_axis_correspondence/Input_error.h>
+#include <CGAL/Symmetry_axis_correspondence/Mesh_classification.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/input_diagnosis.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/soup_repair.h>
+
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Real_timer.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_axis_correspondence {
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief What `read_input()` found in a file and what it changed to make a triangle mesh.
+struct Input_report
+{
+  /// value of `input_vertex_to_mesh_vertex` for an input point that no face uses.
+  static constexpr std::size_t no_vertex = std::numeric_limits<std::size_t>::max();
+
+  std::string file;                          ///< the file read
+  std::string format;                        ///< "OFF", "OBJ", "PLY" or "STL"
+  std::size_t number_of_input_points = 0;    ///< points in the file
+  std::size_t number_of_input_polygons = 0;  ///< polygons in the file
+  std::size_t number_of_polygons_triangulated = 0; ///< polygons of more than 3 vertices split
+  std::size_t number_of_merged_points = 0;   ///< points merged with an identical earlier point
+  std::size_t number_of_degenerate_faces_removed = 0; ///< faces with repeated or collinear corners
+  std::size_t number_of_duplicate_faces_removed = 0;  ///< faces on the same corners as another
+  std::size_t number_of_points_duplicated = 0; ///< points split to orient a non-manifold soup
+  bool consistently_orientable = true;        ///< the soup could be oriented without splitting
+  double area = 0;                            ///< total area of the triangles
+  Mesh_classification classification;         ///< topology of the cleaned triangle soup
+  /// Topology of the mesh built from it: the same, except that non-manifold vertices were
+  /// split into one vertex per fan (a closed surface pinched at a vertex becomes manifold).
+  Mesh_classification mesh_classification;
+  /// For input point `i` (0-based, in file order): the index of the mesh vertex at its position
+  /// (`get(CGAL::vertex_index, tm, v)` order), or `no_vertex` when no face uses it.
+  std::vector<std::size_t> input_vertex_to_mesh_vertex;
+  /// Coordinates of every input point, in file order (needed for unreferenced points).
+  std::vector<std::array<double, 3>> input_points;
+  /// Wall-clock seconds of each step, in order.
+  std::vector<std::pair<std::string, double>> timings;
+
+  /// true when the mesh can be used as a work mesh without shrink-wrapping.
+  bool is_closed_genus_zero_manifold() const
+  {
+    return mesh_classification.is_closed_genus_zero_manifold();
+  }
+};
+
+namespace internal {
+
+inline std::string lower_extension(const std::string& file)
+{
+  std::string ext = std::filesystem::path(file).extension().string();
+  if (!ext.empty() && ext[0] == '.')
+    ext.erase(0, 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief reads a mesh or polygon soup from an OFF, OBJ, PLY or STL file into `tm`, validates
+/// it, repairs what can be repaired and classifies the result.
+///
+/// Reading goes through `CGAL::IO::read_polygon_soup()`. Bad input throws `Input_error` whose
+/// message names the file, the problem and the offending element: missing or unreadable file,
+/// unknown format, no faces, NaN or infinite coordinates, out-of-range indices, faces of fewer
+/// than three vertices, zero total area. Points with identical coordinates are merged, polygons
+/// are triangulated (quads along their shorter diagonal, larger polygons by
+/// `CGAL::Polygon_mesh_processing::triangulate_hole_polyline()`), and faces with repeated or
+/// collinear corners and duplicated faces are dropped; the report counts each. The soup is then
+/// oriented (`CGAL::Polygon_mesh_processing::orient_polygon_soup()`, which splits non-manifold
+/// vertices) and built into `tm`; a closed connected manifold is oriented outward.
+///
+/// \tparam TriangleMesh a model of `MutableFaceGraph` and `FaceListGraph`.
+/// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters".
+/// \param filename the file to read; the format is taken from its extension.
+/// \param tm the output mesh; it is cleared first.
+/// \param np optional named parameters among the following:
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a model of `WritablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \returns the report of what was read, repaired and found.
+/// \throws Input_error on bad input.
+template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
+Input_report read_input(const std::string& filename, TriangleMesh& tm,
+                        const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+{
+  using VPM = typename CGAL::GetVertexPointMap<TriangleMesh, CGAL_NP_CLASS>::type;
+  using Point = typename boost::property_traits<VPM>::value_type;
+  using K = typename CGAL::Kernel_traits<Point>::Kernel;
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  namespace PMP = CGAL::Polygon_mesh_processing;
+
+  Input_report report;
+  report.file = filename;
+  CGAL::Real_timer timer;
+  timer.start();
+  auto lap = [&](const char* step) {
+    report.timings.emplace_back(step, timer.time());
+    timer.reset();
+  };
+  auto fail = [&](Input_problem p, const std::string& message) -> void {
+    throw Input_error(filename, p, message);
+  };
+
+  std::error_code ec;
+  if (!std::filesystem::exists(filename, ec))
+    fail(Input_problem::missing_file, "no such file");
+  if (!std::filesystem::is_regular_file(filename, ec))
+    fail(Input_problem::unreadable_file, "not a regular file");
+  {
+    std::ifstream probe(filename, std::ios::binary);
+    if (!probe)
+      fail(Input_problem::unreadable_file, "cannot open the file for reading");
+    if (probe.peek() == std::ifstream::traits_type::eof())
+      fail(Input_problem::unreadable_file, "the file is empty");
+  }
+  const std::string ext = internal::lower_extension(filename);
+  if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
+    fail(Input_problem::unknown_format,
+         "unknown format '" + ext + "' (supported: .off, .obj, .ply, .stl)");
+  report.format = ext;
+  std::transform(report.format.begin(), report.format.end(), report.format.begin(),
+                 [](unsigned char c) { return char(std::toupper(c)); });
+
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  const bool read_ok =
+    CGAL::IO::read_polygon_soup(filename, points, polygons, CGAL::parameters::verbose(false));
+  if (!read_ok) {
+    if (auto d = internal::diagnose_text_file(filename, ext))
+      fail(d->problem, d->message);
+    fail(Input_problem::unreadable_file, "CGAL cannot parse the file as " + report.format);
+  }
+  lap("read");
+
+  report.number_of_input_points = points.size();
+  report.number_of_input_polygons = polygons.size();
+  if (polygons.empty())
+    fail(Input_problem::no_faces, "the file has " + std::to_string(points.size()) +
+                                    " points but no faces");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Point& p = points[i];
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(CGAL::to_double(p[k])))
+        fail(Input_problem::invalid_coordinate,
+             "vertex " + std::to_string(i) + " has a non-finite coordinate");
+  }
+  for (std::size_t f = 0; f < polygons.size(); ++f) {
+    if (polygons[f].size() < 3)
+      fail(Input_problem::invalid_face, "face " + std::to_string(f) + " has " +
+                                          std::to_string(polygons[f].size()) +
+                                          " vertices (at least 3 needed)");
+    for (std::size_t id : polygons[f])
+      if (id >= points.size())
+        fail(Input_problem::index_out_of_range,
+             "face " + std::to_string(f) + " refers to vertex " + std::to_string(id) +
+               " but the file has " + std::to_string(points.size()) + " vertices");
+  }
+  report.input_points.reserve(points.size());
+  for (const Point& p : points)
+    report.input_points.push_back(
+      {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+  lap("validate");
+
+  std::vector<Point> clean_points;
+  std::vector<std::array<std::size_t, 3>> triangles;
+  std::vector<std::size_t> point_map;
+  const internal::Soup_repair_counts counts =
+    internal::repair_soup(points, polygons, clean_points, triangles, point_map);
+  report.number_of_merged_points = counts.merged_points;
+  report.number_of_polygons_triangulated = counts.triangulated_polygons;
+  report.number_of_degenerate_faces_removed = counts.degenerate_faces;
+  report.number_of_duplicate_faces_removed = counts.duplicate_faces;
+  if (triangles.empty())
+    fail(Input_problem::no_faces, "all " + std::to_string(polygons.size()) +
+                                    " faces are degenerate (repeated or collinear vertices)");
+  for (const auto& t : triangles)
+    report.area += std::sqrt(CGAL::to_double(
+      K().compute_squared_area_3_object()(clean_points[t[0]], clean_points[t[1]], clean_points[t[2]])));
+  if (!(report.area > 0))
+    fail(Input_problem::zero_area, "the total surface area is zero");
+  lap("repair");
+
+  report.classification = classify_triangle_soup(clean_points.size(), triangles);
+  lap("classify");
+
+  // Orient (splitting non-manifold vertices if needed) and build the mesh from used points.
+  const std::size_t before = clean_points.size();
+  report.consistently_orientable = PMP::orient_polygon_soup(clean_points, triangles);
+  report.number_of_points_duplicated = clean_points.size() - before;
+  std::vector<std::size_t> compact(clean_points.size(), Input_report::no_vertex);
+  for (const auto& t : triangles)
+    for (std::size_t id : t)
+      compact[id] = 0;
+  clear(tm);
+  VPM vpm = CGAL::parameters::choose_parameter(
+    CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+    get_property_map(CGAL::vertex_point, tm));
+  std::vector<vertex_descriptor> vertex_of;
+  for (std::size_t i = 0; i < clean_points.size(); ++i) {
+    if (compact[i] == Input_report::no_vertex)
+      continue;
+    compact[i] = vertex_of.size();
+    vertex_descriptor v = add_vertex(tm);
+    put(vpm, v, clean_points[i]);
+    vertex_of.push_back(v);
+  }
+  for (const auto& t : triangles) {
+    const std::array<vertex_descriptor, 3> vs = {vertex_of[compact[t[0]]], vertex_of[compact[t[1]]],
+                                                 vertex_of[compact[t[2]]]};
+    if (CGAL::Euler::add_face(vs, tm) == boost::graph_traits<TriangleMesh>::null_face())
+      fail(Input_problem::unsupported_surface,
+           "cannot build a polygon mesh from the oriented soup (face of vertices " +
+             std::to_string(t[0]) + ", " + std::to_string(t[1]) + ", " + std::to_string(t[2]) + ")");
+  }
+  report.mesh_classification = classify_mesh(tm);
+  const Mesh_classification& mc = report.mesh_classification;
+  if (mc.is_closed() && mc.is_connected() && mc.is_manifold() && !PMP::is_outward_oriented(tm, np))
+    PMP::reverse_face_orientations(tm);
+
+  report.input_vertex_to_mesh_vertex.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    report.input_vertex_to_mesh_vertex[i] = compact[point_map[i]];
+  lap("build mesh");
+  return report;
+}
+
+} // namespace Symmetry_axis_correspondence
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_AXIS_CORRESPONDENCE_READ_INPUT_H

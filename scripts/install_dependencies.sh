@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages the package needs to build, test and run (as root).
+set -euo pipefail
+packages=(cmake g++ make libcgal-dev libcgal-demo libeigen3-dev libtbb-dev libboost-graph-dev
+          libgmp-dev libmpfr-dev libgtest-dev ccache)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,368 @@
+// Reading, validation, repair and classification of input files.
+#include "test_support.h"
+
+#include <CGAL/Symmetry_axis_correspondence/Mesh_classification.h>
+#include <CGAL/Symmetry_axis_correspondence/read_input.h>
+
+#include <CGAL/IO/polygon_soup_io.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace SAC = CGAL::Symmetry_axis_correspondence;
+using namespace symaxis_test;
+
+namespace {
+
+std::string write_file(const std::string& name, const std::string& content)
+{
+  const std::filesystem::path p = scratch_dir("input") / name;
+  std::ofstream(p, std::ios::binary) << content;
+  return p.string();
+}
+
+// Expects read_input to throw an Input_error of `kind` whose message contains `needle`.
+void expect_error(const std::string& file, SAC::Input_problem kind, const std::string& needle)
+{
+  Mesh m;
+  try {
+    SAC::read_input(file, m);
+    ADD_FAILURE() << "no error for " << file;
+  } catch (const SAC::Input_error& e) {
+    EXPECT_EQ(e.problem(), kind) << e.what();
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
+      << "message '" << e.what() << "' lacks '" << needle << "'";
+    EXPECT_NE(std::string(e.what()).find(std::filesystem::path(file).filename().string()),
+              std::string::npos)
+      << "message does not name the file: " << e.what();
+  }
+}
+
+const char* octahedron_off = "OFF\n6 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n"
+                             "3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n";
+
+std::string soup_to_off(const std::vector<Point>& p, const std::vector<Triangle>& t)
+{
+  std::ostringstream s;
+  s.precision(17);
+  s << "OFF\n" << p.size() << " " << t.size() << " 0\n";
+  for (const Point& q : p)
+    s << q << "\n";
+  for (const Triangle& f : t)
+    s << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+  return s.str();
+}
+
+} // namespace
+
+TEST(InputErrors, MissingFile)
+{
+  expect_error((scratch_dir("input") / "does_not_exist.off").string(),
+               SAC::Input_problem::missing_file, "no such file");
+}
+
+TEST(InputErrors, EmptyFile)
+{
+  expect_error(write_file("empty.off", ""), SAC::Input_problem::unreadable_file, "empty");
+}
+
+TEST(InputErrors, UnknownFormat)
+{
+  expect_error(write_file("points.xyz", "0 0 0\n"), SAC::Input_problem::unknown_format,
+               "unknown format 'xyz'");
+}
+
+TEST(InputErrors, Garbage)
+{
+  expect_error(write_file("garbage.off", "this is not a mesh\n"), SAC::Input_problem::unreadable_file,
+               "no OFF header");
+}
+
+TEST(InputErrors, NoFaces)
+{
+  expect_error(write_file("nofaces.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"),
+               SAC::Input_problem::no_faces, "no faces");
+}
+
+TEST(InputErrors, NanCoordinateOff)
+{
+  expect_error(write_file("nan.off", "OFF\n3 1 0\n0 0 0\n1 0 0\nnan 1 0\n3 0 1 2\n"),
+               SAC::Input_problem::invalid_coordinate, "line 5: vertex 2 has a non-finite");
+}
+
+TEST(InputErrors, InfiniteCoordinateObj)
+{
+  expect_error(write_file("inf.obj", "v 0 0 0\nv 1 inf 0\nv 0 1 0\nf 1 2 3\n"),
+               SAC::Input_problem::invalid_coordinate, "vertex 1 has a non-finite");
+}
+
+TEST(InputErrors, NanCoordinateAsciiPly)
+{
+  expect_error(write_file("nan.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                     "property float y\nproperty float z\nelement face 1\n"
+                                     "property list uchar int vertex_indices\nend_header\n"
+                                     "0 0 0\n1 0 0\n0 nan 0\n3 0 1 2\n"),
+               SAC::Input_problem::invalid_coordinate, "vertex 2 has a non-finite");
+}
+
+TEST(InputErrors, NanCoordinateBinaryStl)
+{
+  // binary STL: 80-byte header, count, then per facet normal + 3 vertices + attribute
+  std::string s(80, ' ');
+  const std::uint32_t n = 1;
+  s.append(reinterpret_cast<const char*>(&n), 4);
+  const float v[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, std::nanf(""), 1, 0};
+  s.append(reinterpret_cast<const char*>(v), sizeof v);
+  s.append(2, '\0');
+  expect_error(write_file("nan.stl", s), SAC::Input_problem::invalid_coordinate, "non-finite");
+}
+
+TEST(InputErrors, IndexOutOfRangeOff)
+{
+  expect_error(write_file("index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"),
+               SAC::Input_problem::index_out_of_range, "face 0 refers to vertex 7");
+}
+
+TEST(InputErrors, IndexOutOfRangeObj)
+{
+  expect_error(write_file("index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n"),
+               SAC::Input_problem::index_out_of_range, "line 5: face 1 refers to vertex 8");
+}
+
+TEST(InputErrors, ZeroArea)
+{
+  // faces that are not degenerate by index, but all corners collinear
+  expect_error(write_file("line.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n"),
+               SAC::Input_problem::no_faces, "degenerate");
+  // same point repeated
+  expect_error(write_file("point.off", "OFF\n3 1 0\n1 1 1\n1 1 1\n1 1 1\n3 0 1 2\n"),
+               SAC::Input_problem::no_faces, "degenerate");
+}
+
+TEST(InputRead, OctahedronAllFormats)
+{
+  const std::string off = write_file("octa.off", octahedron_off);
+  Mesh m;
+  const SAC::Input_report r = SAC::read_input(off, m);
+  EXPECT_EQ(r.format, "OFF");
+  EXPECT_EQ(num_vertices(m), 6u);
+  EXPECT_EQ(num_faces(m), 8u);
+  EXPECT_TRUE(r.is_closed_genus_zero_manifold());
+  EXPECT_NEAR(r.area, 8 * std::sqrt(3.0) / 2, 1e-12);
+  // the same surface written by CGAL in the other formats reads back the same
+  std::vector<Point> pts;
+  std::vector<std::vector<std::size_t>> polys;
+  ASSERT_TRUE(CGAL::IO::read_polygon_soup(off, pts, polys));
+  for (const std::string ext : {"obj", "ply", "stl"}) {
+    const std::string f = (scratch_dir("input") / ("octa." + ext)).string();
+    ASSERT_TRUE(CGAL::IO::write_polygon_soup(f, pts, polys, CGAL::parameters::stream_precision(17)));
+    Mesh k;
+    const SAC::Input_report rk = SAC::read_input(f, k);
+    EXPECT_EQ(num_vertices(k), 6u) << ext;
+    EXPECT_EQ(num_faces(k), 8u) << ext;
+    EXPECT_TRUE(rk.is_closed_genus_zero_manifold()) << ext;
+    EXPECT_NEAR(rk.area, r.area, 1e-6) << ext;
+  }
+}
+
+TEST(InputRead, SoupWithSeparateCornersIsMerged)
+{
+  // every triangle with its own three corners, as exporters of soups write: 24 points
+  std::vector<Point> pts;
+  std::vector<std::vector<std::size_t>> polys;
+  ASSERT_TRUE(CGAL::IO::read_polygon_soup(write_file("o.off", octahedron_off), pts, polys));
+  std::ostringstream obj;
+  for (const auto& f : polys)
+    for (std::size_t id : f)
+      obj << "v " << pts[id] << "\n";
+  for (std::size_t k = 0; k < polys.size(); ++k)
+    obj << "f " << 3 * k + 1 << " " << 3 * k + 2 << " " << 3 * k + 3 << "\n";
+  Mesh m;
+  const SAC::Input_report r = SAC::read_input(write_file("octa_soup.obj", obj.str()), m);
+  EXPECT_EQ(r.number_of_input_points, 24u);
+  EXPECT_EQ(r.number_of_merged_points, 18u);
+  EXPECT_EQ(num_vertices(m), 6u);
+  EXPECT_EQ(r.classification.number_of_components, 1u);
+  EXPECT_TRUE(r.is_closed_genus_zero_manifold());
+  // every input point maps to a mesh vertex at the same position
+  ASSERT_EQ(r.input_vertex_to_mesh_vertex.size(), 24u);
+  for (std::size_t i = 0; i < 24; ++i) {
+    const Point p = m.point(Mesh::Vertex_index(Mesh::size_type(r.input_vertex_to_mesh_vertex[i])));
+    EXPECT_EQ(p.x(), r.input_points[i][0]);
+    EXPECT_EQ(p.y(), r.input_points[i][1]);
+    EXPECT_EQ(p.z(), r.input_points[i][2]);
+  }
+}
+
+TEST(InputRead, PinchedVertexIsKeptAndSplit)
+{
+  // two octahedra touching at one point, stored as two separate points: not merged (they are
+  // inside manifold surfaces), so the surface stays two components
+  std::ostringstream off;
+  off << "OFF\n12 16 0\n";
+  for (double dx : {0.0, 2.0})
+    off << 1 + dx << " 0 0\n" << -1 + dx << " 0 0\n" << dx << " 1 0\n" << dx << " -1 0\n"
+        << dx << " 0 1\n" << dx << " 0 -1\n";
+  const int f[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+                       {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  for (int o : {0, 6})
+    for (const auto& t : f)
+      off << "3 " << t[0] + o << " " << t[1] + o << " " << t[2] + o << "\n";
+  Mesh m;
+  const SAC::Input_report r = SAC::read_input(write_file("touching.off", off.str()), m);
+  EXPECT_EQ(r.number_of_merged_points, 0u);
+  EXPECT_EQ(r.classification.number_of_components, 2u);
+  EXPECT_TRUE(r.classification.is_manifold());
+}
+
+TEST(InputRead, PolygonsAreTriangulatedAndDegenerateFacesDropped)
+{
+  // a cube of quads, plus one face repeating a vertex and one duplicated face
+  const std::string cube = "OFF\n8 8 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+                           "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n"
+                           "3 0 0 1\n4 4 5 6 7\n";
+  Mesh m;
+  const SAC::Input_report r = SAC::read_input(write_file("cube.off", cube), m);
+  EXPECT_EQ(r.number_of_polygons_triangulated, 7u);
+  EXPECT_EQ(r.number_of_degenerate_faces_removed, 1u);
+  EXPECT_EQ(r.number_of_duplicate_faces_removed, 2u); // the repeated quad gives two triangles
+  EXPECT_EQ(num_faces(m), 12u);
+  EXPECT_TRUE(r.is_closed_genus_zero_manifold());
+  EXPECT_NEAR(r.area, 6.0, 1e-12);
+  // a pentagon: 3 triangles
+  Mesh p;
+  const SAC::Input_report rp = SAC::read_input(
+    write_file("pentagon.obj", "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 2 0\nv 0 1 0\nf 1 2 3 4 5\n"), p);
+  EXPECT_EQ(num_faces(p), 3u);
+  EXPECT_NEAR(rp.area, 3.0, 1e-12);
+  EXPECT_EQ(rp.classification.number_of_boundary_edges, 5u);
+}
+
+TEST(Classification, Sphere)
+{
+  const SAC::Mesh_classification c = SAC::classify_mesh(icosphere(2));
+  EXPECT_TRUE(c.is_closed());
+  EXPECT_TRUE(c.is_connected());
+  EXPECT_TRUE(c.is_manifold());
+  EXPECT_EQ(c.euler_characteristic, 2);
+  EXPECT_EQ(c.genus, 0);
+  EXPECT_TRUE(c.is_closed_genus_zero_manifold());
+}
+
+TEST(Classification, Torus)
+{
+  std::vector<Point> p;
+  std::vector<Triangle> t;
+  torus_soup(24, 12, 2.0, 0.5, p, t);
+  const SAC::Mesh_classification c = SAC::classify_triangle_soup(p.size(), t);
+  EXPECT_TRUE(c.is_closed());
+  EXPECT_TRUE(c.is_manifold());
+  EXPECT_EQ(c.euler_characteristic, 0);
+  EXPECT_EQ(c.genus, 1);
+  EXPECT_FALSE(c.is_closed_genus_zero_manifold());
+  // and through a file
+  Mesh m;
+  const SAC::Input_report r = SAC::read_input(write_file("torus.off", soup_to_off(p, t)), m);
+  EXPECT_EQ(r.classification.genus, 1);
+}
+
+TEST(Classification, TwoSpheres)
+{
+  std::vector<Point> p;
+  std::vector<Triangle> t;
+  icosphere_soup(1, 1.0, Vector(0, 0, 0), p, t);
+  icosphere_soup(1, 1.0, Vector(3, 0, 0), p, t);
+  Mesh m;
+  const SAC::Input_report r = SAC::read_input(write_file("two.off", soup_to_off(p, t)), m);
+  const auto& c = r.classification;
+  EXPECT_EQ(c.number_of_components, 2u);
+  EXPECT_TRUE(c.is_closed());
+  EXPECT_TRUE(c.is_manifold());
+  EXPECT_EQ(c.euler_characteristic, 4);
+  EXPECT_EQ(c.genus, -1);
+  EXPECT_FALSE(r.is_closed_genus_zero_manifold());
+}
+
+TEST(Classification, OpenCylinder)
+{
+  std::vector<Point> p;
+  std::vector<Triangle> t;
+  open_cylinder_soup(16, 5, p, t);
+  const SAC::Mesh_classification c = SAC::classify_triangle_soup(p.size(), t);
+  EXPECT_FALSE(c.is_closed());
+  EXPECT_EQ(c.number_of_boundary_edges, 32u);
+  EXPECT_EQ(c.number_of_boundary_loops, 2u);
+  EXPECT_TRUE(c.is_manifold());
+  EXPECT_EQ(c.euler_characteristic, 0);
+  EXPECT_EQ(c.genus, 0); // a sphere with two holes
+  EXPECT_FALSE(c.is_closed_genus_zero_manifold());
+}
+
+TEST(Classification, NonManifoldSoup)
+{
+  // three triangles on one edge (0,1): a non-manifold edge
+  const std::vector<Triangle> fin = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
+  const SAC::Mesh_classification c = SAC::classify_triangle_soup(5, fin);
+  EXPECT_EQ(c.number_of_non_manifold_edges, 1u);
+  EXPECT_FALSE(c.is_manifold());
+  EXPECT_EQ(c.genus, -1);
+  // two tetrahedra sharing one vertex: a non-manifold vertex
+  const std::vector<Triangle> bowtie = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0},
+                                        {0, 5, 4}, {0, 6, 5}, {4, 5, 6}, {4, 6, 0}};
+  const SAC::Mesh_classification b = SAC::classify_triangle_soup(7, bowtie);
+  EXPECT_EQ(b.number_of_non_manifold_vertices, 1u);
+  EXPECT_EQ(b.number_of_non_manifold_edges, 0u);
+  EXPECT_FALSE(b.is_manifold());
+  // read as a file: the soup is still turned into a mesh (the vertex is split)
+  const std::string off = "OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-1 0 0\n0 -1 0\n0 0 -1\n"
+                          "3 0 1 2\n3 0 3 1\n3 1 3 2\n3 2 3 0\n3 0 5 4\n3 0 6 5\n3 4 5 6\n3 4 6 0\n";
+  Mesh m;
+  const SAC::Input_report r = SAC::read_input(write_file("bowtie.off", off), m);
+  EXPECT_EQ(r.classification.number_of_non_manifold_vertices, 1u);
+  EXPECT_EQ(r.number_of_points_duplicated, 1u);
+  EXPECT_EQ(num_faces(m), 8u);
+  EXPECT_TRUE(m.is_valid(false));
+}
+
+TEST(InputRead, OutwardOrientation)
+{
+  // an octahedron written with every face flipped is oriented outward on reading
+  std::string flipped = "OFF\n6 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n"
+                        "3 0 4 2\n3 2 4 1\n3 1 4 3\n3 3 4 0\n3 2 5 0\n3 1 5 2\n3 3 5 1\n3 0 5 3\n";
+  Mesh m;
+  SAC::read_input(write_file("flipped.off", flipped), m);
+  double volume = 0;
+  for (auto f : faces(m)) {
+    std::vector<Point> q;
+    for (auto v : vertices_around_face(halfedge(f, m), m))
+      q.push_back(m.point(v));
+    volume += CGAL::to_double(CGAL::scalar_product(q[0] - CGAL::ORIGIN,
+                                                   CGAL::cross_product(q[1] - CGAL::ORIGIN,
+                                                                       q[2] - CGAL::ORIGIN))) / 6;
+  }
+  EXPECT_NEAR(volume, 4.0 / 3.0, 1e-12);
+}
+
+TEST(InputRealData, Camel)
+{
+  SYMAXIS_REQUIRE_DATA(file, "cgal/camel.off");
+  Mesh m;
+  const SAC::Input_report r = SAC::read_input(file.string(), m);
+  EXPECT_TRUE(r.is_closed_genus_zero_manifold());
+  EXPECT_EQ(num_vertices(m), 9770u);
+  std::cout << "camel: " << num_vertices(m) << " vertices, " << num_faces(m) << " faces\n";
+}
+
+TEST(InputRealData, BoeingHasManyComponentsAndBoundaries)
+{
+  SYMAXIS_REQUIRE_DATA(file, "cgal/boeing.off");
+  Mesh m;
+  const SAC::Input_report r = SAC::read_input(file.string(), m);
+  // 122 open parts in the file, whose seams close once coincident boundary points are merged
+  EXPECT_GT(r.number_of_merged_points, 1000u);
+  EXPECT_GT(r.classification.genus, 0);
+  EXPECT_FALSE(r.is_closed_genus_zero_manifold());
+  std::cout << "boeing: " << r.number_of_merged_points << " points merged, "
+            << r.classification.number_of_components << " components, genus "
+            << r.classification.genus << "\n";
+}

@@ -1,0 +1,111 @@
+// The work mesh and the locations between it and the input.
+#include "test_support.h"
+
+#include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
+#include <CGAL/Symmetry_axis_correspondence/read_input.h>
+
+#include <CGAL/Polygon_mesh_processing/distance.h>
+
+namespace SAC = CGAL::Symmetry_axis_correspondence;
+using namespace symaxis_test;
+
+namespace {
+
+// input vertex -> work mesh location -> point -> location on the input -> point
+double max_round_trip_error(const SAC::Work_mesh<Mesh>& w, const Mesh& input)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_face_graph_triangle_primitive<Mesh>>> tree;
+  PMP::build_AABB_tree(input, tree);
+  double worst = 0;
+  for (auto v : vertices(input)) {
+    const Point on_work = w.point_on_work_mesh(w.input_vertex_location(v.idx()));
+    const auto back = PMP::locate_with_AABB_tree(on_work, tree, input);
+    const Point p = w.point_on_input_mesh(back);
+    worst = std::max(worst, std::sqrt(CGAL::squared_distance(p, input.point(v))));
+  }
+  return worst;
+}
+
+} // namespace
+
+TEST(WorkMesh, UntouchedWhenNearTarget)
+{
+  const Mesh sphere = icosphere(3); // 642 vertices
+  const SAC::Work_mesh<Mesh> w(sphere, SAC::parameters::number_of_work_vertices(std::size_t(600)));
+  EXPECT_FALSE(w.is_remeshed());
+  EXPECT_EQ(num_vertices(w.mesh()), num_vertices(sphere));
+  EXPECT_LT(max_round_trip_error(w, sphere), 1e-9);
+  // each work vertex sits exactly on an input vertex
+  for (auto v : vertices(w.mesh()))
+    EXPECT_LT(std::sqrt(CGAL::squared_distance(w.point_on_input_mesh(w.work_vertex_location(v.idx())),
+                                               w.mesh().point(v))),
+              1e-12);
+}
+
+TEST(WorkMesh, RemeshedToTarget)
+{
+  const Mesh sphere = icosphere(3); // 642 vertices
+  const SAC::Work_mesh<Mesh> w(sphere, SAC::parameters::number_of_work_vertices(std::size_t(3000)));
+  ASSERT_TRUE(w.is_remeshed());
+  const double n = double(num_vertices(w.mesh()));
+  EXPECT_NEAR(n / 3000.0, 1.0, 0.1) << n << " vertices";
+  EXPECT_TRUE(SAC::classify_mesh(w.mesh()).is_closed_genus_zero_manifold());
+  // round trip within the remeshing tolerance: the work mesh deviates from the input by far
+  // less than an edge length
+  const double err = max_round_trip_error(w, sphere);
+  std::cout << "remeshed sphere: " << n << " vertices, round-trip error " << err
+            << ", deviation " << w.deviation() << ", edge length " << w.target_edge_length()
+            << "\n";
+  EXPECT_LT(err, 0.1 * w.target_edge_length());
+  EXPECT_LE(err, 2 * w.deviation() + 1e-9);
+  EXPECT_GT(w.deviation(), 0.0);
+  // work vertices located on the input are close to the work vertices themselves
+  for (auto v : vertices(w.mesh())) {
+    const double d = std::sqrt(CGAL::squared_distance(
+      w.point_on_input_mesh(w.work_vertex_location(v.idx())), w.mesh().point(v)));
+    ASSERT_LT(d, 0.1 * w.target_edge_length());
+  }
+  // coarsening works too
+  const SAC::Work_mesh<Mesh> c(sphere, SAC::parameters::number_of_work_vertices(std::size_t(200)));
+  EXPECT_TRUE(c.is_remeshed());
+  EXPECT_NEAR(double(num_vertices(c.mesh())) / 200.0, 1.0, 0.15);
+}
+
+TEST(WorkMesh, RefusesSurfacesThatNeedTheWrap)
+{
+  std::vector<Point> p;
+  std::vector<Triangle> t;
+  torus_soup(24, 12, 2.0, 0.5, p, t);
+  const Mesh torus = mesh_from_soup(p, t);
+  try {
+    SAC::Work_mesh<Mesh> w(torus);
+    ADD_FAILURE() << "a torus was accepted";
+  } catch (const SAC::Input_error& e) {
+    EXPECT_EQ(e.problem(), SAC::Input_problem::unsupported_surface);
+    EXPECT_NE(std::string(e.what()).find("genus 1"), std::string::npos) << e.what();
+  }
+}
+
+TEST(WorkMeshRealData, CamelUntouchedCowRemeshed)
+{
+  SYMAXIS_REQUIRE_DATA(camel_file, "cgal/camel.off");
+  SYMAXIS_REQUIRE_DATA(cow_file, "cgal/cow.off");
+  Mesh camel, cow;
+  SAC::read_input(camel_file.string(), camel);
+  SAC::read_input(cow_file.string(), cow);
+  const SAC::Work_mesh<Mesh> wc(camel);
+  EXPECT_FALSE(wc.is_remeshed());
+  EXPECT_LT(max_round_trip_error(wc, camel), 1e-9);
+  const SAC::Work_mesh<Mesh> we(cow);
+  EXPECT_TRUE(we.is_remeshed());
+  EXPECT_NEAR(double(num_vertices(we.mesh())) / 10000.0, 1.0, 0.1);
+  const double err = max_round_trip_error(we, cow);
+  std::cout << "cow: " << num_vertices(cow) << " -> " << num_vertices(we.mesh())
+            << " vertices, round-trip error " << err << ", deviation " << we.deviation()
+            << " (edge length " << we.target_edge_length() << ", sqrt(area) "
+            << std::sqrt(we.input_area()) << ")\n";
+  // the work mesh hugs the input: remeshing rounds the cow's horn tips off by about an edge
+  EXPECT_LT(we.deviation(), 1.5 * we.target_edge_length());
+  EXPECT_LE(err, 2 * we.deviation() + 1e-9);
+}
