@@ -6,6 +6,8 @@
 
 #include <CGAL/Polygon_mesh_processing/distance.h>
 
+#include <algorithm>
+
 namespace SAC = CGAL::Symmetry_axis_correspondence;
 using namespace symaxis_test;
 
@@ -19,6 +21,8 @@ double max_round_trip_error(const SAC::Work_mesh<Mesh>& w, const Mesh& input)
   PMP::build_AABB_tree(input, tree);
   double worst = 0;
   for (auto v : vertices(input)) {
+    if (halfedge(v, input) == Mesh::null_halfedge())
+      continue; // a vertex of no face is located by closest point only
     const Point on_work = w.point_on_work_mesh(w.input_vertex_location(v.idx()));
     const auto back = PMP::locate_with_AABB_tree(on_work, tree, input);
     const Point p = w.point_on_input_mesh(back);
@@ -72,6 +76,44 @@ TEST(WorkMesh, RemeshedToTarget)
   EXPECT_NEAR(double(num_vertices(c.mesh())) / 200.0, 1.0, 0.15);
 }
 
+TEST(WorkMesh, HolesAreFilledKeepingTheInputVertices)
+{
+  // a sphere with three holes cut out (one face, and two fans of faces)
+  std::vector<Point> p;
+  std::vector<Triangle> t, kept;
+  icosphere_soup(3, 1.0, Vector(0, 0, 0), p, t);
+  const std::vector<std::size_t> hole_centres = {0, 5, 9}; // icosahedron vertices
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const bool cut = k == 100 || std::any_of(hole_centres.begin() + 1, hole_centres.end(),
+                                             [&](std::size_t c) {
+                                               return t[k][0] == c || t[k][1] == c || t[k][2] == c;
+                                             });
+    if (!cut)
+      kept.push_back(t[k]);
+  }
+  const Mesh holed = mesh_from_soup(p, kept);
+  const SAC::Mesh_classification c = SAC::classify_mesh(holed);
+  ASSERT_EQ(c.number_of_boundary_loops, 3u);
+  ASSERT_EQ(c.genus, 0);
+  // untouched (the vertex count is within tolerance): locations stay exact
+  const SAC::Work_mesh<Mesh> w(holed, SAC::parameters::number_of_work_vertices(std::size_t(642)));
+  EXPECT_EQ(w.number_of_holes_filled(), 3u);
+  EXPECT_FALSE(w.is_remeshed());
+  EXPECT_TRUE(SAC::classify_mesh(w.mesh()).is_closed_genus_zero_manifold());
+  EXPECT_GE(num_vertices(w.mesh()), num_vertices(holed));
+  EXPECT_LT(max_round_trip_error(w, holed), 1e-9);
+  // the filling covers about the area of the removed faces (11 of 1280), no more
+  EXPECT_GT(w.filled_area(), 0.0);
+  EXPECT_LT(w.filled_area() / w.input_area(), 2.0 * 11.0 / 1269.0);
+  // remeshed: still closed genus zero and close to the input
+  const SAC::Work_mesh<Mesh> r(holed, SAC::parameters::number_of_work_vertices(std::size_t(2000)));
+  EXPECT_TRUE(r.is_remeshed());
+  EXPECT_TRUE(SAC::classify_mesh(r.mesh()).is_closed_genus_zero_manifold());
+  EXPECT_LT(r.deviation(), 0.1 * r.target_edge_length());
+  // filling can be switched off
+  EXPECT_THROW(SAC::Work_mesh<Mesh>(holed, SAC::parameters::fill_holes(false)), SAC::Input_error);
+}
+
 TEST(WorkMesh, RefusesSurfacesThatNeedTheWrap)
 {
   std::vector<Point> p;
@@ -85,6 +127,34 @@ TEST(WorkMesh, RefusesSurfacesThatNeedTheWrap)
     EXPECT_EQ(e.problem(), SAC::Input_problem::unsupported_surface);
     EXPECT_NE(std::string(e.what()).find("genus 1"), std::string::npos) << e.what();
   }
+  // a disc (an open patch) is not a closed object with a small hole
+  std::vector<Point> q;
+  std::vector<Triangle> d;
+  open_cylinder_soup(16, 5, q, d);
+  const Mesh tube = mesh_from_soup(q, d);
+  try {
+    SAC::Work_mesh<Mesh> w(tube);
+    ADD_FAILURE() << "an open tube was accepted";
+  } catch (const SAC::Input_error& e) {
+    EXPECT_EQ(e.problem(), SAC::Input_problem::unsupported_surface);
+    EXPECT_NE(std::string(e.what()).find("more than 10%"), std::string::npos) << e.what();
+  }
+}
+
+TEST(WorkMeshRealData, ToscaCatHolesFilled)
+{
+  SYMAXIS_REQUIRE_DATA(file, "klf11/TOSCA/Meshes/cat0.off");
+  Mesh cat;
+  SAC::read_input(file.string(), cat);
+  const SAC::Work_mesh<Mesh> w(cat);
+  EXPECT_EQ(w.number_of_holes_filled(), 2u);
+  EXPECT_TRUE(w.is_remeshed());
+  EXPECT_TRUE(SAC::classify_mesh(w.mesh()).is_closed_genus_zero_manifold());
+  EXPECT_NEAR(double(num_vertices(w.mesh())) / 10000.0, 1.0, 0.1);
+  std::cout << "cat0: " << num_vertices(cat) << " -> " << num_vertices(w.mesh())
+            << " vertices, deviation / sqrt(area) " << w.deviation() / std::sqrt(w.input_area())
+            << ", filled area fraction " << w.filled_area() / w.input_area() << "\n";
+  EXPECT_LT(w.deviation() / std::sqrt(w.input_area()), 0.02);
 }
 
 TEST(WorkMeshRealData, CamelUntouchedCowRemeshed)

@@ -42,15 +42,15 @@ namespace {
 
 const char* const step_names[] = {
   "read input",
-  "work mesh (remesh to ~10k vertices)",
+  "work mesh (Work_mesh, 10k vertices, tolerance 0: always remeshed)",
   "heat factorisation (solver construction)",
-  "one distance solve",
+  "one distance solve (mean of 10, after a first one)",
   "256 sources, 1 thread",
   "256 sources, 2 threads (first call: includes the 2nd thread's factorisation)",
   "256 sources, 2 threads (warm)",
   "FPS + AGD + features (K samples)",
   "CGAL class (Per_thread_cgal_solvers): factorisation",
-  "CGAL class: one distance solve",
+  "CGAL class: one distance solve (mean of 10, after a first one)",
   "CGAL class: 256 sources, 1 thread",
   "CGAL class: 256 sources, 2 threads (first call: includes the 2nd factorisation)",
   "CGAL class: 256 sources, 2 threads (warm)",
@@ -93,7 +93,7 @@ Run run_once(const std::string& file, std::size_t samples)
   r.vertices = double(num_vertices(mesh));
   try {
     t.reset();
-    SAC::Work_mesh<Mesh> work(mesh);
+    SAC::Work_mesh<Mesh> work(mesh, SAC::parameters::work_mesh_tolerance(0.0));
     done(1);
     r.work_vertices = double(num_vertices(work.mesh()));
   } catch (const std::exception& e) {
@@ -108,8 +108,12 @@ Run run_once(const std::string& file, std::size_t samples)
     solver.reset(new SAC::Geodesic_distance_solver<Mesh>(mesh));
     done(2);
     volatile double sink = solver->distances_from(Mesh::Vertex_index(0))[1];
+    t.reset();
+    for (int k = 0; k < 10; ++k)
+      sink = sink + solver->distances_from(Mesh::Vertex_index(Mesh::size_type(k)))[1];
     (void)sink;
     done(3);
+    r.seconds[3] /= 10.0;
   });
   std::vector<std::size_t> sources;
   const std::size_t n = solver->number_of_vertices();
@@ -146,8 +150,13 @@ Run run_once(const std::string& file, std::size_t samples)
     cgal.reset(new Cgal_solver(mesh));
     done(8);
     volatile double sink = cgal->distances_from(Mesh::Vertex_index(0))[1];
+    t.reset();
+    for (int k = 0; k < 10; ++k)
+      sink = sink + cgal->distances_from(Mesh::Vertex_index(Mesh::size_type(k)))[1];
     (void)sink;
     done(9);
+    r.seconds[9] /= 10.0;
+    t.reset();
     cgal->distances_from_many_indices(sources);
     done(10);
   });

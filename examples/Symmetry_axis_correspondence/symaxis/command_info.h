@@ -73,22 +73,28 @@ inline int run_info(const std::vector<std::string>& argv)
   print_input_report(std::cout, report);
 
   std::cout << "work mesh: ";
-  if (!report.is_closed_genus_zero_manifold()) {
-    std::cout << "needs the genus-zero shrink-wrap (the input is not a closed connected "
-                 "manifold of genus zero)\n";
-  } else {
+  try {
     const SAC::Work_mesh<Mesh> work(input,
                                     SAC::parameters::number_of_work_vertices(std::size_t(target)));
     std::cout << num_vertices(work.mesh()) << " vertices, " << num_faces(work.mesh())
               << " triangles ("
               << (work.is_remeshed() ? "isotropically remeshed, edge length " +
-                                         std::to_string(work.target_edge_length())
-                                     : std::string("the input, untouched"))
-              << ")\n";
+                                         std::to_string(work.target_edge_length()) +
+                                         ", deviation " + std::to_string(work.deviation())
+                                     : std::string("the input, untouched"));
+    if (work.number_of_holes_filled() > 0)
+      std::cout << "; " << work.number_of_holes_filled() << " holes filled, "
+                << std::setprecision(3) << 100.0 * work.filled_area() / work.input_area()
+                << "% of the area";
+    std::cout << ")\n";
     std::cout << "timings:\n";
     print_timings(std::cout, report.timings, "");
     print_timings(std::cout, work.timings(), "work mesh: ");
     return exit_ok;
+  } catch (const SAC::Input_error& e) {
+    if (e.problem() != SAC::Input_problem::unsupported_surface)
+      throw;
+    std::cout << "needs the genus-zero shrink-wrap (" << e.what() << ")\n";
   }
   std::cout << "timings:\n";
   print_timings(std::cout, report.timings, "");

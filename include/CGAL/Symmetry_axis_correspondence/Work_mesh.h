@@ -13,7 +13,9 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Real_timer.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -26,6 +28,7 @@
 #endif
 #include <cstddef>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -42,8 +45,11 @@ namespace Symmetry_axis_correspondence {
 /// `work_mesh_tolerance` of that many vertices. Each input vertex is located on the work mesh
 /// (face and barycentric coordinates: exact for an untouched copy, the closest point otherwise)
 /// and each work vertex on the input, so maps found on the work mesh can be reported on the
-/// user's own vertices. Other inputs need a genus-zero shrink-wrap, which this class refuses
-/// with an `Input_error` of kind `Input_problem::unsupported_surface`.
+/// user's own vertices. A connected manifold genus-zero input with holes (as many scans, e.g.
+/// the TOSCA meshes, are) has its holes filled first, keeping its vertices, provided the filling
+/// adds less than 10% to its area. Other inputs need a
+/// genus-zero shrink-wrap, which this class refuses with an `Input_error` of kind
+/// `Input_problem::unsupported_surface`.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` and `MutableFaceGraph` with an internal
 ///   vertex point property map; the work mesh has the same type.
@@ -63,7 +69,7 @@ public:
 
   /// \brief builds the work mesh of `input`.
   /// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters".
-  /// \param input a closed, connected, manifold, genus-zero triangle mesh.
+  /// \param input a connected manifold genus-zero triangle mesh, closed or with holes.
   /// \param np optional named parameters among the following:
   /// \cgalNamedParamsBegin
   ///   \cgalParamNBegin{number_of_work_vertices}
@@ -77,13 +83,20 @@ public:
   ///     \cgalParamType{`double`}
   ///     \cgalParamDefault{0.3}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{fill_holes}
+  ///     \cgalParamDescription{whether a connected manifold genus-zero input with boundary
+  ///       loops (a scan with holes) has its holes triangulated and refined
+  ///       (`CGAL::Polygon_mesh_processing::triangulate_and_refine_hole()`) to become closed}
+  ///     \cgalParamType{`bool`}
+  ///     \cgalParamDefault{`true`}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{number_of_remeshing_iterations}
   ///     \cgalParamDescription{iterations of each isotropic remeshing pass}
   ///     \cgalParamType{`unsigned int`}
   ///     \cgalParamDefault{3}
   ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
-  /// \throws Input_error when `input` is not a closed connected manifold of genus zero.
+  /// \throws Input_error when `input` is not a connected manifold of genus zero.
   template <class CGAL_NP_TEMPLATE_PARAMETERS>
   explicit Work_mesh(const TriangleMesh& input,
                      const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
@@ -99,13 +112,16 @@ public:
       choose_parameter(get_parameter(np, internal_np::work_mesh_tolerance), 0.3);
     const unsigned int iterations =
       choose_parameter(get_parameter(np, internal_np::number_of_remeshing_iterations), 3u);
+    const bool fill_holes = choose_parameter(get_parameter(np, internal_np::fill_holes), true);
 
     CGAL::Real_timer timer;
     timer.start();
     const Mesh_classification c = classify_mesh(input);
-    if (!c.is_closed_genus_zero_manifold())
+    const bool fillable = fill_holes && c.number_of_faces > 0 && c.is_connected() &&
+                          c.is_manifold() && c.genus == 0;
+    if (!c.is_closed_genus_zero_manifold() && !fillable)
       throw Input_error("", Input_problem::unsupported_surface,
-                        "the surface is not a closed connected manifold of genus zero (" +
+                        "the surface is not a connected manifold of genus zero (" +
                           std::to_string(c.number_of_components) + " components, " +
                           std::to_string(c.number_of_boundary_edges) + " boundary edges, " +
                           std::to_string(c.number_of_non_manifold_edges) +
@@ -113,26 +129,76 @@ public:
                           "): it needs the genus-zero shrink-wrap");
     m_area = CGAL::to_double(PMP::area(input));
 
+    // The closed surface: the input, with its holes (if any) triangulated and refined. The
+    // input's vertices stay where they are, so their locations remain exact.
+    TriangleMesh closed;
+    std::vector<std::pair<vertex_descriptor, vertex_descriptor>> input_to_closed;
+    CGAL::copy_face_graph(input, closed, CGAL::parameters::vertex_to_vertex_output_iterator(
+                                           std::back_inserter(input_to_closed)));
+    // vertices of no face have no place on a surface: drop them from the work mesh (they are
+    // located by closest point below)
+    std::vector<char> isolated(num_vertices(input), 0);
+    auto vim_in = CGAL::get_initialized_vertex_index_map(input);
+    for (const auto& p : input_to_closed)
+      if (halfedge(p.first, input) == boost::graph_traits<TriangleMesh>::null_halfedge()) {
+        isolated[get(vim_in, p.first)] = 1;
+        remove_vertex(p.second, closed);
+      }
+    if (!c.is_closed()) {
+      std::vector<typename boost::graph_traits<TriangleMesh>::halfedge_descriptor> holes;
+      PMP::extract_boundary_cycles(closed, std::back_inserter(holes));
+      for (auto h : holes) {
+        std::vector<face_descriptor> new_faces;
+        std::vector<vertex_descriptor> new_vertices;
+        PMP::triangulate_and_refine_hole(closed, h, std::back_inserter(new_faces),
+                                         std::back_inserter(new_vertices));
+        m_filled_area += CGAL::to_double(PMP::area(new_faces, closed));
+        ++m_holes_filled;
+      }
+      // small holes only: a surface that is mostly hole (a disc, an open shell) is not a
+      // closed object with gaps, and needs the wrap
+      if (m_filled_area > 0.1 * m_area)
+        throw Input_error("", Input_problem::unsupported_surface,
+                          "its " + std::to_string(holes.size()) + " holes would add " +
+                            std::to_string(int(100.0 * m_filled_area / m_area)) +
+                            "% to its area (more than 10%): it needs the genus-zero shrink-wrap");
+      const Mesh_classification cc = classify_mesh(closed);
+      if (!cc.is_closed_genus_zero_manifold())
+        throw Input_error("", Input_problem::unsupported_surface,
+                          "filling the " + std::to_string(holes.size()) +
+                            " holes did not give a closed genus-zero surface: it needs the "
+                            "genus-zero shrink-wrap");
+      m_timings.emplace_back("fill holes", timer.time());
+      timer.reset();
+    }
+
     const std::size_t n_in = num_vertices(input);
-    const double ratio = double(n_in) / double(m_target);
-    std::vector<std::pair<vertex_descriptor, vertex_descriptor>> v2v;
-    CGAL::copy_face_graph(input, m_work,
-                          CGAL::parameters::vertex_to_vertex_output_iterator(std::back_inserter(v2v)));
+    const double ratio = double(num_vertices(closed)) / double(m_target);
+    std::vector<std::pair<vertex_descriptor, vertex_descriptor>> closed_to_work;
+    auto copy_untouched = [&]() {
+      m_work = TriangleMesh();
+      closed_to_work.clear();
+      CGAL::copy_face_graph(closed, m_work, CGAL::parameters::vertex_to_vertex_output_iterator(
+                                              std::back_inserter(closed_to_work)));
+    };
+    copy_untouched();
     m_timings.emplace_back("copy", timer.time());
     timer.reset();
 
     if (std::abs(ratio - 1.0) > tolerance && m_target >= 4) {
       m_remeshed = true;
       double best_length = 0;
-      // equilateral triangles, F = 2V: area = 2V * (sqrt(3)/4) L^2
-      m_edge_length = std::sqrt(2.0 * m_area / (std::sqrt(3.0) * double(m_target)));
+      // equilateral triangles, F = 2V: area = 2V * (sqrt(3)/4) L^2; remeshed triangles come out
+      // about 15% more numerous than that estimate (measured on the CGAL and TOSCA meshes), so
+      // lengthen it by 8% to hit the target in one pass most of the time
+      m_edge_length = 1.08 * std::sqrt(2.0 * m_area / (std::sqrt(3.0) * double(m_target)));
       // The vertex count is a step function of the edge length (remeshing thresholds at 4/5
       // and 4/3 of it), so search the length: scale by sqrt(count/target) until the target is
       // bracketed, then bisect geometrically; keep the closest result.
       double too_fine = 0, too_coarse = 0, best_error = -1;
       for (int pass = 0; pass < 5; ++pass) {
         TriangleMesh trial;
-        CGAL::copy_face_graph(input, trial);
+        CGAL::copy_face_graph(closed, trial);
         PMP::isotropic_remeshing(faces(trial), m_edge_length, trial,
                                  CGAL::parameters::number_of_iterations(iterations));
         // count by iteration: num_vertices() of a Surface_mesh includes removed vertices
@@ -159,43 +225,52 @@ public:
                           : m_edge_length * std::sqrt(got / double(m_target));
       }
       m_edge_length = best_length;
-      const Mesh_classification cw = classify_mesh(m_work);
-      if (!cw.is_closed_genus_zero_manifold()) {
-        // remeshing must never change the topology; keep the input if it did
+      if (!classify_mesh(m_work).is_closed_genus_zero_manifold()) {
+        // remeshing must never change the topology; keep the closed input if it did
         m_remeshed = false;
-        m_work = TriangleMesh();
-        v2v.clear();
-        CGAL::copy_face_graph(input, m_work,
-                              CGAL::parameters::vertex_to_vertex_output_iterator(std::back_inserter(v2v)));
+        m_edge_length = 0;
+        copy_untouched();
       }
       m_timings.emplace_back("remesh", timer.time());
       timer.reset();
     }
 
-    auto vim_in = CGAL::get_initialized_vertex_index_map(input);
     auto vim_w = CGAL::get_initialized_vertex_index_map(m_work);
+    auto vpm_in = get(CGAL::vertex_point, input);
+    auto vpm_w = get(CGAL::vertex_point, m_work);
     m_input_on_work.resize(n_in);
     m_work_on_input.resize(num_vertices(m_work));
+    std::vector<char> located(num_vertices(m_work), 0);
+    Tree tree_in, tree_w;
+    PMP::build_AABB_tree(input, tree_in);
+    PMP::build_AABB_tree(m_work, tree_w);
     if (!m_remeshed) {
-      for (const auto& p : v2v) {
-        m_input_on_work[get(vim_in, p.first)] = PMP::locate_vertex<double>(p.second, m_work);
-        m_work_on_input[get(vim_w, p.second)] = PMP::locate_vertex<double>(p.first, input);
+      std::unordered_map<vertex_descriptor, vertex_descriptor> work_of_closed(
+        closed_to_work.begin(), closed_to_work.end());
+      for (const auto& p : input_to_closed) {
+        if (isolated[get(vim_in, p.first)]) {
+          m_input_on_work[get(vim_in, p.first)] =
+            PMP::locate_with_AABB_tree(get(vpm_in, p.first), tree_w, m_work);
+          continue;
+        }
+        const vertex_descriptor w = work_of_closed.at(p.second);
+        m_input_on_work[get(vim_in, p.first)] = PMP::locate_vertex<double>(w, m_work);
+        m_work_on_input[get(vim_w, w)] = PMP::locate_vertex<double>(p.first, input);
+        located[get(vim_w, w)] = 1;
       }
     } else {
-      Tree tree_w, tree_in;
-      PMP::build_AABB_tree(m_work, tree_w);
-      PMP::build_AABB_tree(input, tree_in);
-      auto vpm_in = get(CGAL::vertex_point, input);
-      auto vpm_w = get(CGAL::vertex_point, m_work);
       for (vertex_descriptor v : vertices(input)) {
         const auto loc = PMP::locate_with_AABB_tree(get(vpm_in, v), tree_w, m_work);
         m_input_on_work[get(vim_in, v)] = loc;
-        m_deviation = (std::max)(m_deviation, std::sqrt(CGAL::to_double(CGAL::squared_distance(
+        if (!isolated[get(vim_in, v)])
+          m_deviation = (std::max)(m_deviation, std::sqrt(CGAL::to_double(CGAL::squared_distance(
                                                   get(vpm_in, v), PMP::construct_point(loc, m_work)))));
       }
-      for (vertex_descriptor w : vertices(m_work))
-        m_work_on_input[get(vim_w, w)] = PMP::locate_with_AABB_tree(get(vpm_w, w), tree_in, input);
     }
+    // work vertices that are no input vertex (remeshed, or filling a hole): closest point
+    for (vertex_descriptor w : vertices(m_work))
+      if (!located[get(vim_w, w)])
+        m_work_on_input[get(vim_w, w)] = PMP::locate_with_AABB_tree(get(vpm_w, w), tree_in, input);
     m_timings.emplace_back("locate", timer.time());
   }
 
@@ -212,6 +287,10 @@ public:
   /// the largest distance from an input vertex to the work mesh (0 when not remeshed): the
   /// remeshing tolerance of the locations.
   double deviation() const { return m_deviation; }
+  /// the number of holes of the input that were filled (0 for a closed input).
+  std::size_t number_of_holes_filled() const { return m_holes_filled; }
+  /// the area of the faces that fill the holes, in the input's units.
+  double filled_area() const { return m_filled_area; }
   /// total area of the input.
   double input_area() const { return m_area; }
 
@@ -231,7 +310,7 @@ public:
     return CGAL::Polygon_mesh_processing::construct_point(loc, m_input);
   }
 
-  /// seconds of each construction step (copy, remesh, locate).
+  /// seconds of each construction step (fill holes, copy, remesh, locate).
   const std::vector<std::pair<std::string, double>>& timings() const { return m_timings; }
 
 private:
@@ -247,6 +326,8 @@ private:
   double m_edge_length = 0;
   double m_area = 0;
   double m_deviation = 0;
+  std::size_t m_holes_filled = 0;
+  double m_filled_area = 0;
   std::vector<Face_location> m_input_on_work;
   std::vector<Face_location> m_work_on_input;
   std::vector<std::pair<std::string, double>> m_timings;

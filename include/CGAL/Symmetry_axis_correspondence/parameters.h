@@ -51,6 +51,9 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_work_vertices)
 /// (default 0.3: an input of 7,000 to 13,000 vertices is not remeshed for the default target).
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(work_mesh_tolerance)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Whether the work mesh of a genus-zero surface with holes fills them (default true).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(fill_holes)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Number of isotropic remeshing iterations per pass (default 3).
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_remeshing_iterations)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
