@@ -51,3 +51,12 @@ endif()
 if(SYMAXIS_BUILD_BENCHMARKS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/benchmark/Symmetry_axis_correspondence/CMakeLists.txt")
   add_subdirectory(benchmark/Symmetry_axis_correspondence)
 endif()
+
+# Reference manual: `cmake --build build --target doc` (needs Debian's doxygen).
+find_program(SYMAXIS_DOXYGEN doxygen)
+if(SYMAXIS_DOXYGEN)
+  set(SYMAXIS_DOC_OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/doc")
+  configure_file(doc/Symmetry_axis_correspondence/Doxyfile.in "${CMAKE_CURRENT_BINARY_DIR}/Doxyfile" @ONLY)
+  add_custom_target(doc COMMAND ${SYMAXIS_DOXYGEN} "${CMAKE_CURRENT_BINARY_DIR}/Doxyfile"
+                    WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}" COMMENT "Building the reference manual")
+endif()

@@ -1,10 +1,12 @@
 // symaxis: the command-line program of the Symmetry_axis_correspondence package.
 //
 //   symaxis info MESH [--vertices N]     input report, work mesh, time of each step
+//   symaxis axes MESH [--out DIR]        symmetry planes, axis curves, symmetry map
 //
 // Exit codes: 0 success, 1 bad command line, 2 bad input (message on stderr),
 // 3 no reflective symmetry (subcommands that need one), 4 internal error.
 
+#include "symaxis/command_axes.h"
 #include "symaxis/command_info.h"
 #include "symaxis/common.h"
 
@@ -26,6 +28,8 @@ struct Command
 
 const Command commands[] = {
   {"info", "MESH [--vertices N]   report on the input and its work mesh", &symaxis::run_info},
+  {"axes", "MESH [--out DIR] [--vertices N] [--threshold T]\n"
+           "                              reflective symmetry planes and axis curves", &symaxis::run_axes},
 };
 
 void print_usage(std::ostream& out)

@@ -90,6 +90,12 @@ public:
   ///     \cgalParamType{`bool`}
   ///     \cgalParamDefault{`true`}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{allow_higher_genus}
+  ///     \cgalParamDescription{whether a closed connected manifold of genus above zero is
+  ///       accepted as it is (enough for extrinsic symmetry; the conformal stages need genus zero)}
+  ///     \cgalParamType{`bool`}
+  ///     \cgalParamDefault{`false`}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{number_of_remeshing_iterations}
   ///     \cgalParamDescription{iterations of each isotropic remeshing pass}
   ///     \cgalParamType{`unsigned int`}
@@ -113,13 +119,19 @@ public:
     const unsigned int iterations =
       choose_parameter(get_parameter(np, internal_np::number_of_remeshing_iterations), 3u);
     const bool fill_holes = choose_parameter(get_parameter(np, internal_np::fill_holes), true);
+    const bool any_genus =
+      choose_parameter(get_parameter(np, internal_np::allow_higher_genus), false);
 
     CGAL::Real_timer timer;
     timer.start();
     const Mesh_classification c = classify_mesh(input);
     const bool fillable = fill_holes && c.number_of_faces > 0 && c.is_connected() &&
                           c.is_manifold() && c.genus == 0;
-    if (!c.is_closed_genus_zero_manifold() && !fillable)
+    const bool closed_manifold_of_some_genus = any_genus && c.number_of_faces > 0 &&
+                                               c.is_closed() && c.is_connected() &&
+                                               c.is_manifold() && c.genus > 0;
+    m_genus = c.genus;
+    if (!c.is_closed_genus_zero_manifold() && !fillable && !closed_manifold_of_some_genus)
       throw Input_error("", Input_problem::unsupported_surface,
                         "the surface is not a connected manifold of genus zero (" +
                           std::to_string(c.number_of_components) + " components, " +
@@ -225,7 +237,8 @@ public:
                           : m_edge_length * std::sqrt(got / double(m_target));
       }
       m_edge_length = best_length;
-      if (!classify_mesh(m_work).is_closed_genus_zero_manifold()) {
+      const Mesh_classification cw = classify_mesh(m_work);
+      if (!cw.is_closed() || !cw.is_manifold() || !cw.is_connected() || cw.genus != m_genus) {
         // remeshing must never change the topology; keep the closed input if it did
         m_remeshed = false;
         m_edge_length = 0;
@@ -287,6 +300,8 @@ public:
   /// the largest distance from an input vertex to the work mesh (0 when not remeshed): the
   /// remeshing tolerance of the locations.
   double deviation() const { return m_deviation; }
+  /// the genus of the work mesh (0 unless `allow_higher_genus` was set).
+  int genus() const { return m_genus; }
   /// the number of holes of the input that were filled (0 for a closed input).
   std::size_t number_of_holes_filled() const { return m_holes_filled; }
   /// the area of the faces that fill the holes, in the input's units.
@@ -326,6 +341,7 @@ private:
   double m_edge_length = 0;
   double m_area = 0;
   double m_deviation = 0;
+  int m_genus = 0;
   std::size_t m_holes_filled = 0;
   double m_filled_area = 0;
   std::vector<Face_location> m_input_on_work;

@@ -54,6 +54,9 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(work_mesh_tolerance)
 /// Whether the work mesh of a genus-zero surface with holes fills them (default true).
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(fill_holes)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Whether a work mesh may be a closed manifold of genus above zero (default false).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(allow_higher_genus)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Number of isotropic remeshing iterations per pass (default 3).
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_remeshing_iterations)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef

@@ -1,0 +1,217 @@
+// symaxis axes MESH [--out DIR]: the reflective symmetries of a surface and their axis curves.
+#ifndef SYMAXIS_COMMAND_AXES_H
+#define SYMAXIS_COMMAND_AXES_H
+
+#include "command_info.h"
+#include "common.h"
+#include "output.h"
+
+#include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
+#include <CGAL/Symmetry_axis_correspondence/read_input.h>
+#include <CGAL/extract_symmetry_axes.h>
+
+#include <CGAL/Real_timer.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+
+namespace symaxis {
+
+inline int run_axes(const std::vector<std::string>& argv)
+{
+  namespace SAC = CGAL::Symmetry_axis_correspondence;
+  const Arguments args(argv, {}, {"out", "vertices", "threshold"});
+  if (args.positional().size() != 1)
+    throw Usage_error("usage: symaxis axes MESH [--out DIR] [--vertices N] [--threshold T]");
+  const std::string file = args.positional()[0];
+  const long target = args.get_integer("vertices", 10000);
+  if (target < 4)
+    throw Usage_error("--vertices must be at least 4");
+  double threshold = 0.012;
+  if (args.has("threshold")) {
+    threshold = std::atof(args.get("threshold", "").c_str());
+    if (!(threshold > 0))
+      throw Usage_error("--threshold expects a positive number");
+  }
+  const std::filesystem::path out_dir =
+    args.get("out", std::filesystem::path(file).stem().string());
+
+  std::vector<std::pair<std::string, double>> timings;
+  CGAL::Real_timer timer;
+  timer.start();
+  Mesh input;
+  const SAC::Input_report report = SAC::read_input(file, input);
+  timings.emplace_back("read", timer.time());
+  timer.reset();
+  const SAC::Work_mesh<Mesh> work(input, SAC::parameters::number_of_work_vertices(
+                                           std::size_t(target), SAC::parameters::allow_higher_genus(true)));
+  timings.emplace_back("work mesh", timer.time());
+  timer.reset();
+
+  std::vector<SAC::Symmetry_axis<Point>> axes;
+  std::vector<SAC::Symmetry_plane> candidates;
+  std::vector<std::pair<std::string, double>> steps;
+  SAC::extract_symmetry_axes(
+    work, std::back_inserter(axes),
+    SAC::parameters::symmetry_threshold(threshold,
+      SAC::parameters::plane_candidates_output(std::back_inserter(candidates),
+        SAC::parameters::timings_output(std::back_inserter(steps)))));
+  for (const auto& s : steps) {
+    auto it = std::find_if(timings.begin(), timings.end(), [&](const auto& t) { return t.first == s.first; });
+    if (it == timings.end())
+      timings.push_back(s);
+    else
+      it->second += s.second;
+  }
+  timer.reset();
+
+  const double sqrt_area = std::sqrt(report.area);
+  std::cout << file << ": " << num_vertices(input) << " vertices, work mesh "
+            << num_vertices(work.mesh()) << " vertices"
+            << (work.genus() > 0 ? " (genus " + std::to_string(work.genus()) + ")" : "") << "\n";
+  std::cout << "plane candidates (delta = mean reflection distance / sqrt(area)):\n";
+  for (const auto& c : candidates)
+    std::cout << "  normal (" << std::fixed << std::setprecision(4) << c.normal[0] << ", "
+              << c.normal[1] << ", " << c.normal[2] << ")  delta " << std::setprecision(5)
+              << c.delta_before_refinement << " -> " << c.delta
+              << (c.accepted ? "  accepted" : "") << "\n";
+  std::cout.unsetf(std::ios::fixed);
+  if (axes.empty()) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& c : candidates)
+      best = std::min(best, c.delta);
+    std::cout << "no reflective symmetry: best delta " << best << " (threshold " << threshold
+              << ")\n";
+    return exit_no_symmetry;
+  }
+
+  // file vertex ids <-> mesh vertex ids
+  const std::size_t n_file = report.input_points.size();
+  std::vector<std::size_t> file_of_vertex(num_vertices(input), SAC::Input_report::no_vertex);
+  for (std::size_t i = 0; i < n_file; ++i) {
+    const std::size_t v = report.input_vertex_to_mesh_vertex[i];
+    if (v != SAC::Input_report::no_vertex && file_of_vertex[v] == SAC::Input_report::no_vertex)
+      file_of_vertex[v] = i;
+  }
+  auto nearest_mesh_vertex = [&](const std::array<double, 3>& p) {
+    std::size_t best = 0;
+    double bd = std::numeric_limits<double>::infinity();
+    for (auto v : input.vertices()) {
+      const double d = CGAL::squared_distance(input.point(v), Point(p[0], p[1], p[2]));
+      if (d < bd) {
+        bd = d;
+        best = v.idx();
+      }
+    }
+    return best;
+  };
+  auto input_vertex_of_work_vertex = [&](std::size_t w) {
+    const auto& loc = work.work_vertex_location(w);
+    int k = int(std::max_element(loc.second.begin(), loc.second.end()) - loc.second.begin());
+    auto h = input.halfedge(loc.first);
+    // barycentric coordinate k belongs to the source of halfedge(f) advanced k times
+    for (int j = 0; j < k; ++j)
+      h = input.next(h);
+    return std::size_t(input.source(h).idx());
+  };
+
+  std::filesystem::create_directories(out_dir);
+  const auto& best = axes.front();
+  {
+    std::ofstream map((out_dir / "symmetry_map.txt").string());
+    for (std::size_t i = 0; i < n_file; ++i) {
+      std::size_t v = report.input_vertex_to_mesh_vertex[i];
+      if (v == SAC::Input_report::no_vertex)
+        v = nearest_mesh_vertex(report.input_points[i]);
+      map << file_of_vertex[best.input_map[v]] << "\n";
+    }
+  }
+  {
+    std::vector<std::vector<Point>> polylines;
+    for (const auto& a : axes)
+      polylines.push_back(a.polyline);
+    write_closed_polylines((out_dir / "axes.polylines.txt").string(), polylines);
+  }
+  std::vector<std::vector<std::size_t>> axis_ids;
+  for (const auto& a : axes) {
+    std::vector<std::size_t> ids;
+    for (std::size_t w : a.loop) {
+      const std::size_t id = file_of_vertex[input_vertex_of_work_vertex(w)];
+      if (ids.empty() || ids.back() != id)
+        ids.push_back(id);
+    }
+    while (ids.size() > 1 && ids.front() == ids.back())
+      ids.pop_back();
+    axis_ids.push_back(ids);
+  }
+  {
+    // f on the input vertices, the axis of the best symmetry in a contrasting colour
+    std::vector<double> f(num_vertices(input));
+    double fmax = 0;
+    for (auto v : input.vertices()) {
+      f[v.idx()] = std::sqrt(CGAL::squared_distance(
+        input.point(v), input.point(Mesh::Vertex_index(Mesh::size_type(best.input_map[v.idx()])))));
+      fmax = std::max(fmax, f[v.idx()]);
+    }
+    std::vector<std::array<int, 3>> colours(num_vertices(input));
+    for (std::size_t v = 0; v < colours.size(); ++v)
+      colours[v] = ramp_colour(fmax > 0 ? f[v] / fmax : 0);
+    for (std::size_t w : best.loop)
+      colours[input_vertex_of_work_vertex(w)] = {255, 0, 255};
+    write_coloured_ply((out_dir / (std::filesystem::path(file).stem().string() + ".symmetry.ply")).string(),
+                       input, colours);
+  }
+  timings.emplace_back("write", timer.time());
+  {
+    std::ofstream js((out_dir / "axes.json").string());
+    js << "{\n  \"mesh\": " << json_string(file) << ",\n  \"input_vertices\": " << n_file
+       << ",\n  \"work_vertices\": " << num_vertices(work.mesh()) << ",\n  \"area\": "
+       << json_number(report.area) << ",\n  \"axes\": [";
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+      const auto& a = axes[k];
+      js << (k ? "," : "") << "\n    {\"kind\": \"extrinsic\", \"quality\": " << json_number(a.quality)
+         << ", \"delta\": " << json_number(a.plane->delta) << ", \"plane\": ["
+         << json_number(a.plane->normal[0]) << ", " << json_number(a.plane->normal[1]) << ", "
+         << json_number(a.plane->normal[2]) << ", " << json_number(a.plane->offset)
+         << "], \"length\": " << json_number(a.length) << ",\n     \"points\": [";
+      for (std::size_t i = 0; i < a.polyline.size(); ++i)
+        js << (i ? ", " : "") << "[" << json_number(a.polyline[i].x()) << ", "
+           << json_number(a.polyline[i].y()) << ", " << json_number(a.polyline[i].z()) << "]";
+      js << "],\n     \"input_vertex_ids\": [";
+      for (std::size_t i = 0; i < axis_ids[k].size(); ++i)
+        js << (i ? ", " : "") << axis_ids[k][i];
+      js << "]}";
+    }
+    js << "\n  ],\n  \"candidates\": [";
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      const auto& c = candidates[k];
+      js << (k ? "," : "") << "\n    {\"plane\": [" << json_number(c.normal[0]) << ", "
+         << json_number(c.normal[1]) << ", " << json_number(c.normal[2]) << ", "
+         << json_number(c.offset) << "], \"delta_initial\": " << json_number(c.delta_before_refinement)
+         << ", \"delta\": " << json_number(c.delta) << ", \"accepted\": "
+         << (c.accepted ? "true" : "false") << "}";
+    }
+    js << "\n  ],\n  \"timings_s\": {";
+    for (std::size_t k = 0; k < timings.size(); ++k)
+      js << (k ? ", " : "") << json_string(timings[k].first) << ": " << json_number(timings[k].second);
+    js << "}\n}\n";
+  }
+
+  std::cout << axes.size() << (axes.size() == 1 ? " axis" : " axes") << " (best first):\n";
+  for (const auto& a : axes)
+    std::cout << "  extrinsic  quality " << std::setprecision(4) << a.quality << "  delta "
+              << a.plane->delta << "  length " << a.length << " (" << a.length / sqrt_area
+              << " sqrt(area))  " << a.loop.size() << " loop vertices\n";
+  std::cout << "timings:\n";
+  print_timings(std::cout, timings, "");
+  std::cout << "wrote " << (out_dir / "axes.json").string() << ", symmetry_map.txt, "
+            << "axes.polylines.txt, " << std::filesystem::path(file).stem().string()
+            << ".symmetry.ply in " << out_dir.string() << "\n";
+  return exit_ok;
+}
+
+} // namespace symaxis
+
+#endif // SYMAXIS_COMMAND_AXES_H

@@ -1,0 +1,253 @@
+// Copyright (c) 2026 The Symmetry_axis_correspondence authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_AXIS_EXTRACTION_H
+#define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_AXIS_EXTRACTION_H
+
+// The axis curve of a reflective self-map r with f(v) = d(v, r(v)), for any map (extrinsic or
+// intrinsic): the two halves that r swaps are grown from a far point a and its image r(a) by a
+// watershed that floods from high to low f, so that the halves meet along the valley of f. The
+// half of a, made a topological disc (its largest face component, with the holes of its
+// complement filled and its pinch vertices resolved), is bounded by one closed simple loop of
+// mesh edges: the axis.
+
+#include <CGAL/Symmetry_axis_correspondence/Mesh_classification.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <queue>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_axis_correspondence {
+namespace internal {
+
+template <class TriangleMesh>
+class Axis_loop_extractor
+{
+  using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+
+public:
+  explicit Axis_loop_extractor(const TriangleMesh& tm) : m_tm(tm)
+  {
+    for (vertex_descriptor v : vertices(tm))
+      m_vertex.push_back(v);
+    for (face_descriptor f : faces(tm))
+      m_face.push_back(f);
+    m_vid = CGAL::get_initialized_vertex_index_map(tm);
+    m_fid = CGAL::get_initialized_face_index_map(tm);
+  }
+
+  // Labels every vertex 0 (side of `a`) or 1 (side of `b`) by watershed flooding from high f.
+  std::vector<int> watershed(const std::vector<double>& f, std::size_t a, std::size_t b) const
+  {
+    std::vector<int> label(m_vertex.size(), -1);
+    using Item = std::pair<double, std::pair<std::size_t, int>>; // f, (vertex, label)
+    auto lower = [](const Item& x, const Item& y) {
+      if (x.first != y.first)
+        return x.first < y.first; // max-heap on f
+      return x.second.first > y.second.first; // ties: smaller index first (deterministic)
+    };
+    std::priority_queue<Item, std::vector<Item>, decltype(lower)> queue(lower);
+    queue.push({f[a], {a, 0}});
+    queue.push({f[b], {b, 1}});
+    while (!queue.empty()) {
+      const Item it = queue.top();
+      queue.pop();
+      const std::size_t v = it.second.first;
+      if (label[v] >= 0)
+        continue;
+      label[v] = it.second.second;
+      for (vertex_descriptor w : vertices_around_target(halfedge(m_vertex[v], m_tm), m_tm)) {
+        const std::size_t wi = std::size_t(get(m_vid, w));
+        if (label[wi] < 0)
+          queue.push({f[wi], {wi, label[v]}});
+      }
+    }
+    return label;
+  }
+
+  // The closed simple loop of vertices bounding side 0 (the longest such loop on a surface of
+  // higher genus), or empty when there is none.
+  std::vector<std::size_t> boundary_loop(const std::vector<int>& vertex_label) const
+  {
+    const std::size_t nf = m_face.size();
+    std::vector<char> inside(nf, 0);
+    for (std::size_t i = 0; i < nf; ++i) {
+      int zeros = 0;
+      for (vertex_descriptor v : vertices_around_face(halfedge(m_face[i], m_tm), m_tm))
+        zeros += vertex_label[get(m_vid, v)] == 0;
+      inside[i] = zeros >= 2;
+    }
+    for (int round = 0; round < 100; ++round) {
+      make_disc(inside);
+      std::size_t pinches = resolve_pinches(inside);
+      if (pinches == 0)
+        break;
+    }
+    // walk the boundary loops of the inside faces; on a genus-zero surface there is one, on a
+    // surface of higher genus (handles crossing the axis) the longest is the axis
+    std::vector<char> visited(num_halfedges(m_tm), 0);
+    auto hid = CGAL::get_initialized_halfedge_index_map(m_tm);
+    std::vector<std::size_t> best;
+    for (halfedge_descriptor start : halfedges(m_tm)) {
+      if (!is_boundary_of_inside(start, inside) || visited[get(hid, start)])
+        continue;
+      std::vector<std::size_t> loop;
+      halfedge_descriptor h = start;
+      do {
+        visited[get(hid, h)] = 1;
+        loop.push_back(std::size_t(get(m_vid, target(h, m_tm))));
+        h = next_boundary(h, inside);
+      } while (h != start && loop.size() <= visited.size());
+      if (loop.size() > best.size())
+        best.swap(loop);
+    }
+    // simple: no vertex twice (pinches were resolved)
+    std::vector<char> seen(m_vertex.size(), 0);
+    for (std::size_t v : best) {
+      if (seen[v])
+        return {};
+      seen[v] = 1;
+    }
+    return best;
+  }
+
+private:
+  bool in(face_descriptor f, const std::vector<char>& inside) const
+  {
+    return f != boost::graph_traits<TriangleMesh>::null_face() && inside[get(m_fid, f)];
+  }
+  bool is_boundary_of_inside(halfedge_descriptor h, const std::vector<char>& inside) const
+  {
+    return in(face(h, m_tm), inside) && !in(face(opposite(h, m_tm), m_tm), inside);
+  }
+  halfedge_descriptor next_boundary(halfedge_descriptor h, const std::vector<char>& inside) const
+  {
+    halfedge_descriptor g = next(h, m_tm);
+    while (in(face(opposite(g, m_tm), m_tm), inside))
+      g = next(opposite(g, m_tm), m_tm);
+    return g;
+  }
+
+  // face components (through edges) of the faces with inside == value
+  std::vector<std::size_t> components(const std::vector<char>& inside, char value,
+                                      std::size_t& count) const
+  {
+    std::vector<std::size_t> comp(m_face.size(), std::size_t(-1));
+    count = 0;
+    std::vector<std::size_t> stack;
+    for (std::size_t s = 0; s < m_face.size(); ++s) {
+      if (inside[s] != value || comp[s] != std::size_t(-1))
+        continue;
+      comp[s] = count;
+      stack.push_back(s);
+      while (!stack.empty()) {
+        const std::size_t f = stack.back();
+        stack.pop_back();
+        for (halfedge_descriptor h : halfedges_around_face(halfedge(m_face[f], m_tm), m_tm)) {
+          face_descriptor g = face(opposite(h, m_tm), m_tm);
+          if (g == boost::graph_traits<TriangleMesh>::null_face())
+            continue;
+          const std::size_t gi = std::size_t(get(m_fid, g));
+          if (inside[gi] == value && comp[gi] == std::size_t(-1)) {
+            comp[gi] = count;
+            stack.push_back(gi);
+          }
+        }
+      }
+      ++count;
+    }
+    return comp;
+  }
+
+  static std::size_t largest(const std::vector<std::size_t>& comp, std::size_t count)
+  {
+    std::vector<std::size_t> size(count, 0);
+    for (std::size_t c : comp)
+      if (c != std::size_t(-1))
+        ++size[c];
+    return std::size_t(std::max_element(size.begin(), size.end()) - size.begin());
+  }
+
+  // keeps the largest inside component and the largest outside component, the rest swapped
+  void make_disc(std::vector<char>& inside) const
+  {
+    std::size_t count;
+    std::vector<std::size_t> comp = components(inside, 1, count);
+    if (count > 1) {
+      const std::size_t keep = largest(comp, count);
+      for (std::size_t i = 0; i < inside.size(); ++i)
+        if (inside[i] && comp[i] != keep)
+          inside[i] = 0;
+    }
+    comp = components(inside, 0, count);
+    if (count > 1) {
+      const std::size_t keep = largest(comp, count);
+      for (std::size_t i = 0; i < inside.size(); ++i)
+        if (!inside[i] && comp[i] != keep)
+          inside[i] = 1;
+    }
+  }
+
+  // A vertex where the inside touches itself has several inside wedges; adds the faces of all
+  // but the largest outside wedge there to the inside. Returns the number of such vertices.
+  std::size_t resolve_pinches(std::vector<char>& inside) const
+  {
+    std::size_t pinches = 0;
+    for (vertex_descriptor v : m_vertex) {
+      // count inside/outside switches around v
+      int switches = 0;
+      std::vector<face_descriptor> ring;
+      for (halfedge_descriptor h : halfedges_around_target(halfedge(v, m_tm), m_tm))
+        ring.push_back(face(h, m_tm));
+      for (std::size_t k = 0; k < ring.size(); ++k)
+        switches += in(ring[k], inside) != in(ring[(k + 1) % ring.size()], inside);
+      if (switches <= 2)
+        continue;
+      ++pinches;
+      // outside wedges: maximal runs of outside faces; keep the longest outside
+      std::size_t begin = 0;
+      while (!in(ring[begin], inside))
+        ++begin; // there is an inside face since switches > 0
+      std::vector<std::vector<std::size_t>> runs;
+      std::vector<std::size_t> run;
+      for (std::size_t k = 1; k <= ring.size(); ++k) {
+        const std::size_t idx = (begin + k) % ring.size();
+        if (!in(ring[idx], inside) && ring[idx] != boost::graph_traits<TriangleMesh>::null_face())
+          run.push_back(idx);
+        else if (!run.empty()) {
+          runs.push_back(run);
+          run.clear();
+        }
+      }
+      std::size_t keep = 0;
+      for (std::size_t r = 1; r < runs.size(); ++r)
+        if (runs[r].size() > runs[keep].size())
+          keep = r;
+      for (std::size_t r = 0; r < runs.size(); ++r)
+        if (r != keep)
+          for (std::size_t idx : runs[r])
+            inside[get(m_fid, ring[idx])] = 1;
+    }
+    return pinches;
+  }
+
+  const TriangleMesh& m_tm;
+  std::vector<vertex_descriptor> m_vertex;
+  std::vector<face_descriptor> m_face;
+  typename CGAL::GetInitializedVertexIndexMap<TriangleMesh>::const_type m_vid;
+  typename CGAL::GetInitializedFaceIndexMap<TriangleMesh>::const_type m_fid;
+};
+
+} // namespace internal
+} // namespace Symmetry_axis_correspondence
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_AXIS_EXTRACTION_H

@@ -1,0 +1,283 @@
+// Copyright (c) 2026 The Symmetry_axis_correspondence authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_EXTRACT_SYMMETRY_AXES_H
+#define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_EXTRACT_SYMMETRY_AXES_H
+
+#include <CGAL/Symmetry_axis_correspondence/Symmetry_axis.h>
+#include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/axis_extraction.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/nearest_vertex.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/reflection_planes.h>
+#include <CGAL/Symmetry_axis_correspondence/parameters.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Real_timer.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/iterator.h>
+
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_axis_correspondence {
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Acceptance threshold of a symmetry plane: the largest mean distance between reflected
+/// surface samples and the surface, over sqrt(area) (default 0.012).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(symmetry_threshold)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// A plane is accepted only if its delta is at most this times the best plane's (default 2).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(relative_symmetry_threshold)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Number of surface samples of the reflective ICP (default 1500; the final score uses 3x more).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_symmetry_samples)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// An output iterator receiving every candidate `Symmetry_plane`, accepted or not.
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(plane_candidates_output)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// An output iterator receiving `std::pair<std::string, double>` timings of each step.
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(timings_output)
+
+namespace internal {
+
+// Smooth closed polyline through the loop, pulled back onto the surface.
+template <class Point, class Tree>
+std::vector<Point> smooth_closed_polyline(const std::vector<Point>& loop, const Tree& tree,
+                                          int iterations)
+{
+  std::vector<Point> p = loop;
+  const std::size_t n = p.size();
+  if (n < 3)
+    return p;
+  for (int it = 0; it < iterations; ++it) {
+    std::vector<Point> q(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point& a = p[(i + n - 1) % n];
+      const Point& b = p[i];
+      const Point& c = p[(i + 1) % n];
+      q[i] = Point((a.x() + 2 * b.x() + c.x()) / 4, (a.y() + 2 * b.y() + c.y()) / 4,
+                   (a.z() + 2 * b.z() + c.z()) / 4);
+    }
+    p.swap(q);
+  }
+  for (Point& x : p)
+    x = tree.closest_point(x);
+  return p;
+}
+
+template <class Point>
+double closed_length(const std::vector<Point>& p)
+{
+  double l = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    l += std::sqrt(CGAL::to_double(CGAL::squared_distance(p[i], p[(i + 1) % p.size()])));
+  return l;
+}
+
+// Axis of the self-map `map` (work-vertex indices), f = image distances. Empty loop on failure.
+template <class TriangleMesh, class Point, class Tree>
+bool extract_axis_curve(const TriangleMesh& tm, const std::vector<Point>& positions,
+                        const Tree& tree, Symmetry_axis<Point>& axis)
+{
+  const std::vector<double>& f = axis.image_distance;
+  std::size_t a = 0;
+  for (std::size_t v = 1; v < f.size(); ++v)
+    if (f[v] > f[a])
+      a = v;
+  const std::size_t b = axis.work_map[a];
+  if (a == b)
+    return false;
+  Axis_loop_extractor<TriangleMesh> extractor(tm);
+  axis.loop = extractor.boundary_loop(extractor.watershed(f, a, b));
+  if (axis.loop.size() < 3)
+    return false;
+  std::vector<Point> raw;
+  for (std::size_t v : axis.loop)
+    raw.push_back(positions[v]);
+  axis.polyline = smooth_closed_polyline(raw, tree, 3);
+  axis.length = closed_length(axis.polyline);
+  return true;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief finds the extrinsic reflective symmetries of a work mesh and their axis curves.
+///
+/// The surface is centred and rotated to its principal axes; the three principal planes and ten
+/// extra starting planes (the 45-degree bisectors of the principal axes, for surfaces whose
+/// principal axes are degenerate or misaligned) are scored by delta, the mean distance between
+/// reflected uniform surface samples and the surface (AABB tree) over sqrt(area). The two best
+/// starts and every other start below the threshold are refined by reflective ICP (reflect,
+/// match closest points, refit the plane to the pairs; the refinement is kept only if it lowers
+/// delta), deduplicated, and every plane whose delta is below
+/// `symmetry_threshold` and at most `relative_symmetry_threshold` times the best delta gives an
+/// axis. (CGAL's elephant, in a walking pose with its trunk to one side, has no plane below
+/// 0.03, no better than a scalene tetrahedron: it is left to the intrinsic symmetries.) For
+/// each: its symmetry map r (each vertex to the vertex nearest to
+/// its reflection), f(v) = |v - r(v)|, and the closed simple vertex loop along the valley of f
+/// with a smooth polyline through it. QAxis is the polyline's length over sqrt(area).
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`.
+/// \tparam OutputIterator an output iterator accepting `Symmetry_axis<Point>`.
+/// \param work the work mesh (and through it the input mesh, for the map on input vertices).
+/// \param out receives the axes, best (lowest delta) first.
+/// \param np optional named parameters among the following:
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{symmetry_threshold}
+///     \cgalParamDescription{acceptance threshold on delta (over sqrt(area))}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.012, calibrated on the benchmark meshes: the true planes of SCAPE,
+///       TOSCA, SHREC'07, CGAL's and Oded Stein's animals score 0.0003 to 0.005, the best wrong
+///       planes 0.0176 (SHREC'07 1) and 0.0184 (SCAPE mesh000), and a scalene tetrahedron 0.019}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{relative_symmetry_threshold}
+///     \cgalParamDescription{a plane is accepted only if its delta is at most this times the
+///       best plane's delta}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{2.0}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_symmetry_samples}
+///     \cgalParamDescription{surface samples of the reflective ICP; the final delta uses three
+///       times as many}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{1500}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{plane_candidates_output}
+///     \cgalParamDescription{receives every refined candidate plane with its delta}
+///     \cgalParamType{an output iterator accepting `Symmetry_plane`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{timings_output}
+///     \cgalParamDescription{receives the seconds of each step}
+///     \cgalParamType{an output iterator accepting `std::pair<std::string, double>`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \returns `out` past the last axis written.
+template <class TriangleMesh, class OutputIterator, class CGAL_NP_TEMPLATE_PARAMETERS>
+OutputIterator extract_symmetry_axes(const Work_mesh<TriangleMesh>& work, OutputIterator out,
+                                     const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using Point = typename Work_mesh<TriangleMesh>::Point;
+  using K = typename CGAL::Kernel_traits<Point>::Kernel;
+  using VPM = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type;
+
+  internal::Plane_search_settings settings;
+  settings.threshold = choose_parameter(get_parameter(np, internal_np::symmetry_threshold), 0.012);
+  settings.relative_threshold =
+    choose_parameter(get_parameter(np, internal_np::relative_symmetry_threshold), 2.0);
+  settings.icp_samples =
+    choose_parameter(get_parameter(np, internal_np::number_of_symmetry_samples), std::size_t(1500));
+  settings.score_samples = 3 * settings.icp_samples;
+  auto candidates_out =
+    choose_parameter(get_parameter(np, internal_np::plane_candidates_output), CGAL::Emptyset_iterator());
+  auto timings_out =
+    choose_parameter(get_parameter(np, internal_np::timings_output), CGAL::Emptyset_iterator());
+
+  CGAL::Real_timer timer;
+  timer.start();
+  auto lap = [&](const char* step) {
+    *timings_out++ = std::make_pair(std::string(step), timer.time());
+    timer.reset();
+  };
+
+  const TriangleMesh& tm = work.mesh();
+  const TriangleMesh& input = work.input_mesh();
+  VPM vpm = get(CGAL::vertex_point, tm);
+  const double area = CGAL::to_double(CGAL::Polygon_mesh_processing::area(tm));
+
+  const std::vector<Symmetry_plane> planes = internal::find_reflection_planes(tm, vpm, area, settings);
+  for (const Symmetry_plane& p : planes)
+    *candidates_out++ = p;
+  lap("planes");
+
+  std::vector<Point> positions, input_positions;
+  for (auto v : vertices(tm))
+    positions.push_back(get(vpm, v));
+  for (auto v : vertices(input))
+    input_positions.push_back(get(CGAL::vertex_point, input, v));
+  bool any = false;
+  for (const Symmetry_plane& p : planes)
+    any = any || p.accepted;
+  if (!any)
+    return out;
+  const internal::Nearest_point_index<K> work_index(positions);
+  const internal::Nearest_point_index<K> input_index(input_positions);
+  CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VPM>>>
+    tree(faces(tm).first, faces(tm).second, tm, vpm);
+  tree.accelerate_distance_queries();
+  lap("spatial indices");
+
+  for (const Symmetry_plane& p : planes) {
+    if (!p.accepted)
+      continue;
+    const Eigen::Vector3d n(p.normal[0], p.normal[1], p.normal[2]);
+    auto reflected = [&](const Point& x) {
+      const Eigen::Vector3d r = internal::reflect(
+        Eigen::Vector3d(CGAL::to_double(x.x()), CGAL::to_double(x.y()), CGAL::to_double(x.z())), n,
+        p.offset);
+      return Point(r.x(), r.y(), r.z());
+    };
+    Symmetry_axis<Point> axis;
+    axis.kind = Symmetry_kind::extrinsic;
+    axis.plane = p;
+    axis.work_map.resize(positions.size());
+    axis.image_distance.resize(positions.size());
+    axis.input_map.resize(input_positions.size());
+    tbb::parallel_for(std::size_t(0), positions.size(), [&](std::size_t v) {
+      axis.work_map[v] = work_index.nearest(reflected(positions[v]));
+      axis.image_distance[v] =
+        std::sqrt(CGAL::to_double(CGAL::squared_distance(positions[v], positions[axis.work_map[v]])));
+    });
+    // on the input: the extrinsic map is defined in space, so reflect the input vertices
+    // directly (exact, rather than through the work-mesh locations)
+    tbb::parallel_for(std::size_t(0), input_positions.size(), [&](std::size_t i) {
+      axis.input_map[i] = input_index.nearest(reflected(input_positions[i]));
+    });
+    lap("symmetry map");
+    if (internal::extract_axis_curve(tm, positions, tree, axis)) {
+      // an extrinsic axis lies where the plane cuts the surface: alternate projections onto
+      // the plane and the surface bring the smoothed polyline there
+      for (int it = 0; it < 3; ++it)
+        for (Point& x : axis.polyline) {
+          const double sd = p.signed_distance(CGAL::to_double(x.x()), CGAL::to_double(x.y()),
+                                              CGAL::to_double(x.z()));
+          x = tree.closest_point(Point(x.x() - sd * n.x(), x.y() - sd * n.y(), x.z() - sd * n.z()));
+        }
+      axis.length = internal::closed_length(axis.polyline);
+      axis.quality = axis.length / std::sqrt(area);
+      *out++ = std::move(axis);
+    }
+    lap("axis curve");
+  }
+  return out;
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief builds the work mesh of `tm` and finds its extrinsic symmetry axes: see the overload
+/// taking a `Work_mesh`. `np` is passed to both (e.g. `number_of_work_vertices`); a closed
+/// surface of higher genus is accepted.
+template <class TriangleMesh, class OutputIterator, class CGAL_NP_TEMPLATE_PARAMETERS>
+OutputIterator extract_symmetry_axes(const TriangleMesh& tm, OutputIterator out,
+                                     const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+{
+  const Work_mesh<TriangleMesh> work(tm, parameters::allow_higher_genus(true, np));
+  return extract_symmetry_axes(work, out, np);
+}
+
+} // namespace Symmetry_axis_correspondence
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_AXIS_CORRESPONDENCE_EXTRACT_SYMMETRY_AXES_H
