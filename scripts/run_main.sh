@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job on a default input: installs what is needed, builds symaxis in Release and runs
-# it on CGAL's camel (from Debian's libcgal-demo data). Usage: scripts/run_main.sh [MESH]
+# `symaxis info` and `symaxis axes` on CGAL's camel (from Debian's libcgal-demo data).
+# Usage: scripts/run_main.sh [MESH]; the files are written to build/main/<mesh name>/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_dependencies.sh
@@ -13,4 +14,7 @@ if [ -z "$mesh" ]; then
   tar -xzf /usr/share/doc/libcgal-dev/data.tar.gz -C "$build/data" data/meshes/camel.off
   mesh="$build/data/data/meshes/camel.off"
 fi
-"$build/examples/Symmetry_axis_correspondence/symaxis" info "$mesh"
+symaxis="$build/examples/Symmetry_axis_correspondence/symaxis"
+"$symaxis" info "$mesh"
+name=$(basename "${mesh%.*}")
+"$symaxis" axes "$mesh" --out "$build/main/$name"

@@ -89,9 +89,14 @@ bool extract_axis_curve(const TriangleMesh& tm, const std::vector<Point>& positi
                         const Tree& tree, Symmetry_axis<Point>& axis)
 {
   const std::vector<double>& f = axis.image_distance;
+  double fmax = 0;
+  for (double x : f)
+    fmax = (std::max)(fmax, x);
+  // the seed: a vertex of largest f, compared at 1e-9 of the maximum so that rounding noise
+  // does not move it (ties: the smallest index)
   std::size_t a = 0;
   for (std::size_t v = 1; v < f.size(); ++v)
-    if (f[v] > f[a])
+    if (std::round(f[v] / fmax * 1e9) > std::round(f[a] / fmax * 1e9))
       a = v;
   const std::size_t b = axis.work_map[a];
   if (a == b)
@@ -120,8 +125,8 @@ bool extract_axis_curve(const TriangleMesh& tm, const std::vector<Point>& positi
 /// starts and every other start below the threshold are refined by reflective ICP (reflect,
 /// match closest points, refit the plane to the pairs; the refinement is kept only if it lowers
 /// delta), deduplicated, and every plane whose delta is below
-/// `symmetry_threshold` and at most `relative_symmetry_threshold` times the best delta gives an
-/// axis. (CGAL's elephant, in a walking pose with its trunk to one side, has no plane below
+/// `symmetry_threshold` and either at most `relative_symmetry_threshold` times the best delta or
+/// below 0.4 times the threshold gives an axis. (CGAL's elephant, in a walking pose with its trunk to one side, has no plane below
 /// 0.03, no better than a scalene tetrahedron: it is left to the intrinsic symmetries.) For
 /// each: its symmetry map r (each vertex to the vertex nearest to
 /// its reflection), f(v) = |v - r(v)|, and the closed simple vertex loop along the valley of f

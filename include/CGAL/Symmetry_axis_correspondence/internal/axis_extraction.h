@@ -17,6 +17,7 @@
 #include <CGAL/boost/graph/iterator.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <queue>
 #include <utility>
@@ -45,8 +46,16 @@ public:
   }
 
   // Labels every vertex 0 (side of `a`) or 1 (side of `b`) by watershed flooding from high f.
-  std::vector<int> watershed(const std::vector<double>& f, std::size_t a, std::size_t b) const
+  // f is quantised to 1e-9 of its maximum so that rounding noise (a rotated copy of the mesh)
+  // does not reorder equal values: ties go to the smaller vertex index.
+  std::vector<int> watershed(const std::vector<double>& f_in, std::size_t a, std::size_t b) const
   {
+    double fmax = 0;
+    for (double x : f_in)
+      fmax = (std::max)(fmax, x);
+    std::vector<double> f(f_in.size());
+    for (std::size_t i = 0; i < f.size(); ++i)
+      f[i] = fmax > 0 ? std::round(f_in[i] / fmax * 1e9) : 0.0;
     std::vector<int> label(m_vertex.size(), -1);
     using Item = std::pair<double, std::pair<std::size_t, int>>; // f, (vertex, label)
     auto lower = [](const Item& x, const Item& y) {

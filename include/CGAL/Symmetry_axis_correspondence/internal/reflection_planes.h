@@ -276,8 +276,11 @@ std::vector<Symmetry_plane> find_reflection_planes(const TriangleMesh& tm, VPM v
     if (!dup)
       unique.push_back(p);
   }
+  // the relative test guards against wrong planes of imperfect shapes; planes well below the
+  // threshold (an ellipsoid's three) pass whatever the best one scores
   for (Symmetry_plane& p : unique)
-    p.accepted = p.delta < s.threshold && p.delta <= s.relative_threshold * unique.front().delta;
+    p.accepted = p.delta < s.threshold &&
+                 (p.delta <= s.relative_threshold * unique.front().delta || p.delta < 0.4 * s.threshold);
   return unique;
 }
 
