@@ -203,7 +203,10 @@ OutputIterator extract_symmetry_axes(const Work_mesh<TriangleMesh>& work, Output
   VPM vpm = get(CGAL::vertex_point, tm);
   const double area = CGAL::to_double(CGAL::Polygon_mesh_processing::area(tm));
 
-  const std::vector<Symmetry_plane> planes = internal::find_reflection_planes(tm, vpm, area, settings);
+  internal::Face_tree<TriangleMesh, VPM> tree;
+  internal::build_face_tree(tm, vpm, tree);
+  const std::vector<Symmetry_plane> planes =
+    internal::find_reflection_planes(tm, vpm, tree, area, settings);
   for (const Symmetry_plane& p : planes)
     *candidates_out++ = p;
   lap("planes");
@@ -220,9 +223,6 @@ OutputIterator extract_symmetry_axes(const Work_mesh<TriangleMesh>& work, Output
     return out;
   const internal::Nearest_point_index<K> work_index(positions);
   const internal::Nearest_point_index<K> input_index(input_positions);
-  CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VPM>>>
-    tree(faces(tm).first, faces(tm).second, tm, vpm);
-  tree.accelerate_distance_queries();
   lap("spatial indices");
 
   for (const Symmetry_plane& p : planes) {

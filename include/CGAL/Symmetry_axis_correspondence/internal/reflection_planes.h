@@ -74,21 +74,28 @@ inline Eigen::Vector3d reflect(const Eigen::Vector3d& p, const Eigen::Vector3d& 
   return p - 2.0 * (n.dot(p) - d) * n;
 }
 
+// The AABB tree of a mesh's faces, ready for parallel closest-point queries.
+template <class TriangleMesh, class VPM>
+using Face_tree = CGAL::AABB_tree<CGAL::AABB_traits<
+  typename CGAL::Kernel_traits<typename boost::property_traits<VPM>::value_type>::Kernel,
+  CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VPM>>>;
+
+template <class TriangleMesh, class VPM>
+void build_face_tree(const TriangleMesh& tm, VPM vpm, Face_tree<TriangleMesh, VPM>& tree)
+{
+  tree.insert(faces(tm).first, faces(tm).second, tm, vpm);
+  tree.build();
+  tree.accelerate_distance_queries(); // built now: queries are then const and thread-safe
+}
+
 template <class TriangleMesh, class VPM>
 class Reflection_plane_finder
 {
   using Point = typename boost::property_traits<VPM>::value_type;
-  using K = typename CGAL::Kernel_traits<Point>::Kernel;
-  using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VPM>;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+  using Tree = Face_tree<TriangleMesh, VPM>;
 
 public:
-  Reflection_plane_finder(const TriangleMesh& tm, VPM vpm, double area) : m_tm(tm), m_vpm(vpm), m_area(area)
-  {
-    m_tree.insert(faces(tm).first, faces(tm).second, tm, vpm);
-    m_tree.build();
-    m_tree.accelerate_distance_queries();
-  }
+  Reflection_plane_finder(const Tree& tree, double area) : m_tree(tree), m_area(area) {}
 
   // distances |reflect(p_i) - surface| and the closest points, in parallel, in sample order
   void reflect_and_match(const std::vector<Eigen::Vector3d>& samples, const Eigen::Vector3d& n,
@@ -169,13 +176,9 @@ public:
     }
   }
 
-  const Tree& tree() const { return m_tree; }
-
 private:
-  const TriangleMesh& m_tm;
-  VPM m_vpm;
+  const Tree& m_tree;
   double m_area;
-  Tree m_tree;
 };
 
 struct Plane_search_settings
@@ -189,10 +192,11 @@ struct Plane_search_settings
 
 // Candidate planes, refined, deduplicated, sorted by delta (accepted ones first).
 template <class TriangleMesh, class VPM>
-std::vector<Symmetry_plane> find_reflection_planes(const TriangleMesh& tm, VPM vpm, double area,
-                                                   const Plane_search_settings& s)
+std::vector<Symmetry_plane> find_reflection_planes(const TriangleMesh& tm, VPM vpm,
+                                                   const Face_tree<TriangleMesh, VPM>& tree,
+                                                   double area, const Plane_search_settings& s)
 {
-  Reflection_plane_finder<TriangleMesh, VPM> finder(tm, vpm, area);
+  Reflection_plane_finder<TriangleMesh, VPM> finder(tree, area);
   const std::vector<Eigen::Vector3d> icp = uniform_surface_samples(tm, vpm, s.icp_samples, 1);
   const std::vector<Eigen::Vector3d> score = uniform_surface_samples(tm, vpm, s.score_samples, 2);
 
