@@ -20,6 +20,8 @@
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -257,6 +259,8 @@ public:
     Tree tree_in, tree_w;
     PMP::build_AABB_tree(input, tree_in);
     PMP::build_AABB_tree(m_work, tree_w);
+    tree_in.accelerate_distance_queries(); // built now: parallel queries are then read-only
+    tree_w.accelerate_distance_queries();
     if (!m_remeshed) {
       std::unordered_map<vertex_descriptor, vertex_descriptor> work_of_closed(
         closed_to_work.begin(), closed_to_work.end());
@@ -272,18 +276,26 @@ public:
         located[get(vim_w, w)] = 1;
       }
     } else {
-      for (vertex_descriptor v : vertices(input)) {
+      const std::vector<vertex_descriptor> vin(vertices(input).begin(), vertices(input).end());
+      std::vector<double> distance(vin.size(), 0.0);
+      tbb::parallel_for(std::size_t(0), vin.size(), [&](std::size_t k) {
+        const vertex_descriptor v = vin[k];
         const auto loc = PMP::locate_with_AABB_tree(get(vpm_in, v), tree_w, m_work);
         m_input_on_work[get(vim_in, v)] = loc;
         if (!isolated[get(vim_in, v)])
-          m_deviation = (std::max)(m_deviation, std::sqrt(CGAL::to_double(CGAL::squared_distance(
-                                                  get(vpm_in, v), PMP::construct_point(loc, m_work)))));
-      }
+          distance[k] = std::sqrt(CGAL::to_double(
+            CGAL::squared_distance(get(vpm_in, v), PMP::construct_point(loc, m_work))));
+      });
+      for (double d : distance)
+        m_deviation = (std::max)(m_deviation, d);
     }
     // work vertices that are no input vertex (remeshed, or filling a hole): closest point
-    for (vertex_descriptor w : vertices(m_work))
+    const std::vector<vertex_descriptor> vw(vertices(m_work).begin(), vertices(m_work).end());
+    tbb::parallel_for(std::size_t(0), vw.size(), [&](std::size_t k) {
+      const vertex_descriptor w = vw[k];
       if (!located[get(vim_w, w)])
         m_work_on_input[get(vim_w, w)] = PMP::locate_with_AABB_tree(get(vpm_w, w), tree_in, input);
+    });
     m_timings.emplace_back("locate", timer.time());
   }
 
