@@ -3,6 +3,11 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB SYMAXIS_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
+if(SYMAXIS_SANITIZE)
+  # genericity (Polyhedron_3) is a compile-time property, checked by the Release build; leaving
+  # it out keeps the sanitizer build within the CI budget
+  list(FILTER SYMAXIS_TEST_SOURCES EXCLUDE REGEX "test_polyhedron\\.cpp$")
+endif()
 add_executable(symaxis_tests ${SYMAXIS_TEST_SOURCES})
 target_link_libraries(symaxis_tests PRIVATE CGAL::Symmetry_axis_correspondence GTest::gtest GTest::gtest_main)
 target_precompile_headers(symaxis_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/pch.h")
