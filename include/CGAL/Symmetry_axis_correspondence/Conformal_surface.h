@@ -1,0 +1,108 @@
+// Copyright (c) 2026 The Symmetry_axis_correspondence authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_CONFORMAL_SURFACE_H
+#define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_CONFORMAL_SURFACE_H
+
+#include <CGAL/Symmetry_axis_correspondence/Geodesic_distance_solver.h>
+#include <CGAL/Symmetry_axis_correspondence/Mid_edge_flattening.h>
+#include <CGAL/Symmetry_axis_correspondence/geodesic_features.h>
+
+#include <CGAL/Real_timer.h>
+
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_axis_correspondence {
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+///
+/// \brief Everything the conformal stages need to know about one closed genus-zero work mesh,
+/// computed once and reused for every map the mesh takes part in: the geodesic solver, the
+/// farthest-point samples with their distance fields, the average geodesic distance and its
+/// feature points, the distance fields of the feature points, and the mid-edge flattening
+/// punctured at the vertex of smallest AGD.
+///
+/// Vertices are designated by their index in the solver (the order of `vertices()`).
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` (a closed genus-zero triangle mesh)
+template <class TriangleMesh>
+class Conformal_surface
+{
+public:
+  /// the geodesic solver type
+  using Solver = Geodesic_distance_solver<TriangleMesh>;
+  /// the flattening type
+  using Flattening = Mid_edge_flattening<TriangleMesh>;
+
+  /// \brief analyses `mesh`, which must outlive the object.
+  /// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+  /// \param mesh a closed genus-zero triangle mesh (a work mesh)
+  /// \param np optional named parameters of `compute_geodesic_features()`: `number_of_samples`
+  ///   (default 256), `first_sample`, `maximum_number_of_features` (default 10), `feature_radius`
+  template <class CGAL_NP_TEMPLATE_PARAMETERS>
+  explicit Conformal_surface(const TriangleMesh& mesh, const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+    : m_mesh(mesh), m_solver(mesh), m_features(timed("geodesic features", [&] { return compute_geodesic_features(m_solver, np); })),
+      m_flattening(timed_flattening())
+  {
+    m_timings.emplace_back("flattening", m_flattening_timer.time());
+    CGAL::Real_timer t;
+    t.start();
+    m_feature_distances = m_solver.distances_from_many_indices(m_features.features);
+    m_timings.emplace_back("feature distances", t.time());
+  }
+
+  Conformal_surface(const Conformal_surface&) = delete;
+  Conformal_surface& operator=(const Conformal_surface&) = delete;
+
+  /// the mesh
+  const TriangleMesh& mesh() const { return m_mesh; }
+  /// the geodesic solver (factored)
+  const Solver& solver() const { return m_solver; }
+  /// the samples, AGD and feature points
+  const Geodesic_features& features() const { return m_features; }
+  /// the feature points (vertex indices), by decreasing AGD
+  const std::vector<std::size_t>& feature_points() const { return m_features.features; }
+  /// `feature_distances()[k][i]`: geodesic distance from feature point `k` to vertex `i`
+  const std::vector<std::vector<double>>& feature_distances() const { return m_feature_distances; }
+  /// the mid-edge flattening
+  const Flattening& flattening() const { return m_flattening; }
+  /// the surface area
+  double area() const { return m_solver.total_area(); }
+  /// the time of each step of the construction, in seconds
+  const std::vector<std::pair<std::string, double>>& timings() const { return m_timings; }
+
+private:
+  template <class F>
+  auto timed(const char* name, F&& f) -> decltype(f())
+  {
+    CGAL::Real_timer t;
+    t.start();
+    auto r = f();
+    m_timings.emplace_back(name, t.time());
+    return r;
+  }
+
+  // the flattening is not copyable: build it in place through a guaranteed-elided prvalue
+  Flattening timed_flattening()
+  {
+    m_flattening_timer.start();
+    return Flattening(m_mesh, m_solver.vertex(m_features.minimum));
+  }
+
+  const TriangleMesh& m_mesh;
+  std::vector<std::pair<std::string, double>> m_timings;
+  Solver m_solver;
+  Geodesic_features m_features;
+  CGAL::Real_timer m_flattening_timer;
+  Flattening m_flattening;
+  std::vector<std::vector<double>> m_feature_distances;
+};
+
+} // namespace Symmetry_axis_correspondence
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_AXIS_CORRESPONDENCE_CONFORMAL_SURFACE_H

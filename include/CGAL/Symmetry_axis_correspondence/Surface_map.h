@@ -1,0 +1,304 @@
+// Copyright (c) 2026 The Symmetry_axis_correspondence authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_SURFACE_MAP_H
+#define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_SURFACE_MAP_H
+
+#include <CGAL/Symmetry_axis_correspondence/Input_error.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/nearest_vertex.h>
+
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Polygon_mesh_processing/locate.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <iomanip>
+#include <istream>
+#include <limits>
+#include <ostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_axis_correspondence {
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+///
+/// \brief A dense map from the vertices of a source triangle mesh to points of a target
+/// triangle mesh: for every source vertex, a target face and barycentric coordinates in it.
+///
+/// Vertices and faces are designated by their index in the iteration order of `vertices()` and
+/// `faces()` (for a mesh read from a file, the file's order). Barycentric coordinates are those
+/// of `CGAL::Polygon_mesh_processing::Face_location` (for the corners `source(h)`, `target(h)`,
+/// `target(next(h))` of `h = halfedge(f)`).
+///
+/// The text format (`write()`, `read()`) has one line per source vertex,
+/// `target_vertex face w0 w1 w2`: the target vertex nearest to the image, the face, and the
+/// weights of the face's corners in the order of `vertices_around_face(halfedge(f))` — for a
+/// mesh read from a file, the order in which the file lists the face's vertices. All indices
+/// are 0-based.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles; source and target
+/// have the same type
+template <class TriangleMesh>
+class Surface_map
+{
+public:
+  /// vertex descriptor of the meshes
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  /// face descriptor of the meshes
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  /// a point on the target: a face and barycentric coordinates
+  using Face_location = CGAL::Polygon_mesh_processing::Face_location<TriangleMesh, double>;
+  /// the point type of the meshes
+  using Point = typename boost::property_traits<
+    typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type;
+
+  /// builds a map from `source` to `target` with every image at the first corner of the first
+  /// target face; fill it with `set_image()`. The meshes must outlive the map.
+  Surface_map(const TriangleMesh& source, const TriangleMesh& target)
+    : m_source(&source), m_target(&target)
+  {
+    index_meshes();
+    const Face_location first{m_target_faces.empty() ? face_descriptor() : m_target_faces[0],
+                              {{1.0, 0.0, 0.0}}};
+    m_images.assign(m_source_vertices.size(), first);
+  }
+
+  /// builds a map from `source` to `target` with `images[i]` the image of source vertex `i`.
+  /// \pre `images.size()` is the number of vertices of `source`
+  Surface_map(const TriangleMesh& source, const TriangleMesh& target, std::vector<Face_location> images)
+    : m_source(&source), m_target(&target), m_images(std::move(images))
+  {
+    index_meshes();
+    if (m_images.size() != m_source_vertices.size())
+      throw std::invalid_argument("Surface_map: one image per source vertex is needed");
+  }
+
+  /// the source mesh
+  const TriangleMesh& source_mesh() const { return *m_source; }
+  /// the target mesh
+  const TriangleMesh& target_mesh() const { return *m_target; }
+  /// the number of source vertices
+  std::size_t size() const { return m_images.size(); }
+
+  /// the image of source vertex `i`
+  const Face_location& image(std::size_t i) const { return m_images[i]; }
+  /// the images of all source vertices, by source vertex index
+  const std::vector<Face_location>& images() const { return m_images; }
+  /// sets the image of source vertex `i`
+  void set_image(std::size_t i, const Face_location& location) { m_images[i] = location; }
+
+  /// the source vertex of index `i`
+  vertex_descriptor source_vertex(std::size_t i) const { return m_source_vertices[i]; }
+  /// the target vertex of index `i`
+  vertex_descriptor target_vertex(std::size_t i) const { return m_target_vertices[i]; }
+  /// the index of target vertex `v`
+  std::size_t target_index(vertex_descriptor v) const { return get(m_target_vim, v); }
+  /// the index of target face `f`
+  std::size_t target_face_index(face_descriptor f) const { return get(m_target_fim, f); }
+
+  /// the image of source vertex `i` as a point of the target
+  Point image_point(std::size_t i) const
+  {
+    return CGAL::Polygon_mesh_processing::construct_point(m_images[i], *m_target);
+  }
+
+  /// the index of the target vertex nearest (Euclidean) to the image of source vertex `i`,
+  /// among the corners of its face
+  std::size_t nearest_target_vertex(std::size_t i) const
+  {
+    const Face_location& loc = m_images[i];
+    const Point p = image_point(i);
+    const auto h = halfedge(loc.first, *m_target);
+    const std::array<vertex_descriptor, 3> c{source(h, *m_target), target(h, *m_target),
+                                             target(next(h, *m_target), *m_target)};
+    std::size_t best = 0;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double d = CGAL::to_double(CGAL::squared_distance(p, get(CGAL::vertex_point, *m_target, c[k])));
+      if (d < best_d) {
+        best_d = d;
+        best = k;
+      }
+    }
+    return target_index(c[best]);
+  }
+
+  /// \brief pulls per-vertex values of the target back to the source: the value at source
+  /// vertex `i` is the barycentric interpolation of `target_values` at the image of `i`.
+  /// \tparam T a type with `T + T` and `double * T` (a number, a `CGAL::Vector_3`, an `std::array`
+  /// wrapper...); for labels use `pull_back_nearest()`.
+  /// \pre `target_values.size()` is the number of target vertices
+  template <class T>
+  std::vector<T> pull_back(const std::vector<T>& target_values) const
+  {
+    std::vector<T> out;
+    out.reserve(m_images.size());
+    for (const Face_location& loc : m_images) {
+      const auto h = halfedge(loc.first, *m_target);
+      const T& a = target_values[target_index(source(h, *m_target))];
+      const T& b = target_values[target_index(target(h, *m_target))];
+      const T& c = target_values[target_index(target(next(h, *m_target), *m_target))];
+      out.push_back(loc.second[0] * a + loc.second[1] * b + loc.second[2] * c);
+    }
+    return out;
+  }
+
+  /// pulls per-vertex values of any type (labels, colours) back to the source: source vertex
+  /// `i` gets the value of `nearest_target_vertex(i)`.
+  template <class T>
+  std::vector<T> pull_back_nearest(const std::vector<T>& target_values) const
+  {
+    std::vector<T> out;
+    out.reserve(m_images.size());
+    for (std::size_t i = 0; i < m_images.size(); ++i)
+      out.push_back(target_values[nearest_target_vertex(i)]);
+    return out;
+  }
+
+  /// \brief pushes per-vertex values of the source forward to the target: target vertex `j`
+  /// gets the value of the source vertex whose image is nearest to `j` (a kd-tree over the
+  /// images; the map need not be onto, every target vertex gets a value).
+  template <class T>
+  std::vector<T> push_forward(const std::vector<T>& source_values) const
+  {
+    using K = typename CGAL::Kernel_traits<Point>::Kernel;
+    std::vector<Point> images;
+    images.reserve(m_images.size());
+    for (std::size_t i = 0; i < m_images.size(); ++i)
+      images.push_back(image_point(i));
+    const internal::Nearest_point_index<K> index(std::move(images));
+    std::vector<T> out;
+    out.reserve(m_target_vertices.size());
+    for (vertex_descriptor v : m_target_vertices)
+      out.push_back(source_values[index.nearest(get(CGAL::vertex_point, *m_target, v))]);
+    return out;
+  }
+
+  /// writes the map in the text format (one line per source vertex, see the class description)
+  void write(std::ostream& out) const
+  {
+    out << std::setprecision(9);
+    for (std::size_t i = 0; i < m_images.size(); ++i) {
+      const std::array<double, 3> w = to_face_order(m_images[i].second);
+      out << nearest_target_vertex(i) << ' ' << target_face_index(m_images[i].first) << ' ' << w[0]
+          << ' ' << w[1] << ' ' << w[2] << '\n';
+    }
+  }
+
+  /// \brief reads a map from `in` in the text format of `write()`, or with one target vertex
+  /// index per line (the format of the original BIM program's `.map` files).
+  /// \param file the name reported in errors
+  /// \throws Input_error naming the file and the line when a line is malformed, an index is out
+  /// of range or the number of lines is not the number of source vertices
+  static Surface_map read(std::istream& in, const TriangleMesh& source, const TriangleMesh& target,
+                          const std::string& file = std::string())
+  {
+    Surface_map map(source, target);
+    std::string line;
+    std::size_t row = 0;
+    std::size_t line_number = 0;
+    while (std::getline(in, line)) {
+      ++line_number;
+      std::istringstream ls(line);
+      std::vector<double> values;
+      double x;
+      while (ls >> x)
+        values.push_back(x);
+      if (!ls.eof())
+        fail(file, Input_problem::unreadable_file, line_number, "is not a list of numbers");
+      if (values.empty())
+        continue;
+      if (row >= map.size())
+        fail(file, Input_problem::unreadable_file, line_number,
+             "is one more than the " + std::to_string(map.size()) + " source vertices");
+      if (values.size() == 1) {
+        const std::size_t v = checked_index(values[0], map.m_target_vertices.size(), file, line_number, "vertex");
+        map.m_images[row] = map.vertex_location(v);
+      } else if (values.size() == 5) {
+        const std::size_t f = checked_index(values[1], map.m_target_faces.size(), file, line_number, "face");
+        const std::array<double, 3> w{values[2], values[3], values[4]};
+        for (double c : w)
+          if (!std::isfinite(c))
+            fail(file, Input_problem::invalid_coordinate, line_number, "has a non-finite weight");
+        map.m_images[row] = Face_location{map.m_target_faces[f], from_face_order(w)};
+      } else
+        fail(file, Input_problem::unreadable_file, line_number,
+             "has " + std::to_string(values.size()) + " numbers, expected 1 or 5");
+      ++row;
+    }
+    if (row != map.size())
+      throw Input_error(file, Input_problem::unreadable_file,
+                        "the map has " + std::to_string(row) + " lines for " +
+                          std::to_string(map.size()) + " source vertices");
+    return map;
+  }
+
+  /// the weights of a location's corners in the order of the text format (the order of
+  /// `vertices_around_face(halfedge(f))`)
+  static std::array<double, 3> weights_in_face_order(const Face_location& loc) { return to_face_order(loc.second); }
+
+  /// the location of target vertex `j` (in one of its faces)
+  Face_location vertex_location(std::size_t j) const
+  {
+    return CGAL::Polygon_mesh_processing::locate_vertex(m_target_vertices[j], *m_target);
+  }
+
+private:
+  using VIM = typename CGAL::GetInitializedVertexIndexMap<TriangleMesh>::const_type;
+  using FIM = typename CGAL::GetInitializedFaceIndexMap<TriangleMesh>::const_type;
+
+  void index_meshes()
+  {
+    m_target_vim = CGAL::get_initialized_vertex_index_map(*m_target);
+    m_target_fim = CGAL::get_initialized_face_index_map(*m_target);
+    m_source_vertices.assign(vertices(*m_source).begin(), vertices(*m_source).end());
+    m_target_vertices.assign(vertices(*m_target).begin(), vertices(*m_target).end());
+    m_target_faces.assign(faces(*m_target).begin(), faces(*m_target).end());
+    for (std::size_t j = 0; j < m_target_vertices.size(); ++j)
+      if (get(m_target_vim, m_target_vertices[j]) != j)
+        throw std::invalid_argument("Surface_map: the target's vertex indices must follow vertices()");
+    for (std::size_t j = 0; j < m_target_faces.size(); ++j)
+      if (get(m_target_fim, m_target_faces[j]) != j)
+        throw std::invalid_argument("Surface_map: the target's face indices must follow faces()");
+  }
+
+  // PMP order (source(h), target(h), target(next(h))) -> face order starting at target(h)
+  static std::array<double, 3> to_face_order(const std::array<double, 3>& b) { return {{b[1], b[2], b[0]}}; }
+  static std::array<double, 3> from_face_order(const std::array<double, 3>& w) { return {{w[2], w[0], w[1]}}; }
+
+  [[noreturn]] static void fail(const std::string& file, Input_problem p, std::size_t line,
+                                const std::string& what)
+  {
+    throw Input_error(file, p, "line " + std::to_string(line) + " " + what);
+  }
+
+  static std::size_t checked_index(double value, std::size_t size, const std::string& file,
+                                   std::size_t line, const char* what)
+  {
+    if (!(value >= 0.0) || value != std::floor(value) || value >= static_cast<double>(size))
+      fail(file, Input_problem::index_out_of_range, line,
+           std::string("has ") + what + " index " + std::to_string(value) + " outside [0, " +
+             std::to_string(size) + ")");
+    return static_cast<std::size_t>(value);
+  }
+
+  const TriangleMesh* m_source;
+  const TriangleMesh* m_target;
+  VIM m_target_vim;
+  FIM m_target_fim;
+  std::vector<vertex_descriptor> m_source_vertices;
+  std::vector<vertex_descriptor> m_target_vertices;
+  std::vector<face_descriptor> m_target_faces;
+  std::vector<Face_location> m_images;
+};
+
+} // namespace Symmetry_axis_correspondence
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_AXIS_CORRESPONDENCE_SURFACE_MAP_H

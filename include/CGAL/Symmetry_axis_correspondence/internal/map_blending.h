@@ -1,0 +1,314 @@
+// Copyright (c) 2026 The Symmetry_axis_correspondence authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_MAP_BLENDING_H
+#define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_MAP_BLENDING_H
+
+// The machinery of Blended Intrinsic Maps shared by the BIM mode, intrinsic symmetry and
+// extrapolation: candidate maps evaluated on samples, the consistency matrix and its consistent
+// sets, and the dense confidence-weighted blend.
+
+#include <CGAL/Symmetry_axis_correspondence/Conformal_map.h>
+
+#include <CGAL/Polygon_mesh_processing/locate.h>
+
+#include <Eigen/Dense>
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <numeric>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_axis_correspondence {
+namespace internal {
+
+using Point3 = std::array<double, 3>;
+
+inline double squared_distance3(const Point3& a, const Point3& b)
+{
+  const double x = a[0] - b[0], y = a[1] - b[1], z = a[2] - b[2];
+  return x * x + y * y + z * z;
+}
+
+template <class TriangleMesh, class Location>
+Point3 point_of(const Location& loc, const TriangleMesh& tm)
+{
+  const auto p = CGAL::Polygon_mesh_processing::construct_point(loc, tm);
+  return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+}
+
+// One candidate map evaluated at the source samples: image points on the target and the
+// pointwise confidence.
+struct Evaluated_map
+{
+  std::vector<Point3> images;
+  std::vector<double> confidence;
+  double mean_confidence = 0.0; // weighted by the samples' areas
+};
+
+template <class Map>
+Evaluated_map evaluate_map(const Map& map, const std::vector<std::size_t>& samples,
+                           const std::vector<double>& sample_weights)
+{
+  Evaluated_map out;
+  out.images.resize(samples.size());
+  out.confidence.resize(samples.size());
+  double sum = 0.0, wsum = 0.0;
+  for (std::size_t s = 0; s < samples.size(); ++s) {
+    const auto loc = map.image_and_confidence(samples[s], out.confidence[s]);
+    out.images[s] = point_of(loc, map.target().mesh());
+    sum += sample_weights[s] * out.confidence[s];
+    wsum += sample_weights[s];
+  }
+  out.mean_confidence = wsum > 0.0 ? sum / wsum : 0.0;
+  return out;
+}
+
+// Consistent sets of maps (KLF11): the similarity of two maps is the weighted mean over the
+// samples of c_i c_j exp(-|m_i - m_j|^2 / 2 sigma^2); maps are taken greedily in the order of
+// each top eigenvector of that matrix, each joining only when its normalised similarity to
+// every member reaches `tau`; the set whose samples are best covered (mean of the largest
+// member confidence) wins. Returns indices into `maps`.
+struct Consistent_set_selection
+{
+  std::vector<std::size_t> chosen;
+  std::size_t eigenvector = 0;
+  double score = 0.0;
+  std::vector<std::vector<std::size_t>> per_eigenvector; // the set of each eigenvector, best first
+};
+
+inline Consistent_set_selection select_consistent_maps(const std::vector<Evaluated_map>& maps,
+                                                       const std::vector<double>& sample_weights,
+                                                       double sigma, double tau,
+                                                       std::size_t number_of_eigenvectors,
+                                                       std::size_t maximum_set_size)
+{
+  Consistent_set_selection best;
+  const std::size_t n = maps.size();
+  if (n == 0)
+    return best;
+  const std::size_t ns = sample_weights.size();
+  const double wsum = std::accumulate(sample_weights.begin(), sample_weights.end(), 0.0);
+  Eigen::MatrixXd S(n, n);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    for (std::size_t j = i; j < n; ++j) {
+      double s = 0.0;
+      for (std::size_t k = 0; k < ns; ++k) {
+        const double d2 = squared_distance3(maps[i].images[k], maps[j].images[k]);
+        s += sample_weights[k] * maps[i].confidence[k] * maps[j].confidence[k] *
+             std::exp(-d2 / (2.0 * sigma * sigma));
+      }
+      S(i, j) = s / wsum;
+    }
+  });
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      S(i, j) = S(j, i);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(S);
+  const std::size_t ne = (std::min)(number_of_eigenvectors, n);
+  for (std::size_t e = 0; e < ne; ++e) {
+    Eigen::VectorXd x = eig.eigenvectors().col(static_cast<Eigen::Index>(n - 1 - e));
+    if (x.sum() < 0.0)
+      x = -x;
+    std::vector<std::size_t> order(n);
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return x[a] > x[b]; });
+    const double top = x[order[0]];
+    if (!(top > 0.0))
+      continue;
+    std::vector<std::size_t> set;
+    for (std::size_t i : order) {
+      if (x[i] < 0.05 * top || set.size() >= maximum_set_size)
+        break;
+      bool consistent = true;
+      for (std::size_t j : set)
+        if (S(i, j) < tau * std::sqrt(S(i, i) * S(j, j))) {
+          consistent = false;
+          break;
+        }
+      if (consistent)
+        set.push_back(i);
+    }
+    double score = 0.0;
+    for (std::size_t k = 0; k < ns; ++k) {
+      double m = 0.0;
+      for (std::size_t i : set)
+        m = (std::max)(m, maps[i].confidence[k]);
+      score += sample_weights[k] * m;
+    }
+    score /= wsum;
+    best.per_eigenvector.push_back(set);
+    if (set.size() > 0 && score > best.score) {
+      best.chosen = set;
+      best.eigenvector = e;
+      best.score = score;
+    }
+  }
+  return best;
+}
+
+// Grows a set of maps from `seed` greedily by coverage (KLF11 blend where each map is trusted
+// only where it is confident): each step adds the map that most raises the area-weighted sum
+// over the samples of the best member confidence, among the maps that agree with the set (the
+// image within `radius` of the most confident member's image) on at least
+// 1 - `maximum_disagreement` of the confidence they share with it. Stops when no map adds
+// more than `minimum_gain` (a fraction of the area) or the set is full.
+inline std::vector<std::size_t> grow_covering_set(const std::vector<Evaluated_map>& maps,
+                                                  const std::vector<double>& sample_weights,
+                                                  std::size_t seed, double radius,
+                                                  double maximum_disagreement, double minimum_gain,
+                                                  std::size_t maximum_set_size, double* coverage = nullptr)
+{
+  const std::size_t ns = sample_weights.size();
+  const double wsum = std::accumulate(sample_weights.begin(), sample_weights.end(), 0.0);
+  std::vector<std::size_t> set{seed};
+  std::vector<double> cover = maps[seed].confidence;
+  std::vector<std::size_t> owner(ns, seed);
+  std::vector<char> used(maps.size(), 0);
+  used[seed] = 1;
+  const double r2 = radius * radius;
+  while (set.size() < maximum_set_size) {
+    std::vector<double> gain(maps.size(), 0.0);
+    tbb::parallel_for(std::size_t(0), maps.size(), [&](std::size_t j) {
+      if (used[j])
+        return;
+      double g = 0.0, shared = 0.0, disagree = 0.0;
+      for (std::size_t k = 0; k < ns; ++k) {
+        const double cj = maps[j].confidence[k];
+        const double both = sample_weights[k] * (std::min)(cj, cover[k]);
+        shared += both;
+        if (squared_distance3(maps[j].images[k], maps[owner[k]].images[k]) > r2)
+          disagree += both;
+        if (cj > cover[k])
+          g += sample_weights[k] * (cj - cover[k]);
+      }
+      gain[j] = (shared > 0.0 && disagree <= maximum_disagreement * shared) ? g : 0.0;
+    });
+    std::size_t best = maps.size();
+    for (std::size_t j = 0; j < maps.size(); ++j)
+      if (gain[j] > 0.0 && (best == maps.size() || gain[j] > gain[best]))
+        best = j;
+    if (best == maps.size() || gain[best] < minimum_gain * wsum)
+      break;
+    set.push_back(best);
+    used[best] = 1;
+    for (std::size_t k = 0; k < ns; ++k)
+      if (maps[best].confidence[k] > cover[k]) {
+        cover[k] = maps[best].confidence[k];
+        owner[k] = best;
+      }
+  }
+  if (coverage != nullptr) {
+    double c = 0.0;
+    for (std::size_t k = 0; k < ns; ++k)
+      c += sample_weights[k] * cover[k];
+    *coverage = c / wsum;
+  }
+  return set;
+}
+
+// Per-vertex neighbours of a mesh, by vertex index.
+template <class TriangleMesh>
+std::vector<std::vector<std::size_t>> vertex_neighbours(const TriangleMesh& tm)
+{
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm);
+  std::vector<std::vector<std::size_t>> adj(static_cast<std::size_t>(std::distance(vertices(tm).begin(), vertices(tm).end())));
+  for (auto h : halfedges(tm))
+    adj[get(vim, source(h, tm))].push_back(get(vim, target(h, tm)));
+  for (auto& a : adj) {
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+  }
+  return adj;
+}
+
+// The dense blend of `maps` at every source vertex: the confidence of each map at each vertex
+// smoothed by `smoothing_iterations` rounds of neighbour averaging, weights normalised, weights
+// below `minimum_weight` of the largest dropped, and the image points within `mode_radius` of
+// the weighted mode averaged (on the target, not yet projected onto it). Also returns the
+// blended confidence per vertex.
+template <class Map>
+void blend_maps_at_vertices(const std::vector<Map>& maps, std::size_t smoothing_iterations,
+                            double minimum_weight, double mode_radius, std::vector<Point3>& blended,
+                            std::vector<double>& blended_confidence)
+{
+  const auto& source = maps.front().source().mesh();
+  const auto& target = maps.front().target().mesh();
+  const std::size_t nv = maps.front().source().number_of_vertices();
+  const std::size_t nm = maps.size();
+  std::vector<std::vector<Point3>> images(nm, std::vector<Point3>(nv));
+  std::vector<std::vector<double>> conf(nm, std::vector<double>(nv));
+  tbb::parallel_for(std::size_t(0), nm * nv, [&](std::size_t k) {
+    const std::size_t m = k / nv, v = k % nv;
+    const auto loc = maps[m].image_and_confidence(v, conf[m][v]);
+    images[m][v] = point_of(loc, target);
+  });
+  const std::vector<std::vector<std::size_t>> adj = vertex_neighbours(source);
+  tbb::parallel_for(std::size_t(0), nm, [&](std::size_t m) {
+    std::vector<double> next(nv);
+    for (std::size_t it = 0; it < smoothing_iterations; ++it) {
+      for (std::size_t v = 0; v < nv; ++v) {
+        double s = conf[m][v];
+        for (std::size_t u : adj[v])
+          s += conf[m][u];
+        next[v] = s / static_cast<double>(adj[v].size() + 1);
+      }
+      conf[m].swap(next);
+    }
+  });
+  blended.assign(nv, Point3{{0.0, 0.0, 0.0}});
+  blended_confidence.assign(nv, 0.0);
+  const double r2 = mode_radius * mode_radius;
+  tbb::parallel_for(std::size_t(0), nv, [&](std::size_t v) {
+    double top = 0.0;
+    for (std::size_t m = 0; m < nm; ++m)
+      top = (std::max)(top, conf[m][v]);
+    // the weighted mode: the image with the most weight within mode_radius; maps that send the
+    // point elsewhere (another limb) must not be averaged in
+    std::size_t anchor = 0;
+    double anchor_weight = -1.0;
+    for (std::size_t m = 0; m < nm; ++m) {
+      if (!(conf[m][v] > 0.0) || conf[m][v] < minimum_weight * top)
+        continue;
+      double w = 0.0;
+      for (std::size_t l = 0; l < nm; ++l)
+        if (conf[l][v] >= minimum_weight * top && squared_distance3(images[m][v], images[l][v]) <= r2)
+          w += conf[l][v];
+      if (w > anchor_weight) {
+        anchor_weight = w;
+        anchor = m;
+      }
+    }
+    double wsum = 0.0, csum = 0.0;
+    Point3 p{{0.0, 0.0, 0.0}};
+    for (std::size_t m = 0; m < nm; ++m) {
+      const double w = conf[m][v];
+      if (!(w > 0.0) || w < minimum_weight * top || squared_distance3(images[m][v], images[anchor][v]) > r2)
+        continue;
+      for (int d = 0; d < 3; ++d)
+        p[d] += w * images[m][v][d];
+      wsum += w;
+      csum += w * w;
+    }
+    if (wsum > 0.0) {
+      for (int d = 0; d < 3; ++d)
+        p[d] /= wsum;
+      blended_confidence[v] = csum / wsum;
+    } else {
+      p = images[anchor][v]; // no map is confident here
+    }
+    blended[v] = p;
+  });
+}
+
+} // namespace internal
+} // namespace Symmetry_axis_correspondence
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_MAP_BLENDING_H

@@ -1,0 +1,492 @@
+// Copyright (c) 2026 The Symmetry_axis_correspondence authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_BLENDED_INTRINSIC_MAP_H
+#define CGAL_BLENDED_INTRINSIC_MAP_H
+
+/// \file blended_intrinsic_map.h
+/// Dense maps between genus-zero surfaces by blending conformal maps: the automatic Blended
+/// Intrinsic Maps method (`blended_intrinsic_map()`) and the dense map interpolating given
+/// sparse correspondences (`interpolate_correspondences()`).
+
+#include <CGAL/Symmetry_axis_correspondence/Conformal_map.h>
+#include <CGAL/Symmetry_axis_correspondence/Conformal_surface.h>
+#include <CGAL/Symmetry_axis_correspondence/Surface_map.h>
+#include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/map_blending.h>
+#include <CGAL/Symmetry_axis_correspondence/parameters.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Polygon_mesh_processing/locate.h>
+#include <CGAL/Real_timer.h>
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_axis_correspondence {
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Largest number of candidate triplet maps evaluated by `blended_intrinsic_map()` (default 1000).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_number_of_candidate_maps)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Largest number of conformal maps blended into a dense map (default 25).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_number_of_blended_maps)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Distance, as a fraction of sqrt(target area), under which two maps agree (default 0.05).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(consistency_radius)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Distance, as a fraction of sqrt(target area), within which a map's image agrees with a set's
+/// when the set of blended maps grows (default 0.2).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(agreement_radius)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Largest fraction of the confidence a map shares with the blended set on which it may
+/// disagree with the set and still join it (default 0.05).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_disagreement)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Normalised similarity two maps need to join one consistent set (default 0.7).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(consistency_threshold)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Rounds of neighbour averaging of each map's confidence before blending (default 10).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(confidence_smoothing_iterations)
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// A correspondence of three source points with three target points (work-mesh vertex indices).
+struct Triplet_correspondence
+{
+  /// the source vertices
+  std::array<std::size_t, 3> source;
+  /// the target vertices, `target[k]` corresponding to `source[k]`
+  std::array<std::size_t, 3> target;
+};
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+///
+/// \brief The result of `blended_intrinsic_map()` and `interpolate_correspondences()`: the dense
+/// map between the input meshes and what was found on the way.
+template <class TriangleMesh>
+struct Blended_map
+{
+  /// the dense map: every vertex of the first input mesh to a point of the second
+  Surface_map<TriangleMesh> map;
+  /// the triplets of the blended maps
+  std::vector<Triplet_correspondence> blended_triplets;
+  /// the mean confidence (area distortion, 1 is best) of each blended map on the samples
+  std::vector<double> blended_confidences;
+  /// the number of candidate triplets considered
+  std::size_t number_of_candidate_triplets = 0;
+  /// the number of candidate conformal maps evaluated
+  std::size_t number_of_evaluated_maps = 0;
+  /// the area-weighted mean over the first work mesh of the blended map's confidence
+  double mean_confidence = 0.0;
+  /// the time of each step, in seconds
+  std::vector<std::pair<std::string, double>> timings;
+
+  /// an empty result for the two meshes
+  Blended_map(const TriangleMesh& source, const TriangleMesh& target) : map(source, target) {}
+};
+
+namespace internal {
+
+template <class TriangleMesh>
+using Surface_conformal_map = Conformal_map<TriangleMesh>;
+
+// The dense map on the input vertices of `a` from blended conformal maps between the work meshes.
+template <class TriangleMesh, class NamedParameters>
+void blend_to_input(const std::vector<Conformal_map<TriangleMesh>>& maps, const Work_mesh<TriangleMesh>& a,
+                    const Conformal_surface<TriangleMesh>& sa, const Work_mesh<TriangleMesh>& b,
+                    double target_area, const NamedParameters& np, Blended_map<TriangleMesh>& out)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using Point = typename Work_mesh<TriangleMesh>::Point;
+  using K = typename CGAL::Kernel_traits<Point>::Kernel;
+  const std::size_t smoothing = static_cast<std::size_t>(
+    choose_parameter(get_parameter(np, internal_np::confidence_smoothing_iterations), std::size_t(10)));
+
+  CGAL::Real_timer timer;
+  timer.start();
+  std::vector<Point3> blended;
+  std::vector<double> confidence;
+  const double mode_radius = 2.0 * choose_parameter(get_parameter(np, internal_np::consistency_radius), 0.05) *
+                             std::sqrt(target_area);
+  blend_maps_at_vertices(maps, smoothing, 0.05, mode_radius, blended, confidence);
+  const std::vector<double>& vertex_area = sa.solver().vertex_areas();
+  double csum = 0.0, asum = 0.0;
+  for (std::size_t v = 0; v < confidence.size(); ++v) {
+    csum += vertex_area[v] * confidence[v];
+    asum += vertex_area[v];
+  }
+  out.mean_confidence = asum > 0.0 ? csum / asum : 0.0;
+  out.timings.emplace_back("blend", timer.time());
+  timer.reset();
+
+  // input vertices of a: interpolate the blended points in their work face, project onto b's input
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriangleMesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+  Tree tree;
+  CGAL::Polygon_mesh_processing::build_AABB_tree(b.input_mesh(), tree);
+  tree.accelerate_distance_queries();
+  const TriangleMesh& wa = a.mesh();
+  const auto vim = CGAL::get_initialized_vertex_index_map(wa);
+  const std::size_t n_in = out.map.size();
+  std::vector<typename Surface_map<TriangleMesh>::Face_location> images(n_in);
+  tbb::parallel_for(std::size_t(0), n_in, [&](std::size_t i) {
+    const auto& loc = a.input_vertex_location(i);
+    const auto h = halfedge(loc.first, wa);
+    const std::array<std::size_t, 3> c{{get(vim, source(h, wa)), get(vim, target(h, wa)),
+                                        get(vim, target(next(h, wa), wa))}};
+    Point3 p{{0.0, 0.0, 0.0}};
+    for (int k = 0; k < 3; ++k)
+      for (int d = 0; d < 3; ++d)
+        p[d] += loc.second[k] * blended[c[k]][d];
+    images[i] = CGAL::Polygon_mesh_processing::locate_with_AABB_tree(Point(p[0], p[1], p[2]), tree, b.input_mesh());
+  });
+  for (std::size_t i = 0; i < n_in; ++i)
+    out.map.set_image(i, images[i]);
+  out.timings.emplace_back("carry to input", timer.time());
+}
+
+// Evaluates the candidate maps on the source samples, in parallel.
+template <class TriangleMesh>
+std::vector<Evaluated_map> evaluate_maps(const std::vector<Conformal_map<TriangleMesh>>& maps,
+                                         const Conformal_surface<TriangleMesh>& sa)
+{
+  const Geodesic_samples& samples = sa.features().samples;
+  std::vector<Evaluated_map> out(maps.size());
+  tbb::parallel_for(std::size_t(0), maps.size(), [&](std::size_t m) {
+    out[m] = evaluate_map(maps[m], samples.samples, samples.voronoi_areas);
+  });
+  return out;
+}
+
+// indices of `values` by decreasing value, ties by index
+inline std::vector<std::size_t> decreasing_order(const std::vector<double>& values)
+{
+  std::vector<std::size_t> order(values.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return values[x] > values[y]; });
+  return order;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+///
+/// \brief computes the dense map between two genus-zero surfaces by the automatic Blended
+/// Intrinsic Maps method (Kim, Lipman and Funkhouser 2011).
+///
+/// Candidate conformal maps come from triplets of AGD feature points of both surfaces, ranked by
+/// how well the triplets' mutual geodesic distances and AGD values agree; each candidate is
+/// evaluated at the farthest-point samples of the first surface (area-distortion confidence);
+/// the consistency matrix of the 200 most confident candidates gives, through its top three
+/// eigenvectors, three seed maps; each seed grows greedily into a set, adding the map that most
+/// raises the coverage (the area-weighted best confidence over the samples) among the maps that
+/// agree with the set where both are confident; the set of best coverage is blended with
+/// per-point confidence weights around the weighted mode of the images. The result is carried to the input vertices of the first
+/// surface, each mapped to a point of the second input surface.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+///
+/// \param a the work mesh of the source surface, with its conformal analysis `sa`
+/// \param sa the conformal analysis of `a.mesh()`
+/// \param b the work mesh of the target surface
+/// \param sb the conformal analysis of `b.mesh()`
+/// \param np optional named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{maximum_number_of_candidate_maps}
+///     \cgalParamDescription{the number of best-ranked candidate triplets turned into conformal maps}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{1000}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{maximum_number_of_blended_maps}
+///     \cgalParamDescription{the largest consistent set blended}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{25}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{consistency_radius}
+///     \cgalParamDescription{distance (fraction of sqrt(area) of the target) within which two maps agree}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.05}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{agreement_radius}
+///     \cgalParamDescription{distance (fraction of sqrt(area) of the target) within which a
+///       candidate agrees with the growing set}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.2}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{maximum_disagreement}
+///     \cgalParamDescription{largest fraction of the confidence shared with the set on which a
+///       candidate may disagree with it and still join}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.05}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{consistency_threshold}
+///     \cgalParamDescription{normalised similarity a map needs with every member of a set to join it}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.7}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{confidence_smoothing_iterations}
+///     \cgalParamDescription{rounds of neighbour averaging of each map's confidence before blending}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{10}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns the map from the input vertices of `a` to the input mesh of `b`, with the blended
+/// triplets, their confidences and the time of each step. The output does not depend on the
+/// number of threads.
+template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
+Blended_map<TriangleMesh> blended_intrinsic_map(const Work_mesh<TriangleMesh>& a,
+                                                const Conformal_surface<TriangleMesh>& sa,
+                                                const Work_mesh<TriangleMesh>& b,
+                                                const Conformal_surface<TriangleMesh>& sb,
+                                                const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const std::size_t max_candidates = static_cast<std::size_t>(
+    choose_parameter(get_parameter(np, internal_np::maximum_number_of_candidate_maps), std::size_t(1000)));
+  const std::size_t max_blended = static_cast<std::size_t>(
+    choose_parameter(get_parameter(np, internal_np::maximum_number_of_blended_maps), std::size_t(25)));
+  const double radius = choose_parameter(get_parameter(np, internal_np::consistency_radius), 0.05);
+  const double tau = choose_parameter(get_parameter(np, internal_np::consistency_threshold), 0.7);
+
+  Blended_map<TriangleMesh> out(a.input_mesh(), b.input_mesh());
+  CGAL::Real_timer timer;
+  timer.start();
+
+  // candidate triplets: every triplet of source features against every ordered triplet of
+  // target features, ranked by the disagreement of normalised geodesic distances and AGD
+  const std::vector<std::size_t>& fa = sa.feature_points();
+  const std::vector<std::size_t>& fb = sb.feature_points();
+  if (fa.size() < 3 || fb.size() < 3)
+    throw std::invalid_argument("blended_intrinsic_map: fewer than 3 feature points on a surface");
+  const double ra = 1.0 / std::sqrt(sa.area()), rb = 1.0 / std::sqrt(sb.area());
+  auto da = [&](std::size_t i, std::size_t j) { return sa.feature_distances()[i][fa[j]] * ra; };
+  auto db = [&](std::size_t i, std::size_t j) { return sb.feature_distances()[i][fb[j]] * rb; };
+  const std::vector<double>& agd_a = sa.features().agd;
+  const std::vector<double>& agd_b = sb.features().agd;
+  struct Candidate
+  {
+    double cost;
+    std::array<std::size_t, 3> i, j; // feature positions
+  };
+  std::vector<Candidate> candidates;
+  for (std::size_t i0 = 0; i0 < fa.size(); ++i0)
+    for (std::size_t i1 = i0 + 1; i1 < fa.size(); ++i1)
+      for (std::size_t i2 = i1 + 1; i2 < fa.size(); ++i2)
+        for (std::size_t j0 = 0; j0 < fb.size(); ++j0)
+          for (std::size_t j1 = 0; j1 < fb.size(); ++j1)
+            for (std::size_t j2 = 0; j2 < fb.size(); ++j2) {
+              if (j0 == j1 || j1 == j2 || j0 == j2)
+                continue;
+              const double dd = (std::max)({std::abs(da(i0, i1) - db(j0, j1)), std::abs(da(i1, i2) - db(j1, j2)),
+                                            std::abs(da(i0, i2) - db(j0, j2))});
+              const double dg = (std::max)({std::abs(agd_a[fa[i0]] - agd_b[fb[j0]]), std::abs(agd_a[fa[i1]] - agd_b[fb[j1]]),
+                                            std::abs(agd_a[fa[i2]] - agd_b[fb[j2]])});
+              candidates.push_back({dd + dg, {{i0, i1, i2}}, {{j0, j1, j2}}});
+            }
+  out.number_of_candidate_triplets = candidates.size();
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& x, const Candidate& y) { return x.cost < y.cost; });
+  if (candidates.size() > max_candidates)
+    candidates.resize(max_candidates);
+
+  std::vector<Conformal_map<TriangleMesh>> maps;
+  std::vector<Triplet_correspondence> triplets;
+  for (const Candidate& c : candidates) {
+    const Triplet_correspondence t{{{fa[c.i[0]], fa[c.i[1]], fa[c.i[2]]}}, {{fb[c.j[0]], fb[c.j[1]], fb[c.j[2]]}}};
+    std::optional<Conformal_map<TriangleMesh>> m =
+      Conformal_map<TriangleMesh>::from_triplet(sa.flattening(), sb.flattening(), t.source, t.target);
+    if (m) {
+      maps.push_back(*m);
+      triplets.push_back(t);
+    }
+  }
+  out.timings.emplace_back("candidates", timer.time());
+  timer.reset();
+
+  std::vector<internal::Evaluated_map> evaluated = internal::evaluate_maps(maps, sa);
+  out.number_of_evaluated_maps = evaluated.size();
+  out.timings.emplace_back("confidence", timer.time());
+  timer.reset();
+  if (evaluated.empty())
+    throw std::runtime_error("blended_intrinsic_map: no candidate map could be built");
+
+  // seeds: the first member of the consistent set of each top eigenvector of the consistency
+  // matrix of the most confident candidates; each seed grows into a covering set, the set that
+  // covers the surface best wins
+  std::vector<double> mean(evaluated.size());
+  for (std::size_t m = 0; m < evaluated.size(); ++m)
+    mean[m] = evaluated[m].mean_confidence;
+  std::vector<std::size_t> order = internal::decreasing_order(mean);
+  order.resize((std::min)(order.size(), std::size_t(200)));
+  std::vector<internal::Evaluated_map> top;
+  for (std::size_t m : order)
+    top.push_back(evaluated[m]);
+  const std::vector<double>& sample_weights = sa.features().samples.voronoi_areas;
+  const double agreement_radius =
+    choose_parameter(get_parameter(np, internal_np::agreement_radius), 0.2) * std::sqrt(sb.area());
+  const double max_disagreement = choose_parameter(get_parameter(np, internal_np::maximum_disagreement), 0.05);
+  std::vector<std::size_t> best_set;
+  double best_coverage = -1.0;
+  const internal::Consistent_set_selection consistent =
+    internal::select_consistent_maps(top, sample_weights, radius * std::sqrt(sb.area()), tau, 3, 1);
+  for (const std::vector<std::size_t>& first : consistent.per_eigenvector) {
+    if (first.empty())
+      continue;
+    const std::size_t seed = order[first.front()];
+    double coverage = 0.0;
+    std::vector<std::size_t> set = internal::grow_covering_set(evaluated, sample_weights, seed, agreement_radius,
+                                                               max_disagreement, 0.002, max_blended, &coverage);
+    if (coverage > best_coverage) {
+      best_coverage = coverage;
+      best_set = set;
+    }
+  }
+  out.timings.emplace_back("consistent sets", timer.time());
+  timer.reset();
+
+  std::vector<Conformal_map<TriangleMesh>> chosen;
+  for (std::size_t k : best_set) {
+    chosen.push_back(maps[k]);
+    out.blended_triplets.push_back(triplets[k]);
+    out.blended_confidences.push_back(mean[k]);
+  }
+  internal::blend_to_input(chosen, a, sa, b, sb.area(), np, out);
+  return out;
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+///
+/// \brief computes `blended_intrinsic_map()` between two input meshes: builds their work meshes
+/// and conformal analyses first.
+///
+/// \param tm1 the source surface: a connected, manifold, genus-zero triangle mesh
+/// \param tm2 the target surface, of the same kind
+/// \param np named parameters of `Work_mesh`, `Conformal_surface` and
+///   `blended_intrinsic_map()`
+/// \throws Input_error when a surface is not genus zero, connected and manifold
+template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
+Blended_map<TriangleMesh> blended_intrinsic_map(const TriangleMesh& tm1, const TriangleMesh& tm2,
+                                                const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+{
+  const Work_mesh<TriangleMesh> a(tm1, np), b(tm2, np);
+  const Conformal_surface<TriangleMesh> sa(a.mesh(), np), sb(b.mesh(), np);
+  return blended_intrinsic_map(a, sa, b, sb, np);
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+///
+/// \brief computes the dense map that interpolates given correspondences between two work
+/// meshes, by blending the conformal maps of the given triplets.
+///
+/// Each triplet defines a conformal map; they are ranked by their mean confidence and the
+/// `maximum_number_of_blended_maps` best are blended with per-point confidence weights (no
+/// consistency selection: the correspondences are trusted).
+///
+/// \param a the source work mesh and `sa` its conformal analysis
+/// \param sa the conformal analysis of `a.mesh()`
+/// \param b the target work mesh
+/// \param sb the conformal analysis of `b.mesh()`
+/// \param triplets the triplets of corresponding work-mesh vertices
+/// \param np optional named parameters: `maximum_number_of_blended_maps` (default 25),
+///   `confidence_smoothing_iterations` (default 10), see `blended_intrinsic_map()`
+/// \throws std::invalid_argument when no triplet defines a map
+template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
+Blended_map<TriangleMesh> blend_triplet_maps(const Work_mesh<TriangleMesh>& a,
+                                             const Conformal_surface<TriangleMesh>& sa,
+                                             const Work_mesh<TriangleMesh>& b,
+                                             const Conformal_surface<TriangleMesh>& sb,
+                                             const std::vector<Triplet_correspondence>& triplets,
+                                             const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const std::size_t max_blended = static_cast<std::size_t>(
+    choose_parameter(get_parameter(np, internal_np::maximum_number_of_blended_maps), std::size_t(25)));
+  Blended_map<TriangleMesh> out(a.input_mesh(), b.input_mesh());
+  CGAL::Real_timer timer;
+  timer.start();
+  std::vector<Conformal_map<TriangleMesh>> maps;
+  std::vector<Triplet_correspondence> kept;
+  for (const Triplet_correspondence& t : triplets) {
+    std::optional<Conformal_map<TriangleMesh>> m =
+      Conformal_map<TriangleMesh>::from_triplet(sa.flattening(), sb.flattening(), t.source, t.target);
+    if (m) {
+      maps.push_back(*m);
+      kept.push_back(t);
+    }
+  }
+  if (maps.empty())
+    throw std::invalid_argument("blend_triplet_maps: no triplet defines a conformal map");
+  out.number_of_candidate_triplets = triplets.size();
+  const std::vector<internal::Evaluated_map> evaluated = internal::evaluate_maps(maps, sa);
+  out.number_of_evaluated_maps = evaluated.size();
+  std::vector<double> mean(evaluated.size());
+  for (std::size_t m = 0; m < evaluated.size(); ++m)
+    mean[m] = evaluated[m].mean_confidence;
+  std::vector<std::size_t> order = internal::decreasing_order(mean);
+  order.resize((std::min)(order.size(), max_blended));
+  std::vector<Conformal_map<TriangleMesh>> chosen;
+  for (std::size_t k : order) {
+    chosen.push_back(maps[k]);
+    out.blended_triplets.push_back(kept[k]);
+    out.blended_confidences.push_back(mean[k]);
+  }
+  out.timings.emplace_back("confidence", timer.time());
+  internal::blend_to_input(chosen, a, sa, b, sb.area(), np, out);
+  return out;
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+///
+/// \brief computes the dense map that interpolates sparse vertex correspondences between two
+/// work meshes: the triplets are formed from the pairs (all of them up to 2,000, otherwise an
+/// evenly spread deterministic selection) and blended by `blend_triplet_maps()`.
+///
+/// \param pairs corresponding work-mesh vertex indices `(vertex of a, vertex of b)`, at least 3
+/// \throws std::invalid_argument with fewer than 3 pairs
+template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
+Blended_map<TriangleMesh> interpolate_correspondences(const Work_mesh<TriangleMesh>& a,
+                                                      const Conformal_surface<TriangleMesh>& sa,
+                                                      const Work_mesh<TriangleMesh>& b,
+                                                      const Conformal_surface<TriangleMesh>& sb,
+                                                      const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
+                                                      const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+{
+  const std::size_t n = pairs.size();
+  if (n < 3)
+    throw std::invalid_argument("interpolate_correspondences: at least 3 correspondences are needed");
+  std::vector<Triplet_correspondence> triplets;
+  const std::size_t total = n * (n - 1) * (n - 2) / 6;
+  const std::size_t cap = 2000;
+  const std::size_t stride = total <= cap ? 1 : (total + cap - 1) / cap;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      for (std::size_t l = j + 1; l < n; ++l, ++k)
+        if (k % stride == 0)
+          triplets.push_back({{{pairs[i].first, pairs[j].first, pairs[l].first}},
+                              {{pairs[i].second, pairs[j].second, pairs[l].second}}});
+  return blend_triplet_maps(a, sa, b, sb, triplets, np);
+}
+
+} // namespace Symmetry_axis_correspondence
+} // namespace CGAL
+
+#endif // CGAL_BLENDED_INTRINSIC_MAP_H
