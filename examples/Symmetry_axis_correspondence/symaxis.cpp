@@ -2,12 +2,17 @@
 //
 //   symaxis info MESH [--vertices N]     input report, work mesh, time of each step
 //   symaxis axes MESH [--out DIR]        symmetry planes, axis curves, symmetry map
+//   symaxis align A B [--out DIR]        optimal alignment of the symmetry axes of A and B
+//   symaxis map A B [--method bim]       dense map from A to B
 //
 // Exit codes: 0 success, 1 bad command line, 2 bad input (message on stderr),
 // 3 no reflective symmetry (subcommands that need one), 4 internal error.
 
+#include "symaxis/command_align.h"
 #include "symaxis/command_axes.h"
+#include "symaxis/command_eval.h"
 #include "symaxis/command_info.h"
+#include "symaxis/command_map.h"
 #include "symaxis/common.h"
 
 #include <CGAL/Symmetry_axis_correspondence/Input_error.h>
@@ -30,6 +35,14 @@ const Command commands[] = {
   {"info", "MESH [--vertices N]   report on the input and its work mesh", &symaxis::run_info},
   {"axes", "MESH [--out DIR] [--vertices N] [--threshold T]\n"
            "                              reflective symmetry planes and axis curves", &symaxis::run_axes},
+  {"align", "A B [--out DIR] [--vertices N] [--threshold T] [--samples N] [--gap G]\n"
+            "                              optimal alignment of the symmetry axes of two surfaces", &symaxis::run_align},
+  {"eval", "SOURCE TARGET MAP [--gt-identity | --gt-rows F1 F2 | --gt-map FILE | --gt-pid F1 F2]\n"
+           "                              [--sym-info FILE | --sym-map FILE] [--pairs all|400]\n"
+           "                              [--geodesics heat|dijkstra] [--out DIR]\n"
+           "                              benchmark errors of a map against ground truth", &symaxis::run_eval},
+  {"map", "A B [--method bim] [--out DIR] [--vertices N] [--candidates N]\n"
+          "                              dense map from A to B (Blended Intrinsic Maps)", &symaxis::run_map},
 };
 
 void print_usage(std::ostream& out)

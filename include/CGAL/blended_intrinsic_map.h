@@ -28,6 +28,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <optional>
 #include <string>
@@ -90,6 +91,10 @@ struct Blended_map
   std::size_t number_of_evaluated_maps = 0;
   /// the area-weighted mean over the first work mesh of the blended map's confidence
   double mean_confidence = 0.0;
+  /// the isometric distortion of the chosen set on the samples: the mean difference of
+  /// geodesic distances between pairs of samples and between their images, over sqrt(area)
+  /// (`blended_intrinsic_map()` only)
+  double isometric_distortion = 0.0;
   /// the time of each step, in seconds
   std::vector<std::pair<std::string, double>> timings;
 
@@ -191,9 +196,11 @@ inline std::vector<std::size_t> decreasing_order(const std::vector<double>& valu
 /// how well the triplets' mutual geodesic distances and AGD values agree; each candidate is
 /// evaluated at the farthest-point samples of the first surface (area-distortion confidence);
 /// the consistency matrix of the 200 most confident candidates gives, through its top three
-/// eigenvectors, three seed maps; each seed grows greedily into a set, adding the map that most
+/// eigenvectors, three seed maps, joined by the ten most confident candidates; each seed grows greedily into a set, adding the map that most
 /// raises the coverage (the area-weighted best confidence over the samples) among the maps that
-/// agree with the set where both are confident; the set of best coverage is blended with
+/// agree with the set where both are confident; the set of best coverage less isometric
+/// distortion (the mean change of geodesic distances between samples, over sqrt(area)) is
+/// blended with
 /// per-point confidence weights around the weighted mode of the images. The result is carried to the input vertices of the first
 /// surface, each mapped to a point of the second input surface.
 ///
@@ -343,21 +350,48 @@ Blended_map<TriangleMesh> blended_intrinsic_map(const Work_mesh<TriangleMesh>& a
     choose_parameter(get_parameter(np, internal_np::agreement_radius), 0.2) * std::sqrt(sb.area());
   const double max_disagreement = choose_parameter(get_parameter(np, internal_np::maximum_disagreement), 0.05);
   std::vector<std::size_t> best_set;
-  double best_coverage = -1.0;
   const internal::Consistent_set_selection consistent =
     internal::select_consistent_maps(top, sample_weights, radius * std::sqrt(sb.area()), tau, 3, 1);
-  for (const std::vector<std::size_t>& first : consistent.per_eigenvector) {
-    if (first.empty())
+  std::vector<std::size_t> seeds;
+  for (const std::vector<std::size_t>& first : consistent.per_eigenvector)
+    if (!first.empty())
+      seeds.push_back(order[first.front()]);
+  for (std::size_t k = 0; k < order.size() && k < 10; ++k)
+    seeds.push_back(order[k]);
+  // the sets are told apart by their coverage less the isometric distortion of their blend on
+  // the samples (each sample taken by its most confident member): a set with a limb on the
+  // wrong limb stretches geodesic distances, which area distortion alone does not see, while
+  // distortion alone cannot tell a person from its front-back turned copy
+  std::vector<char> tried(evaluated.size(), 0);
+  double best_distortion = std::numeric_limits<double>::infinity();
+  double best_score = -std::numeric_limits<double>::infinity();
+  const std::size_t ns = sample_weights.size();
+  for (std::size_t seed : seeds) {
+    if (tried[seed])
       continue;
-    const std::size_t seed = order[first.front()];
+    tried[seed] = 1;
     double coverage = 0.0;
-    std::vector<std::size_t> set = internal::grow_covering_set(evaluated, sample_weights, seed, agreement_radius,
-                                                               max_disagreement, 0.002, max_blended, &coverage);
-    if (coverage > best_coverage) {
-      best_coverage = coverage;
+    std::vector<std::size_t> set = internal::grow_covering_set(evaluated, sample_weights, sb.features().samples, seed,
+                                                               agreement_radius, max_disagreement, 0.005,
+                                                               max_blended, &coverage);
+    std::vector<std::size_t> image_vertices(ns);
+    for (std::size_t k = 0; k < ns; ++k) {
+      std::size_t owner = set.front();
+      for (std::size_t m : set)
+        if (evaluated[m].confidence[k] > evaluated[owner].confidence[k])
+          owner = m;
+      image_vertices[k] = evaluated[owner].image_vertices[k];
+    }
+    const double distortion = internal::isometric_distortion(image_vertices, sa.features().samples,
+                                                             sb.features().samples, sample_weights);
+    const double score = coverage - distortion;
+    if (score > best_score) {
+      best_score = score;
+      best_distortion = distortion;
       best_set = set;
     }
   }
+  out.isometric_distortion = best_distortion;
   out.timings.emplace_back("consistent sets", timer.time());
   timer.reset();
 

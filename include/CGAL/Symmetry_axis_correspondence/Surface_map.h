@@ -246,7 +246,7 @@ public:
   /// the location of target vertex `j` (in one of its faces)
   Face_location vertex_location(std::size_t j) const
   {
-    return CGAL::Polygon_mesh_processing::locate_vertex(m_target_vertices[j], *m_target);
+    return CGAL::Polygon_mesh_processing::locate_vertex<double>(m_target_vertices[j], *m_target);
   }
 
 private:

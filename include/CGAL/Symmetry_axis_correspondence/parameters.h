@@ -73,6 +73,23 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_number_of_features)
 /// a feature point (default 0.1).
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(feature_radius)
 
+// axis alignment (issue 6)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Number of uniformly spaced samples an axis curve is resampled to (default 200, the paper's N).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_axis_samples)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Weight of the 32-bin geodesic-distance histogram block of the axis descriptors (default 1).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(histogram_weight)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Weight of the 10 axis-curve curvatures of the axis descriptors (default 1).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(axis_curvature_weight)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Weight of the 10 across-the-axis surface curvatures of the axis descriptors (default 1).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(surface_curvature_weight)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Cost of leaving an axis sample unmatched in the axis alignment (default 0.5, the paper's).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(gap_cost)
+
 } // namespace Symmetry_axis_correspondence
 } // namespace CGAL
 

@@ -47,6 +47,7 @@ Point3 point_of(const Location& loc, const TriangleMesh& tm)
 struct Evaluated_map
 {
   std::vector<Point3> images;
+  std::vector<std::size_t> image_vertices; // the corner of largest weight of each image
   std::vector<double> confidence;
   double mean_confidence = 0.0; // weighted by the samples' areas
 };
@@ -57,11 +58,17 @@ Evaluated_map evaluate_map(const Map& map, const std::vector<std::size_t>& sampl
 {
   Evaluated_map out;
   out.images.resize(samples.size());
+  out.image_vertices.resize(samples.size());
   out.confidence.resize(samples.size());
   double sum = 0.0, wsum = 0.0;
   for (std::size_t s = 0; s < samples.size(); ++s) {
     const auto loc = map.image_and_confidence(samples[s], out.confidence[s]);
     out.images[s] = point_of(loc, map.target().mesh());
+    const auto& tm = map.target().mesh();
+    const auto h = halfedge(loc.first, tm);
+    const int k = int(std::max_element(loc.second.begin(), loc.second.end()) - loc.second.begin());
+    const auto v = k == 0 ? source(h, tm) : (k == 1 ? target(h, tm) : target(next(h, tm), tm));
+    out.image_vertices[s] = get(map.target().vertex_index_map(), v);
     sum += sample_weights[s] * out.confidence[s];
     wsum += sample_weights[s];
   }
@@ -156,15 +163,22 @@ inline Consistent_set_selection select_consistent_maps(const std::vector<Evaluat
 // Grows a set of maps from `seed` greedily by coverage (KLF11 blend where each map is trusted
 // only where it is confident): each step adds the map that most raises the area-weighted sum
 // over the samples of the best member confidence, among the maps that agree with the set (the
-// image within `radius` of the most confident member's image) on at least
+// image within geodesic `radius` of the most confident member's image) on at least
 // 1 - `maximum_disagreement` of the confidence they share with it. Stops when no map adds
 // more than `minimum_gain` (a fraction of the area) or the set is full.
-inline std::vector<std::size_t> grow_covering_set(const std::vector<Evaluated_map>& maps,
-                                                  const std::vector<double>& sample_weights,
-                                                  std::size_t seed, double radius,
-                                                  double maximum_disagreement, double minimum_gain,
-                                                  std::size_t maximum_set_size, double* coverage = nullptr)
+template <class Samples>
+std::vector<std::size_t> grow_covering_set(const std::vector<Evaluated_map>& maps,
+                                           const std::vector<double>& sample_weights,
+                                           const Samples& target_samples, std::size_t seed, double radius,
+                                           double maximum_disagreement, double minimum_gain,
+                                           std::size_t maximum_set_size, double* coverage = nullptr)
 {
+  // geodesic distance between two target vertices, from the field of the sample nearest to
+  // the first (within the sampling radius): Euclidean distance cannot tell a left foot from
+  // a right one
+  auto far_apart = [&](std::size_t x, std::size_t y) {
+    return target_samples.distances[target_samples.nearest_sample[x]][y] > radius;
+  };
   const std::size_t ns = sample_weights.size();
   const double wsum = std::accumulate(sample_weights.begin(), sample_weights.end(), 0.0);
   std::vector<std::size_t> set{seed};
@@ -172,7 +186,6 @@ inline std::vector<std::size_t> grow_covering_set(const std::vector<Evaluated_ma
   std::vector<std::size_t> owner(ns, seed);
   std::vector<char> used(maps.size(), 0);
   used[seed] = 1;
-  const double r2 = radius * radius;
   while (set.size() < maximum_set_size) {
     std::vector<double> gain(maps.size(), 0.0);
     tbb::parallel_for(std::size_t(0), maps.size(), [&](std::size_t j) {
@@ -183,7 +196,7 @@ inline std::vector<std::size_t> grow_covering_set(const std::vector<Evaluated_ma
         const double cj = maps[j].confidence[k];
         const double both = sample_weights[k] * (std::min)(cj, cover[k]);
         shared += both;
-        if (squared_distance3(maps[j].images[k], maps[owner[k]].images[k]) > r2)
+        if (far_apart(maps[j].image_vertices[k], maps[owner[k]].image_vertices[k]))
           disagree += both;
         if (cj > cover[k])
           g += sample_weights[k] * (cj - cover[k]);
@@ -211,6 +224,33 @@ inline std::vector<std::size_t> grow_covering_set(const std::vector<Evaluated_ma
     *coverage = c / wsum;
   }
   return set;
+}
+
+// The isometric distortion of a map known at the source samples by the target vertices of their
+// images: the weighted mean over pairs of samples of |d1(s, t) - d2(m(s), m(t))|, both
+// distances over the square root of their surface's area. d2 between two target vertices is
+// read from the target's farthest-point distance fields (the field of the sample nearest to
+// either end, averaged both ways): within the target's sampling radius.
+template <class Samples>
+double isometric_distortion(const std::vector<std::size_t>& image_vertices, const Samples& source_samples,
+                            const Samples& target_samples, const std::vector<double>& sample_weights)
+{
+  const std::size_t ns = image_vertices.size();
+  const double r1 = 1.0 / std::sqrt(source_samples.total_area), r2 = 1.0 / std::sqrt(target_samples.total_area);
+  double sum = 0.0, wsum = 0.0;
+  for (std::size_t j = 0; j < ns; ++j) {
+    const std::size_t x = image_vertices[j];
+    const std::vector<double>& dx = target_samples.distances[target_samples.nearest_sample[x]];
+    for (std::size_t k = j + 1; k < ns; ++k) {
+      const std::size_t y = image_vertices[k];
+      const double d2 = 0.5 * (dx[y] + target_samples.distances[target_samples.nearest_sample[y]][x]);
+      const double d1 = source_samples.distances[j][source_samples.samples[k]];
+      const double w = sample_weights[j] * sample_weights[k];
+      sum += w * std::abs(d1 * r1 - d2 * r2);
+      wsum += w;
+    }
+  }
+  return wsum > 0.0 ? sum / wsum : 0.0;
 }
 
 // Per-vertex neighbours of a mesh, by vertex index.

@@ -1,0 +1,192 @@
+// symaxis align A B [--out DIR]: the optimal alignment of the symmetry axes of two surfaces.
+#ifndef SYMAXIS_COMMAND_ALIGN_H
+#define SYMAXIS_COMMAND_ALIGN_H
+
+#include "command_info.h"
+#include "common.h"
+#include "output.h"
+
+#include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
+#include <CGAL/Symmetry_axis_correspondence/read_input.h>
+#include <CGAL/align_symmetry_axes.h>
+#include <CGAL/extract_symmetry_axes.h>
+
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Real_timer.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <tuple>
+
+namespace symaxis {
+
+namespace align_detail {
+
+namespace SAC = CGAL::Symmetry_axis_correspondence;
+
+// One input: mesh, report, work mesh, axes, and file vertex id of each mesh vertex.
+struct Aligned_input
+{
+  std::string file;
+  Mesh input;
+  SAC::Input_report report;
+  std::unique_ptr<SAC::Work_mesh<Mesh>> work;
+  std::vector<SAC::Symmetry_axis<Point>> axes;
+  std::vector<std::size_t> file_id; // mesh vertex -> first file vertex id using it
+};
+
+inline void load(Aligned_input& in, std::size_t target, double threshold,
+                 std::vector<std::pair<std::string, double>>& timings, const std::string& tag)
+{
+  CGAL::Real_timer timer;
+  timer.start();
+  in.report = SAC::read_input(in.file, in.input);
+  timings.emplace_back("read " + tag, timer.time());
+  timer.reset();
+  in.work = std::make_unique<SAC::Work_mesh<Mesh>>(
+    in.input, SAC::parameters::number_of_work_vertices(target, SAC::parameters::allow_higher_genus(true)));
+  timings.emplace_back("work mesh " + tag, timer.time());
+  timer.reset();
+  SAC::extract_symmetry_axes(*in.work, std::back_inserter(in.axes), SAC::parameters::symmetry_threshold(threshold));
+  timings.emplace_back("axes " + tag, timer.time());
+  in.file_id.assign(num_vertices(in.input), SAC::Input_report::no_vertex);
+  for (std::size_t i = 0; i < in.report.input_vertex_to_mesh_vertex.size(); ++i) {
+    const std::size_t v = in.report.input_vertex_to_mesh_vertex[i];
+    if (v != SAC::Input_report::no_vertex && in.file_id[v] == SAC::Input_report::no_vertex)
+      in.file_id[v] = i;
+  }
+}
+
+} // namespace align_detail
+
+inline int run_align(const std::vector<std::string>& argv)
+{
+  namespace SAC = CGAL::Symmetry_axis_correspondence;
+  using align_detail::Aligned_input;
+  const Arguments args(argv, {}, {"out", "vertices", "threshold", "samples", "gap"});
+  if (args.positional().size() != 2)
+    throw Usage_error("usage: symaxis align A B [--out DIR] [--vertices N] [--threshold T] [--samples N] [--gap G]");
+  const long target = args.get_integer("vertices", 10000);
+  if (target < 4)
+    throw Usage_error("--vertices must be at least 4");
+  const long n_samples = args.get_integer("samples", 200);
+  if (n_samples < 3)
+    throw Usage_error("--samples must be at least 3");
+  double threshold = 0.012, gap = 0.5;
+  if (args.has("threshold")) {
+    threshold = std::atof(args.get("threshold", "").c_str());
+    if (!(threshold > 0))
+      throw Usage_error("--threshold expects a positive number");
+  }
+  if (args.has("gap")) {
+    gap = std::atof(args.get("gap", "").c_str());
+    if (!(gap > 0))
+      throw Usage_error("--gap expects a positive number");
+  }
+  Aligned_input a, b;
+  a.file = args.positional()[0];
+  b.file = args.positional()[1];
+  const std::filesystem::path out_dir = args.get(
+    "out", std::filesystem::path(a.file).stem().string() + "-" + std::filesystem::path(b.file).stem().string());
+
+  std::vector<std::pair<std::string, double>> timings;
+  align_detail::load(a, std::size_t(target), threshold, timings, "A");
+  align_detail::load(b, std::size_t(target), threshold, timings, "B");
+  for (const Aligned_input* in : {&a, &b})
+    if (in->axes.empty()) {
+      std::cout << "no reflective symmetry on " << in->file << " (threshold " << threshold << ")\n";
+      return exit_no_symmetry;
+    }
+
+  const SAC::Axis_alignment al = SAC::align_symmetry_axes(
+    *a.work, a.axes, *b.work, b.axes,
+    SAC::parameters::number_of_axis_samples(std::size_t(n_samples), SAC::parameters::gap_cost(gap)));
+  timings.insert(timings.end(), al.timings.begin(), al.timings.end());
+  CGAL::Real_timer timer;
+  timer.start();
+
+  std::filesystem::create_directories(out_dir);
+  // both inputs side by side along x, the aligned vertices (and their neighbours) in matching
+  // colours running along the first axis, everything else grey
+  {
+    Mesh both;
+    const CGAL::Bbox_3 ba = CGAL::Polygon_mesh_processing::bbox(a.input);
+    const CGAL::Bbox_3 bb = CGAL::Polygon_mesh_processing::bbox(b.input);
+    const double dx = ba.xmax() - bb.xmin() + 0.2 * (ba.xmax() - ba.xmin());
+    for (auto v : a.input.vertices())
+      both.add_vertex(a.input.point(v));
+    for (auto v : b.input.vertices())
+      both.add_vertex(b.input.point(v) + Kernel::Vector_3(dx, 0, 0));
+    const std::size_t na = num_vertices(a.input);
+    auto add_faces = [&both](const Mesh& m, std::size_t offset) {
+      for (auto f : m.faces()) {
+        std::vector<Mesh::Vertex_index> vs;
+        for (auto v : vertices_around_face(m.halfedge(f), m))
+          vs.push_back(Mesh::Vertex_index(Mesh::size_type(v.idx() + offset)));
+        both.add_face(vs);
+      }
+    };
+    add_faces(a.input, 0);
+    add_faces(b.input, na);
+    std::vector<std::array<int, 3>> colours(num_vertices(both), std::array<int, 3>{190, 190, 190});
+    std::size_t k = 0;
+    for (const auto& p : al.input_vertex_pairs) {
+      // the colour of the pair: its position along the first axis (pairs are in axis order)
+      const auto c = ramp_colour(double(k++) / double(std::max<std::size_t>(1, al.input_vertex_pairs.size())));
+      for (const auto& [mesh, v, offset] : {std::tuple<const Mesh*, std::size_t, std::size_t>{&a.input, p.first, 0},
+                                            std::tuple<const Mesh*, std::size_t, std::size_t>{&b.input, p.second, na}}) {
+        const Mesh::Vertex_index vi{Mesh::size_type(v)};
+        colours[v + offset] = c;
+        for (auto u : vertices_around_target(mesh->halfedge(vi), *mesh))
+          colours[u.idx() + offset] = c;
+      }
+    }
+    write_coloured_ply((out_dir / "alignment.ply").string(), both, colours);
+  }
+  timings.emplace_back("write", timer.time());
+  {
+    std::ofstream js((out_dir / "alignment.json").string());
+    js << "{\n  \"mesh_a\": " << json_string(a.file) << ",\n  \"mesh_b\": " << json_string(b.file)
+       << ",\n  \"input_vertices\": [" << a.report.input_points.size() << ", " << b.report.input_points.size()
+       << "],\n  \"work_vertices\": [" << num_vertices(a.work->mesh()) << ", " << num_vertices(b.work->mesh())
+       << "],\n  \"axes\": [" << a.axes.size() << ", " << b.axes.size() << "],\n  \"axis_a\": " << al.axis_1
+       << ",\n  \"axis_b\": " << al.axis_2 << ",\n  \"direction\": " << json_string(al.reversed ? "backwards" : "forwards")
+       << ",\n  \"start\": " << al.start << ",\n  \"number_of_axis_samples\": [" << al.number_of_samples_1 << ", "
+       << al.number_of_samples_2 << "],\n  \"gap_cost\": " << json_number(gap) << ",\n  \"cost\": "
+       << json_number(al.cost) << ",\n  \"score\": " << json_number(al.score) << ",\n  \"candidates\": [";
+    for (std::size_t k = 0; k < al.candidates.size(); ++k) {
+      const auto& c = al.candidates[k];
+      js << (k ? "," : "") << "\n    {\"axis_a\": " << c.axis_1 << ", \"axis_b\": " << c.axis_2
+         << ", \"direction\": " << json_string(c.reversed ? "backwards" : "forwards") << ", \"start\": " << c.start
+         << ", \"cost\": " << json_number(c.cost) << ", \"score\": " << json_number(c.score) << "}";
+    }
+    js << "\n  ],\n  \"sample_pairs\": [";
+    for (std::size_t k = 0; k < al.sample_pairs.size(); ++k)
+      js << (k ? ", " : "") << "[" << al.sample_pairs[k].first << ", " << al.sample_pairs[k].second << "]";
+    js << "],\n  \"vertex_pairs\": [";
+    for (std::size_t k = 0; k < al.input_vertex_pairs.size(); ++k)
+      js << (k ? ", " : "") << "[" << a.file_id[al.input_vertex_pairs[k].first] << ", "
+         << b.file_id[al.input_vertex_pairs[k].second] << "]";
+    js << "],\n  \"timings_s\": {";
+    for (std::size_t k = 0; k < timings.size(); ++k)
+      js << (k ? ", " : "") << json_string(timings[k].first) << ": " << json_number(timings[k].second);
+    js << "}\n}\n";
+  }
+
+  std::cout << a.file << ": " << a.axes.size() << (a.axes.size() == 1 ? " axis, " : " axes, ") << b.file << ": "
+            << b.axes.size() << (b.axes.size() == 1 ? " axis" : " axes") << "\n";
+  std::cout << "best alignment: axis " << al.axis_1 << " of A to axis " << al.axis_2 << " of B, "
+            << (al.reversed ? "backwards" : "forwards") << ", start " << al.start << ", cost " << al.cost
+            << ", " << al.input_vertex_pairs.size() << " vertex pairs\n";
+  std::cout << "timings:\n";
+  print_timings(std::cout, timings, "");
+  std::cout << "wrote " << (out_dir / "alignment.json").string() << ", alignment.ply in " << out_dir.string()
+            << "\n";
+  return exit_ok;
+}
+
+} // namespace symaxis
+
+#endif // SYMAXIS_COMMAND_ALIGN_H

@@ -1,0 +1,218 @@
+// symaxis eval SOURCE TARGET MAP [ground truth] [--out DIR]: the benchmark errors of a map.
+#ifndef SYMAXIS_COMMAND_EVAL_H
+#define SYMAXIS_COMMAND_EVAL_H
+
+#include "common.h"
+#include "output.h"
+
+#include <CGAL/Symmetry_axis_correspondence/Ground_truth.h>
+#include <CGAL/Symmetry_axis_correspondence/Input_error.h>
+#include <CGAL/Symmetry_axis_correspondence/Surface_map.h>
+#include <CGAL/Symmetry_axis_correspondence/evaluate_correspondence.h>
+#include <CGAL/Symmetry_axis_correspondence/read_input.h>
+
+#include <CGAL/Real_timer.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace symaxis {
+
+namespace eval_detail {
+
+namespace SAC = CGAL::Symmetry_axis_correspondence;
+
+inline const char* eval_usage()
+{
+  return "usage: symaxis eval SOURCE TARGET MAP [--gt-identity | --gt-rows F1 F2 | --gt-map FILE |\n"
+         "       --gt-pid F1 F2] [--sym-info FILE | --sym-map FILE] [--pairs all|400]\n"
+         "       [--geodesics heat|dijkstra] [--out DIR]";
+}
+
+// The map file's ids are those of the files (BIM writes file ids); read_input() may have
+// merged or dropped points, so they are carried to the meshes.
+inline SAC::Surface_map<Mesh> read_map_file(const std::string& file, const Mesh& source,
+                                            const Mesh& target, const SAC::Input_report& sr,
+                                            const SAC::Input_report& tr)
+{
+  std::ifstream in(file);
+  if (!in)
+    throw SAC::Input_error(file, SAC::Input_problem::missing_file, "cannot open the map file");
+  return SAC::read_surface_map(in, source, target, sr.input_vertex_to_mesh_vertex,
+                               tr.input_vertex_to_mesh_vertex, file);
+}
+
+inline void print_summary(std::ostream& out, const char* title, const SAC::Error_summary& s)
+{
+  out << title << "mean " << std::setprecision(4) << s.mean << "  median " << s.median
+      << "  fraction <= 0.025: " << s.fraction_below(0.025) << "  0.05: " << s.fraction_below(0.05)
+      << "  0.1: " << s.fraction_below(0.1) << "  0.25: " << s.fraction_below(0.25) << "\n";
+}
+
+inline std::string json_summary(const SAC::Error_summary& s, const std::string& indent)
+{
+  std::ostringstream js;
+  js << indent << "\"mean\": " << json_number(s.mean) << ",\n"
+     << indent << "\"median\": " << json_number(s.median) << ",\n"
+     << indent << "\"fraction_below\": {\"0.025\": " << json_number(s.fraction_below(0.025))
+     << ", \"0.05\": " << json_number(s.fraction_below(0.05))
+     << ", \"0.1\": " << json_number(s.fraction_below(0.1))
+     << ", \"0.25\": " << json_number(s.fraction_below(0.25)) << "}";
+  return js.str();
+}
+
+} // namespace eval_detail
+
+inline int run_eval(const std::vector<std::string>& argv_in)
+{
+  namespace SAC = CGAL::Symmetry_axis_correspondence;
+  using namespace eval_detail;
+  // --gt-rows and --gt-pid take two values, which Arguments does not parse: take them out first
+  std::vector<std::string> argv;
+  std::string gt_kind;
+  std::vector<std::string> gt_files;
+  for (std::size_t i = 0; i < argv_in.size(); ++i) {
+    const std::string& a = argv_in[i];
+    if (a == "--gt-rows" || a == "--gt-pid") {
+      if (i + 2 >= argv_in.size())
+        throw Usage_error("option " + a + " needs two files");
+      if (!gt_kind.empty())
+        throw Usage_error("give one ground truth option");
+      gt_kind = a.substr(5);
+      gt_files = {argv_in[i + 1], argv_in[i + 2]};
+      i += 2;
+    } else
+      argv.push_back(a);
+  }
+  const Arguments args(argv, {"gt-identity"}, {"gt-map", "sym-info", "sym-map", "pairs", "geodesics", "out"});
+  if (args.positional().size() != 3)
+    throw Usage_error(eval_usage());
+  for (const char* k : {"gt-identity", "gt-map"})
+    if (args.has(k)) {
+      if (!gt_kind.empty())
+        throw Usage_error("give one ground truth option");
+      gt_kind = std::string(k).substr(3);
+      if (args.has("gt-map")) {
+        gt_kind = "vertex_map";
+        gt_files = {args.get("gt-map", "")};
+      }
+    }
+  const std::string pairs_option = args.get("pairs", "400");
+  if (pairs_option != "all" && pairs_option != "400")
+    throw Usage_error("--pairs expects 'all' or '400', got '" + pairs_option + "'");
+  const std::string geodesics = args.get("geodesics", "heat");
+  if (geodesics != "heat" && geodesics != "dijkstra")
+    throw Usage_error("--geodesics expects 'heat' or 'dijkstra', got '" + geodesics + "'");
+  if (args.has("sym-info") && args.has("sym-map"))
+    throw Usage_error("give --sym-info or --sym-map, not both");
+  const std::string source_file = args.positional()[0], target_file = args.positional()[1],
+                    map_file = args.positional()[2];
+
+  CGAL::Real_timer timer;
+  timer.start();
+  Mesh source, target;
+  const SAC::Input_report sr = SAC::read_input(source_file, source);
+  const SAC::Input_report tr = SAC::read_input(target_file, target);
+  const std::size_t ns = sr.number_of_input_points, nt = tr.number_of_input_points;
+  if (gt_kind.empty()) {
+    if (ns != nt)
+      throw Usage_error("the meshes have " + std::to_string(ns) + " and " + std::to_string(nt) +
+                        " vertices, so the identity ground truth does not apply: give "
+                        "--gt-rows F1 F2, --gt-map FILE or --gt-pid F1 F2");
+    gt_kind = "identity";
+  }
+  if (args.has("sym-info") && gt_kind != "rows" && gt_kind != "pid")
+    throw Usage_error("--sym-info names rows of the --gt-rows or --gt-pid files; with a dense "
+                      "ground truth give the target's symmetry with --sym-map");
+
+  SAC::Ground_truth gt;
+  if (gt_kind == "identity") {
+    if (ns != nt)
+      throw Usage_error("--gt-identity needs meshes of the same vertex count (" +
+                        std::to_string(ns) + " and " + std::to_string(nt) + ")");
+    gt = SAC::identity_ground_truth(ns);
+  } else if (gt_kind == "vertex_map")
+    gt = SAC::read_vertex_map_ground_truth(gt_files[0], ns, nt);
+  else
+    gt = SAC::read_row_ground_truth(gt_files[0], gt_files[1], ns, nt);
+  if (args.has("sym-info"))
+    SAC::read_symmetry_ground_truth(args.get("sym-info", ""), gt);
+  if (args.has("sym-map"))
+    SAC::read_symmetry_map(args.get("sym-map", ""), gt, nt);
+  const std::size_t number_of_ground_truth_pairs = gt.size();
+  if (pairs_option == "400")
+    gt = SAC::evenly_chosen_pairs(gt, 400);
+  std::size_t dropped = 0;
+  gt = SAC::to_mesh_vertices(gt, sr.input_vertex_to_mesh_vertex, tr.input_vertex_to_mesh_vertex, &dropped);
+
+  const SAC::Surface_map<Mesh> map = read_map_file(map_file, source, target, sr, tr);
+  const double read_seconds = timer.time();
+  timer.reset();
+  const SAC::Correspondence_errors errors =
+    geodesics == "heat" ? SAC::correspondence_errors(map, gt, SAC::Heat_method_geodesics())
+                        : SAC::correspondence_errors(map, gt, SAC::Edge_graph_dijkstra());
+  const double eval_seconds = timer.time();
+  const SAC::Error_summary summary = SAC::summarize_errors(errors.errors);
+  const bool flip = !errors.flip_tolerant_errors.empty();
+  const SAC::Error_summary flip_summary = SAC::summarize_errors(errors.flip_tolerant_errors);
+
+  std::cout << source_file << " -> " << target_file << ", map " << map_file << "\n"
+            << "ground truth: " << gt_kind << ", " << number_of_ground_truth_pairs << " pairs, "
+            << summary.number_of_pairs << " evaluated ("
+            << (summary.number_of_pairs + dropped < number_of_ground_truth_pairs ? "400 evenly chosen" : "all")
+            << ")";
+  if (dropped > 0)
+    std::cout << ", " << dropped << " dropped (points no face uses)";
+  std::cout << "\ngeodesics: " << (geodesics == "heat" ? "heat method" : "edge-graph Dijkstra")
+            << ", errors / sqrt(target area) = " << std::setprecision(6) << errors.sqrt_target_area
+            << "\n";
+  print_summary(std::cout, "", summary);
+  if (flip)
+    print_summary(std::cout, "flip-tolerant: ", flip_summary);
+  std::cout << "time: read " << std::setprecision(3) << read_seconds << " s, evaluate "
+            << eval_seconds << " s\n";
+
+  if (args.has("out")) {
+    const std::filesystem::path dir = args.get("out", "");
+    std::filesystem::create_directories(dir);
+    {
+      std::ofstream js((dir / "eval.json").string());
+      js << "{\n  \"source\": " << json_string(source_file) << ",\n  \"target\": "
+         << json_string(target_file) << ",\n  \"map\": " << json_string(map_file)
+         << ",\n  \"ground_truth\": " << json_string(gt_kind) << ",\n  \"ground_truth_files\": [";
+      for (std::size_t k = 0; k < gt_files.size(); ++k)
+        js << (k ? ", " : "") << json_string(gt_files[k]);
+      js << "],\n  \"symmetry\": "
+         << (args.has("sym-info") ? json_string(args.get("sym-info", ""))
+                                  : args.has("sym-map") ? json_string(args.get("sym-map", "")) : "null")
+         << ",\n  \"pairs\": " << json_string(pairs_option)
+         << ",\n  \"geodesics\": " << json_string(geodesics)
+         << ",\n  \"number_of_ground_truth_pairs\": " << number_of_ground_truth_pairs
+         << ",\n  \"number_of_pairs\": " << summary.number_of_pairs
+         << ",\n  \"sqrt_target_area\": " << json_number(errors.sqrt_target_area) << ",\n"
+         << json_summary(summary, "  ");
+      if (flip)
+        js << ",\n  \"flip_tolerant\": {\n" << json_summary(flip_summary, "    ") << "\n  }";
+      js << ",\n  \"timings_s\": {\"read\": " << json_number(read_seconds)
+         << ", \"evaluate\": " << json_number(eval_seconds) << "}\n}\n";
+    }
+    {
+      std::ofstream csv((dir / "curve.csv").string());
+      SAC::write_error_curve_csv(csv, summary);
+    }
+    if (flip) {
+      std::ofstream csv((dir / "curve_flip_tolerant.csv").string());
+      SAC::write_error_curve_csv(csv, flip_summary);
+    }
+    std::cout << "wrote " << (dir / "eval.json").string() << ", curve.csv"
+              << (flip ? ", curve_flip_tolerant.csv" : "") << "\n";
+  }
+  return exit_ok;
+}
+
+} // namespace symaxis
+
+#endif // SYMAXIS_COMMAND_EVAL_H

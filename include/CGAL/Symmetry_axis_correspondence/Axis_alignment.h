@@ -1,0 +1,69 @@
+// Copyright (c) 2026 The Symmetry_axis_correspondence authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_AXIS_ALIGNMENT_H
+#define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_AXIS_ALIGNMENT_H
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_axis_correspondence {
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief The result of `align_symmetry_axes()`: the chosen pair of axes and the optimal cyclic
+/// alignment of their samples, as sample pairs and as one-to-one vertex pairs.
+///
+/// The map goes from the first mesh to the second. With `reversed` false, sample `i` of axis
+/// `axis_1` is nominally paired with sample `(start + i) mod n_2` of axis `axis_2`; with
+/// `reversed` true with sample `(start - i) mod n_2`: the second axis is traversed against its
+/// own order. The actual pairs follow the warping.
+struct Axis_alignment
+{
+  /// index of the chosen axis among the axes of the first mesh
+  std::size_t axis_1 = 0;
+  /// index of the chosen axis among the axes of the second mesh
+  std::size_t axis_2 = 0;
+  /// whether the second axis is traversed against its sample order
+  bool reversed = false;
+  /// the sample of the second axis where the alignment starts (paired with sample 0 of the
+  /// first unless the warping leaves it out)
+  std::size_t start = 0;
+  /// the edit distance D of the alignment (Eq. 4 of the paper)
+  double cost = 0;
+  /// its score Q = QAxis_1 QAxis_2 / (D + epsilon), the largest over all candidates
+  double score = 0;
+  /// the number of samples of the two axes
+  std::size_t number_of_samples_1 = 0, number_of_samples_2 = 0;
+  /// one-to-one (sample of axis_1, sample of axis_2) pairs in the order of the first axis:
+  /// one-to-many runs of the warping replaced by their middle sample
+  std::vector<std::pair<std::size_t, std::size_t>> sample_pairs;
+  /// every (sample, sample) pair of the warping path (before the runs are collapsed)
+  std::vector<std::pair<std::size_t, std::size_t>> warping_pairs;
+  /// the sample pairs as work-mesh vertex pairs (nearest vertices), duplicates removed
+  std::vector<std::pair<std::size_t, std::size_t>> vertex_pairs;
+  /// the same pairs as input-mesh vertex pairs (empty when the meshes given were not
+  /// `Work_mesh` objects; then the work meshes are the input)
+  std::vector<std::pair<std::size_t, std::size_t>> input_vertex_pairs;
+
+  /// the best cost found for each candidate: `(axis of mesh 1, axis of mesh 2, reversed, start,
+  /// cost, score)`, one entry per pair of axes and direction
+  struct Candidate
+  {
+    std::size_t axis_1, axis_2;
+    bool reversed;
+    std::size_t start;
+    double cost, score;
+  };
+  /// the best alignment of every pair of axes in each direction
+  std::vector<Candidate> candidates;
+  /// seconds of each step
+  std::vector<std::pair<std::string, double>> timings;
+};
+
+} // namespace Symmetry_axis_correspondence
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_AXIS_CORRESPONDENCE_AXIS_ALIGNMENT_H

@@ -1,0 +1,474 @@
+// Copyright (c) 2026 The Symmetry_axis_correspondence authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_EVALUATE_CORRESPONDENCE_H
+#define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_EVALUATE_CORRESPONDENCE_H
+
+#include <CGAL/Symmetry_axis_correspondence/Geodesic_distance_solver.h>
+#include <CGAL/Symmetry_axis_correspondence/Ground_truth.h>
+#include <CGAL/Symmetry_axis_correspondence/Surface_map.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/edge_graph_distances.h>
+
+#include <CGAL/Polygon_mesh_processing/locate.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <fstream>
+#include <iomanip>
+#include <istream>
+#include <limits>
+#include <map>
+#include <ostream>
+#include <sstream>
+#include <string>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_axis_correspondence {
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief Geodesic metric tag of `correspondence_errors()`: heat-method distances
+/// (`Geodesic_distance_solver`, intrinsic Delaunay), one solve per distinct ground-truth target
+/// vertex, evaluated at the image by barycentric interpolation of the field over the image's face.
+/// Close to exact geodesics (about 1% away from the source, more within a few edges of it).
+struct Heat_method_geodesics
+{};
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief Geodesic metric tag of `correspondence_errors()`: shortest paths in the edge graph of
+/// the target (Dijkstra, Euclidean edge lengths), as the benchmark's baseline figures were
+/// measured. At an image `x` in face `(c0, c1, c2)` the distance is
+/// \f$ \min_k d(c_k) + |c_k - x| \f$ (the graph extended by straight segments inside the face),
+/// exact graph distance when `x` is a vertex. Never shorter than the exact geodesic; typically
+/// a few percent longer.
+struct Edge_graph_dijkstra
+{};
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief The per-pair errors of a map against a ground truth.
+struct Correspondence_errors
+{
+  /// for every ground-truth pair `(p, q)`, in order: the geodesic distance on the target between
+  /// the image of `p` and `q`, divided by `sqrt_target_area` (infinite with `Edge_graph_dijkstra`
+  /// when the image lies on another connected component than `q`)
+  std::vector<double> errors;
+  /// for every pair: the smaller of `errors` and the error to the mirror image of `q` (the
+  /// same as `errors` where the mirror is unknown); empty when the ground truth has no symmetry
+  std::vector<double> flip_tolerant_errors;
+  /// the square root of the total area of the target
+  double sqrt_target_area = 0;
+};
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief Summary statistics of a list of errors.
+struct Error_summary
+{
+  std::size_t number_of_pairs = 0; ///< the number of errors
+  double mean = 0;                 ///< their mean (0 when there are none)
+  double median = 0;               ///< their median (mean of the two middle values for an even count)
+  std::vector<double> sorted_errors; ///< the errors in increasing order
+
+  /// the fraction of errors that are at most `threshold` (0 when there are none)
+  double fraction_below(double threshold) const
+  {
+    if (sorted_errors.empty())
+      return 0;
+    const auto end = std::upper_bound(sorted_errors.begin(), sorted_errors.end(), threshold);
+    return double(end - sorted_errors.begin()) / double(sorted_errors.size());
+  }
+
+  /// the error curve: `(t, fraction_below(t))` for `t = 0, step, 2 step, ...` up to `max_threshold`
+  /// \pre `step > 0`
+  std::vector<std::pair<double, double>> curve(double max_threshold = 0.25, double step = 0.005) const
+  {
+    std::vector<std::pair<double, double>> out;
+    // integer steps, so that 0.25 is reached exactly rather than missed by rounding
+    const long n = long(std::floor(max_threshold / step + 1e-9));
+    for (long i = 0; i <= n; ++i) {
+      const double t = double(i) * step;
+      out.emplace_back(t, fraction_below(t));
+    }
+    return out;
+  }
+};
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief the mean, median and sorted list of `errors`.
+inline Error_summary summarize_errors(const std::vector<double>& errors)
+{
+  Error_summary s;
+  s.number_of_pairs = errors.size();
+  s.sorted_errors = errors;
+  std::sort(s.sorted_errors.begin(), s.sorted_errors.end());
+  if (errors.empty())
+    return s;
+  double sum = 0;
+  for (double e : s.sorted_errors) // sorted: a deterministic summation order
+    sum += e;
+  s.mean = sum / double(errors.size());
+  const std::size_t n = s.sorted_errors.size();
+  s.median = n % 2 == 1 ? s.sorted_errors[n / 2]
+                        : 0.5 * (s.sorted_errors[n / 2 - 1] + s.sorted_errors[n / 2]);
+  return s;
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief writes the error curve of `summary` as CSV: a header `threshold,fraction` and one
+/// line per threshold of `Error_summary::curve(max_threshold, step)`.
+inline void write_error_curve_csv(std::ostream& out, const Error_summary& summary,
+                                  double max_threshold = 0.25, double step = 0.005)
+{
+  out << "threshold,fraction\n";
+  for (const auto& p : summary.curve(max_threshold, step))
+    out << std::setprecision(6) << p.first << ',' << std::setprecision(9) << p.second << '\n';
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief reads a map from `source` to `target` whose vertex ids are those of the files the
+/// meshes were read from by `read_input()`.
+///
+/// The map has one non-blank line per point of the source file, in file order: either one
+/// target vertex id of the target file (the `.map` files of the original BIM program), or
+/// `target_vertex face w0 w1 w2` (the format of `Surface_map::write()`: a face index of `target`
+/// in `faces()` order and the weights of its corners in `vertices_around_face(halfedge(f))`
+/// order; the first number is not used). File points merged by `read_input()` take the image of
+/// the first of them; points no face uses are skipped; the copies `read_input()` makes of a
+/// non-manifold point take the image of that point.
+/// \param in the map text
+/// \param source, target the meshes built by `read_input()`
+/// \param source_input_to_mesh, target_input_to_mesh `Input_report::input_vertex_to_mesh_vertex`
+///        of the two files (identity vectors for meshes indexed as their files)
+/// \param file the name reported in errors
+/// \throws Input_error naming the file and the line of a malformed line or an id out of range,
+///         or when the number of lines is not the number of source file points
+template <class TriangleMesh>
+Surface_map<TriangleMesh> read_surface_map(std::istream& in, const TriangleMesh& source,
+                                           const TriangleMesh& target,
+                                           const std::vector<std::size_t>& source_input_to_mesh,
+                                           const std::vector<std::size_t>& target_input_to_mesh,
+                                           const std::string& file = std::string())
+{
+  using Map = Surface_map<TriangleMesh>;
+  using Face_location = typename Map::Face_location;
+  const std::size_t none = std::numeric_limits<std::size_t>::max(); // Input_report::no_vertex
+  const std::vector<typename Map::vertex_descriptor> tv(vertices(target).begin(), vertices(target).end());
+  const std::vector<typename Map::face_descriptor> tf(faces(target).begin(), faces(target).end());
+  auto fail = [&](Input_problem p, std::size_t line, const std::string& what) {
+    throw Input_error(file, p, "line " + std::to_string(line) + " " + what);
+  };
+  auto index = [&](double x, std::size_t bound, std::size_t line, const char* what) {
+    if (!(x >= 0.0) || x != std::floor(x) || x >= double(bound))
+      fail(Input_problem::index_out_of_range, line,
+           std::string("has ") + what + " index " + std::to_string(static_cast<long long>(x)) +
+             " outside [0, " + std::to_string(bound) + ")");
+    return static_cast<std::size_t>(x);
+  };
+  std::vector<Face_location> images(num_vertices(source));
+  std::vector<bool> done(images.size(), false);
+  std::string text;
+  std::size_t line = 0, row = 0;
+  while (std::getline(in, text)) {
+    ++line;
+    std::istringstream ls(text);
+    std::vector<double> v;
+    double x;
+    while (ls >> x)
+      v.push_back(x);
+    if (!ls.eof())
+      fail(Input_problem::unreadable_file, line, "is not a list of numbers");
+    if (v.empty())
+      continue;
+    if (row >= source_input_to_mesh.size())
+      fail(Input_problem::unreadable_file, line,
+           "is one more than the " + std::to_string(source_input_to_mesh.size()) + " source vertices");
+    Face_location loc;
+    if (v.size() == 1) {
+      const std::size_t t = target_input_to_mesh[index(v[0], target_input_to_mesh.size(), line, "vertex")];
+      if (t == none || t >= tv.size())
+        fail(Input_problem::index_out_of_range, line,
+             "maps to target point " + std::to_string(static_cast<long long>(v[0])) + ", which no face uses");
+      loc = CGAL::Polygon_mesh_processing::locate_vertex<double>(tv[t], target);
+    } else if (v.size() == 5) {
+      const std::size_t f = index(v[1], tf.size(), line, "face");
+      for (int k = 2; k < 5; ++k)
+        if (!std::isfinite(v[k]))
+          fail(Input_problem::invalid_coordinate, line, "has a non-finite weight");
+      // face order starts at target(halfedge(f)); PMP's at source(halfedge(f))
+      loc = Face_location{tf[f], {{v[4], v[2], v[3]}}};
+    } else
+      fail(Input_problem::unreadable_file, line,
+           "has " + std::to_string(v.size()) + " numbers, expected 1 or 5");
+    const std::size_t s = source_input_to_mesh[row];
+    if (s != none && s < images.size() && !done[s]) {
+      images[s] = loc;
+      done[s] = true;
+    }
+    ++row;
+  }
+  if (row != source_input_to_mesh.size())
+    throw Input_error(file, Input_problem::unreadable_file,
+                      "the map has " + std::to_string(row) + " lines for " +
+                        std::to_string(source_input_to_mesh.size()) + " source vertices");
+  // read_input() splits a non-manifold point into one vertex per fan: the copies, which no file
+  // point designates, take the image of the vertex at the same position
+  const std::vector<typename Map::vertex_descriptor> sv(vertices(source).begin(), vertices(source).end());
+  auto key = [&](std::size_t s) {
+    const auto& p = get(CGAL::vertex_point, source, sv[s]);
+    return std::array<double, 3>{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+  };
+  std::map<std::array<double, 3>, std::size_t> covered;
+  for (std::size_t s = 0; s < done.size(); ++s)
+    if (done[s])
+      covered.emplace(key(s), s);
+  for (std::size_t s = 0; s < done.size(); ++s)
+    if (!done[s]) {
+      const auto it = covered.find(key(s));
+      if (it == covered.end())
+        throw Input_error(file, Input_problem::unreadable_file,
+                          "no line gives the image of source mesh vertex " + std::to_string(s));
+      images[s] = images[it->second];
+    }
+  return Map(source, target, std::move(images));
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief reads a map file whose ids are the meshes' own vertex indices (`vertices()` order):
+/// `read_surface_map()` with identity id vectors.
+/// \throws Input_error when the file cannot be opened or a line is wrong (see above)
+template <class TriangleMesh>
+Surface_map<TriangleMesh> read_surface_map(const std::string& file, const TriangleMesh& source,
+                                           const TriangleMesh& target)
+{
+  std::ifstream in(file);
+  if (!in)
+    throw Input_error(file, Input_problem::missing_file, "cannot open the map file");
+  std::vector<std::size_t> s(num_vertices(source)), t(num_vertices(target));
+  for (std::size_t i = 0; i < s.size(); ++i)
+    s[i] = i;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    t[i] = i;
+  return read_surface_map(in, source, target, s, t, file);
+}
+
+namespace internal {
+
+// One distance to measure: from ground-truth target vertex `from` to the image of pair `pair`.
+struct Evaluation_query
+{
+  std::size_t pair;
+  bool mirror;
+};
+
+// The distinct target vertices the distances are measured from (targets and known mirrors), in
+// increasing order, with the queries of each.
+inline void group_queries(const Ground_truth& gt, std::size_t number_of_source_vertices,
+                          std::size_t number_of_target_vertices, bool with_mirrors,
+                          std::vector<std::size_t>& sources,
+                          std::vector<std::vector<Evaluation_query>>& queries)
+{
+  std::vector<std::pair<std::size_t, Evaluation_query>> all;
+  for (std::size_t k = 0; k < gt.size(); ++k) {
+    const Ground_truth_pair& p = gt.pairs[k];
+    if (p.source >= number_of_source_vertices || p.target >= number_of_target_vertices)
+      throw std::out_of_range("correspondence_errors: ground-truth pair " + std::to_string(k) +
+                              " refers to a vertex outside the meshes");
+    all.push_back({p.target, {k, false}});
+    if (with_mirrors && p.mirror != Ground_truth_pair::no_vertex && p.mirror != p.target) {
+      if (p.mirror >= number_of_target_vertices)
+        throw std::out_of_range("correspondence_errors: mirror of pair " + std::to_string(k) +
+                                " is outside the target");
+      all.push_back({p.mirror, {k, true}});
+    }
+  }
+  std::stable_sort(all.begin(), all.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  sources.clear();
+  queries.clear();
+  for (const auto& a : all) {
+    if (sources.empty() || sources.back() != a.first) {
+      sources.push_back(a.first);
+      queries.emplace_back();
+    }
+    queries.back().push_back(a.second);
+  }
+}
+
+// Fills the per-pair errors from the distances of every query (`plain[k]`, `mirror[k]`).
+inline Correspondence_errors finish_errors(const Ground_truth& gt, const std::vector<double>& plain,
+                                           const std::vector<double>& mirror, double area)
+{
+  Correspondence_errors out;
+  out.sqrt_target_area = std::sqrt(area);
+  out.errors.resize(gt.size());
+  for (std::size_t k = 0; k < gt.size(); ++k)
+    out.errors[k] = plain[k] / out.sqrt_target_area;
+  if (gt.has_symmetry()) {
+    out.flip_tolerant_errors = out.errors;
+    for (std::size_t k = 0; k < gt.size(); ++k)
+      if (gt.pairs[k].mirror != Ground_truth_pair::no_vertex)
+        out.flip_tolerant_errors[k] = (std::min)(out.errors[k], mirror[k] / out.sqrt_target_area);
+  }
+  return out;
+}
+
+template <class TriangleMesh>
+std::array<std::size_t, 3> image_corners(const Surface_map<TriangleMesh>& map, std::size_t i)
+{
+  const TriangleMesh& tm = map.target_mesh();
+  const auto h = halfedge(map.image(i).first, tm);
+  return {{map.target_index(source(h, tm)), map.target_index(target(h, tm)),
+           map.target_index(target(next(h, tm), tm))}};
+}
+
+template <class TriangleMesh>
+double target_area(const Surface_map<TriangleMesh>& map)
+{
+  const TriangleMesh& tm = map.target_mesh();
+  double area = 0;
+  for (auto f : faces(tm)) {
+    const auto h = halfedge(f, tm);
+    area += std::sqrt(CGAL::to_double(CGAL::squared_area(get(CGAL::vertex_point, tm, source(h, tm)),
+                                                         get(CGAL::vertex_point, tm, target(h, tm)),
+                                                         get(CGAL::vertex_point, tm, target(next(h, tm), tm)))));
+  }
+  return area;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief the errors of `map` on the pairs of `gt`, with heat-method distances from a solver
+/// already built on the target (to evaluate several maps onto one target, factor once).
+///
+/// For every distinct target vertex `q` of the pairs (and every known mirror), one distance field
+/// is solved (in parallel, in batches, so memory stays a few dozen fields) and interpolated
+/// barycentrically at the images; the result does not depend on the number of threads.
+/// \param map the map; its target is the mesh of `solver`
+/// \param gt pairs of source and target vertex indices (indices of `vertices()` order, see
+///        `to_mesh_vertices()` for files read by `read_input()`)
+/// \param solver a heat-method solver on `map.target_mesh()`
+/// \throws std::out_of_range when a pair refers to a vertex outside the meshes
+template <class TriangleMesh, class Mode, class VPM, class Implementation>
+Correspondence_errors
+correspondence_errors(const Surface_map<TriangleMesh>& map, const Ground_truth& gt,
+                      const Geodesic_distance_solver<TriangleMesh, Mode, VPM, Implementation>& solver)
+{
+  if (&solver.triangle_mesh() != &map.target_mesh())
+    throw std::invalid_argument("correspondence_errors: the solver is not built on the map's target");
+  const std::size_t nt = solver.number_of_vertices();
+  std::vector<std::size_t> sources;
+  std::vector<std::vector<internal::Evaluation_query>> queries;
+  internal::group_queries(gt, map.size(), nt, true, sources, queries);
+
+  std::vector<double> plain(gt.size(), 0.0), mirror(gt.size(), 0.0);
+  const std::size_t batch = 32;
+  for (std::size_t b = 0; b < sources.size(); b += batch) {
+    const std::size_t e = (std::min)(sources.size(), b + batch);
+    std::vector<std::size_t> ids;
+    for (std::size_t s = b; s < e; ++s)
+      ids.push_back(solver.index(map.target_vertex(sources[s])));
+    const auto fields = solver.distances_from_many_indices(ids);
+    for (std::size_t s = b; s < e; ++s) {
+      const auto& field = fields[s - b];
+      for (const internal::Evaluation_query& q : queries[s]) {
+        const std::size_t i = gt.pairs[q.pair].source;
+        const auto c = internal::image_corners(map, i);
+        const auto& w = map.image(i).second;
+        double d = 0;
+        for (int k = 0; k < 3; ++k)
+          d += CGAL::to_double(w[k]) * field[solver.index(map.target_vertex(c[k]))];
+        (q.mirror ? mirror : plain)[q.pair] = (std::max)(0.0, d);
+      }
+    }
+  }
+  return internal::finish_errors(gt, plain, mirror, solver.total_area());
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief the errors of `map` on the pairs of `gt` with heat-method geodesics: builds a
+/// `Geodesic_distance_solver` on the target (one factorisation) and calls the overload above.
+template <class TriangleMesh>
+Correspondence_errors correspondence_errors(const Surface_map<TriangleMesh>& map, const Ground_truth& gt,
+                                            Heat_method_geodesics)
+{
+  const Geodesic_distance_solver<TriangleMesh> solver(map.target_mesh());
+  return correspondence_errors(map, gt, solver);
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief the errors of `map` on the pairs of `gt` with the default metric, heat-method geodesics.
+template <class TriangleMesh>
+Correspondence_errors correspondence_errors(const Surface_map<TriangleMesh>& map, const Ground_truth& gt)
+{
+  return correspondence_errors(map, gt, Heat_method_geodesics());
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief the errors of `map` on the pairs of `gt` with edge-graph Dijkstra distances (the
+/// metric of the benchmark's baseline figures, see `Edge_graph_dijkstra`).
+///
+/// One Dijkstra per distinct target vertex `q` (and known mirror), run in parallel, each stopped
+/// once the corners of the images it serves are settled, so a good map costs little more than
+/// reading it. The result does not depend on the number of threads.
+/// \throws std::out_of_range when a pair refers to a vertex outside the meshes
+template <class TriangleMesh>
+Correspondence_errors correspondence_errors(const Surface_map<TriangleMesh>& map, const Ground_truth& gt,
+                                            Edge_graph_dijkstra)
+{
+  const TriangleMesh& tm = map.target_mesh();
+  const std::size_t nt = num_vertices(tm);
+  std::vector<std::array<double, 3>> points(nt);
+  for (std::size_t j = 0; j < nt; ++j) {
+    const auto& p = get(CGAL::vertex_point, tm, map.target_vertex(j));
+    points[j] = {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> edge_list;
+  for (auto e : edges(tm))
+    edge_list.emplace_back(map.target_index(source(e, tm)), map.target_index(target(e, tm)));
+  const internal::Edge_graph graph(nt, edge_list, points);
+
+  std::vector<std::size_t> sources;
+  std::vector<std::vector<internal::Evaluation_query>> queries;
+  internal::group_queries(gt, map.size(), nt, true, sources, queries);
+
+  std::vector<double> plain(gt.size(), 0.0), mirror(gt.size(), 0.0);
+  tbb::enumerable_thread_specific<internal::Edge_graph::Workspace> workspaces;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sources.size(), 1),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+    internal::Edge_graph::Workspace& ws = workspaces.local();
+    for (std::size_t s = r.begin(); s != r.end(); ++s) {
+      std::vector<std::size_t> wanted;
+      for (const internal::Evaluation_query& q : queries[s])
+        for (std::size_t c : internal::image_corners(map, gt.pairs[q.pair].source))
+          wanted.push_back(c);
+      graph.run(sources[s], wanted, ws);
+      // each query writes its own slot: no dependence on scheduling
+      for (const internal::Evaluation_query& q : queries[s]) {
+        const std::size_t i = gt.pairs[q.pair].source;
+        const auto c = internal::image_corners(map, i);
+        const auto x = map.image_point(i);
+        double best = std::numeric_limits<double>::infinity();
+        for (int k = 0; k < 3; ++k) {
+          const double e = std::sqrt(CGAL::to_double(CGAL::squared_distance(x, get(CGAL::vertex_point, tm, map.target_vertex(c[k])))));
+          best = (std::min)(best, ws.distance[c[k]] + e);
+        }
+        (q.mirror ? mirror : plain)[q.pair] = best;
+      }
+    }
+  });
+  return internal::finish_errors(gt, plain, mirror, internal::target_area(map));
+}
+
+} // namespace Symmetry_axis_correspondence
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_AXIS_CORRESPONDENCE_EVALUATE_CORRESPONDENCE_H

@@ -1,0 +1,165 @@
+// Copyright (c) 2026 The Symmetry_axis_correspondence authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_CYCLIC_DTW_H
+#define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_CYCLIC_DTW_H
+
+// Dynamic time warping of Eq. 5 of Liu, Kim, Funkhouser (SGP 2012) between a string A and every
+// rotation of a cyclic string B:
+//   D(i, j) = min( D(i-1, j-1) + g(a_i, b_j),
+//                  D(i-1, j)   + min(g(a_i, b_j), gap),
+//                  D(i, j-1)   + min(g(a_i, b_j), gap) ),   D(i, 0) = i gap, D(0, j) = j gap.
+// Fixing the cut of A and trying every cut of B gives the cyclic optimum (Maes 1990). The costs
+// are given as a "doubled" matrix: row i holds g(a_i, b_{m mod nb}) for m = 0 .. 2 nb + lanes,
+// so that rotation s reads row i from column s on, and `lanes` consecutive rotations read
+// consecutive columns: they are computed together, each lane an independent recurrence, which
+// breaks the serial dependency of the row scan and lets the compiler vectorise.
+// min(x + m, y + m) == min(x, y) + m exactly in IEEE arithmetic (rounding is monotonic), so the
+// lane kernel and the scalar traceback compute bit-identical values. The table is in single
+// precision: twice the lanes per SSE instruction (the kernel is 2x faster), and a sum of a few
+// hundred costs of order 1 keeps about 6 significant digits, far below the differences that
+// decide an alignment.
+
+#include <algorithm>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_axis_correspondence {
+namespace internal {
+
+// 16 rotations at a time: with 8, GCC -O3 vectorises only part of the cell update (1.2 ns per
+// cell and rotation on the benchmark machine); with 16 the whole loop (0.35-0.45 ns); with 32,
+// register pressure makes it slower again (0.6-0.7 ns).
+constexpr std::size_t dtw_lanes = 16;
+
+// Row-major doubled cost matrix of a string of `na` against the cyclic string of `nb`.
+struct Doubled_costs
+{
+  std::size_t na = 0, nb = 0, width = 0;
+  std::vector<float> values; // na x width
+
+  Doubled_costs() = default;
+  Doubled_costs(std::size_t na_, std::size_t nb_)
+    : na(na_), nb(nb_), width(2 * nb_ + dtw_lanes), values(na_ * width)
+  {}
+  // the cost of a_i against the rotated b at position j for rotation s
+  float at(std::size_t i, std::size_t j, std::size_t s) const { return values[i * width + s + j]; }
+  // fills the columns m >= nb by periodicity once the first nb columns of every row are set
+  void wrap()
+  {
+    for (std::size_t i = 0; i < na; ++i)
+      for (std::size_t m = nb; m < width; ++m)
+        values[i * width + m] = values[i * width + (m % nb)];
+  }
+};
+
+// D(na, nb) for the rotations s0 .. s0 + dtw_lanes - 1 (lanes past nb - 1 are garbage).
+// `result` receives dtw_lanes values.
+// `buffer` is scratch space of 2 (nb + 1) dtw_lanes floats.
+inline void dtw_lane_block(const Doubled_costs& c, std::size_t s0, double gap_cost, double* result,
+                           std::vector<float>& buffer)
+{
+  constexpr std::size_t L = dtw_lanes;
+  const std::size_t nb = c.nb;
+  const float gap = float(gap_cost);
+  buffer.resize(2 * (nb + 1) * L);
+  float* prev = buffer.data();
+  float* cur = prev + (nb + 1) * L;
+  for (std::size_t j = 0; j <= nb; ++j)
+    for (std::size_t k = 0; k < L; ++k)
+      prev[j * L + k] = float(j) * gap;
+  for (std::size_t i = 1; i <= c.na; ++i) {
+    const float* row = c.values.data() + (i - 1) * c.width + s0;
+    // the running row values stay in a local array (registers): no aliasing with the tables
+    float left[L];
+    for (std::size_t k = 0; k < L; ++k)
+      left[k] = cur[k] = float(i) * gap;
+    for (std::size_t j = 1; j <= nb; ++j) {
+      const float* g = row + (j - 1);
+      const float* diag = prev + (j - 1) * L;
+      const float* up = prev + j * L;
+      for (std::size_t k = 0; k < L; ++k) {
+        const float gk = g[k];
+        const float m = gk < gap ? gk : gap;
+        const float a = diag[k] + gk;
+        const float u = up[k] < left[k] ? up[k] : left[k];
+        const float b = u + m;
+        left[k] = a < b ? a : b;
+      }
+      float* out = cur + j * L;
+      for (std::size_t k = 0; k < L; ++k)
+        out[k] = left[k];
+    }
+    std::swap(prev, cur);
+  }
+  for (std::size_t k = 0; k < L; ++k)
+    result[k] = prev[nb * L + k];
+}
+
+// One step of an optimal alignment path: (i, j) 0-based positions in A and in the rotated B,
+// and whether the step pairs them (true) or leaves one of them unmatched (a gap).
+struct Dtw_step
+{
+  std::size_t i, j;
+  bool match;
+};
+
+// The full table and an optimal path for rotation s, in increasing order. The cost is the
+// same value as the lane kernel's.
+inline double dtw_traceback(const Doubled_costs& c, std::size_t s, double gap_cost,
+                            std::vector<Dtw_step>& path)
+{
+  const std::size_t na = c.na, nb = c.nb, w = nb + 1;
+  const float gap = float(gap_cost);
+  std::vector<float> d((na + 1) * w);
+  for (std::size_t j = 0; j <= nb; ++j)
+    d[j] = float(j) * gap;
+  for (std::size_t i = 1; i <= na; ++i) {
+    d[i * w] = float(i) * gap;
+    for (std::size_t j = 1; j <= nb; ++j) {
+      const float gk = c.at(i - 1, j - 1, s);
+      const float m = gk < gap ? gk : gap;
+      const float a = d[(i - 1) * w + j - 1] + gk;
+      const float up = d[(i - 1) * w + j], left = d[i * w + j - 1];
+      const float b = (up < left ? up : left) + m;
+      d[i * w + j] = a < b ? a : b;
+    }
+  }
+  path.clear();
+  std::size_t i = na, j = nb;
+  while (i > 0 || j > 0) {
+    if (i == 0) {
+      path.push_back({0, --j, false});
+      continue;
+    }
+    if (j == 0) {
+      path.push_back({--i, 0, false});
+      continue;
+    }
+    const float gk = c.at(i - 1, j - 1, s);
+    const float m = gk < gap ? gk : gap;
+    const float here = d[i * w + j];
+    const float up = d[(i - 1) * w + j], left = d[i * w + j - 1];
+    if (d[(i - 1) * w + j - 1] + gk == here) {
+      path.push_back({i - 1, j - 1, true});
+      --i;
+      --j;
+    } else if (up <= left && up + m == here) {
+      path.push_back({i - 1, j - 1, gk <= gap}); // a_i paired again with b_j, or left out
+      --i;
+    } else {
+      path.push_back({i - 1, j - 1, gk <= gap});
+      --j;
+    }
+  }
+  std::reverse(path.begin(), path.end());
+  return d[na * w + nb];
+}
+
+} // namespace internal
+} // namespace Symmetry_axis_correspondence
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_CYCLIC_DTW_H

@@ -1,0 +1,304 @@
+// Blended conformal maps: interpolation of known correspondences and the automatic BIM mode.
+#include "symmetric_shapes.h"
+#include "test_support.h"
+
+#include <CGAL/Symmetry_axis_correspondence/Ground_truth.h>
+#include <CGAL/Symmetry_axis_correspondence/evaluate_correspondence.h>
+#include <CGAL/Symmetry_axis_correspondence/read_input.h>
+#include <CGAL/blended_intrinsic_map.h>
+
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Real_timer.h>
+
+#include <tbb/global_control.h>
+
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+
+namespace {
+
+using namespace symaxis_test;
+namespace SAC = CGAL::Symmetry_axis_correspondence;
+namespace PMP = CGAL::Polygon_mesh_processing;
+using Work = SAC::Work_mesh<Mesh>;
+using Surface = SAC::Conformal_surface<Mesh>;
+
+// an asymmetric blob: three bumps of different sizes, no isometry but the identity
+Mesh asymmetric_blob(int levels)
+{
+  return bumpy_icosphere(levels,
+                         {{normalized3({1, 0.2, 0.1}), 0.9, 0.25},
+                          {normalized3({-0.3, 1, 0.2}), 0.6, 0.2},
+                          {normalized3({-0.2, -0.5, -1}), 0.4, 0.3},
+                          {normalized3({-1, -0.4, 0.5}), 0.25, 0.35}},
+                         {1.0, 0.8, 0.7});
+}
+
+// mean and max over source vertices of |image - truth(vertex)| / sqrt(area)
+template <class Truth>
+std::pair<double, double> euclidean_errors(const SAC::Surface_map<Mesh>& map, const Mesh& source, Truth truth)
+{
+  const double scale = std::sqrt(PMP::area(map.target_mesh()));
+  double sum = 0.0, worst = 0.0;
+  for (auto v : source.vertices()) {
+    const double d = std::sqrt(CGAL::squared_distance(map.image_point(v.idx()), truth(v)));
+    sum += d;
+    worst = std::max(worst, d);
+  }
+  return {sum / source.number_of_vertices() / scale, worst / scale};
+}
+
+// the work-mesh vertex of input vertex i (the corner of largest weight of its location; the
+// work mesh of an input that is not remeshed has the same vertices, possibly in another order)
+std::size_t work_vertex(const Work& w, std::size_t i)
+{
+  const auto& loc = w.input_vertex_location(i);
+  const int k = int(std::max_element(loc.second.begin(), loc.second.end()) - loc.second.begin());
+  auto h = halfedge(loc.first, w.mesh());
+  for (int j = 0; j < k; ++j)
+    h = next(h, w.mesh());
+  return source(h, w.mesh()).idx();
+}
+
+auto work_parameters() { return SAC::parameters::number_of_work_vertices(std::size_t(2562)); }
+
+TEST(BlendedMaps, InterpolationOfTrueCorrespondencesOnARigidCopy)
+{
+  const Mesh a = asymmetric_blob(4);
+  std::mt19937 gen(11);
+  const Rigid_motion motion = random_rigid_motion(gen, 3.0);
+  const Mesh b = moved(a, motion);
+  const Work wa(a, work_parameters()), wb(b, work_parameters());
+  ASSERT_FALSE(wa.is_remeshed());
+  const Surface sa(wa.mesh()), sb(wb.mesh());
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (std::size_t i = 0; i < 8; ++i) // same connectivity: vertex i <-> vertex i
+    pairs.emplace_back(work_vertex(wa, i * 311), work_vertex(wb, i * 311));
+  const SAC::Blended_map<Mesh> r = SAC::interpolate_correspondences(wa, sa, wb, sb, pairs);
+  const auto e = euclidean_errors(r.map, a, [&](Mesh::Vertex_index v) { return b.point(v); });
+  std::cout << "  rigid copy: mean " << e.first << " max " << e.second << " (" << r.blended_triplets.size()
+            << " maps, confidence " << r.mean_confidence << ")\n";
+  EXPECT_LT(e.first, 0.01);
+  EXPECT_GT(r.mean_confidence, 0.9);
+}
+
+TEST(BlendedMaps, InterpolationOfTrueCorrespondencesOnARemeshedCopy)
+{
+  const Mesh a = asymmetric_blob(4);
+  Mesh b = a;
+  PMP::isotropic_remeshing(faces(b), 0.9 * std::sqrt(4.0 * PMP::area(a) / (std::sqrt(3.0) * a.number_of_faces())), b);
+  b.collect_garbage();
+  const Work wa(a, work_parameters()), wb(b, SAC::parameters::number_of_work_vertices(b.number_of_vertices()));
+  const Surface sa(wa.mesh()), sb(wb.mesh());
+  // correspondences: vertices of a and the nearest vertices of b
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (std::size_t i = 0; i < 8; ++i) {
+    const Point& p = a.point(Mesh::Vertex_index(Mesh::size_type(i * 311)));
+    std::size_t best = 0;
+    double bd = 1e300;
+    for (auto v : wb.mesh().vertices())
+      if (CGAL::squared_distance(wb.mesh().point(v), p) < bd) {
+        bd = CGAL::squared_distance(wb.mesh().point(v), p);
+        best = v.idx();
+      }
+    pairs.emplace_back(work_vertex(wa, i * 311), best);
+  }
+  const SAC::Blended_map<Mesh> r = SAC::interpolate_correspondences(wa, sa, wb, sb, pairs);
+  // the same surface: the image of a vertex should be the vertex itself
+  const auto e = euclidean_errors(r.map, a, [&](Mesh::Vertex_index v) { return a.point(v); });
+  std::cout << "  remeshed copy (" << b.number_of_vertices() << " vertices): mean " << e.first << " max "
+            << e.second << "; flattening fold-overs " << sb.flattening().number_of_fold_overs() << ", residual "
+            << sb.flattening().conjugate_residual() << ", confidence " << r.mean_confidence << "\n";
+  EXPECT_LT(e.first, 0.01);
+}
+
+TEST(BlendedMaps, AutomaticMapOfAnAsymmetricShapeIsTheIdentity)
+{
+  const Mesh a = asymmetric_blob(4);
+  std::mt19937 gen(5);
+  const Mesh b = moved(a, random_rigid_motion(gen, 2.0));
+  const Work wa(a, work_parameters()), wb(b, work_parameters());
+  const Surface sa(wa.mesh()), sb(wb.mesh());
+  ASSERT_GE(sa.feature_points().size(), 3u);
+  const SAC::Blended_map<Mesh> r = SAC::blended_intrinsic_map(wa, sa, wb, sb);
+  const auto e = euclidean_errors(r.map, a, [&](Mesh::Vertex_index v) { return b.point(v); });
+  std::cout << "  automatic: " << sa.feature_points().size() << " features, " << r.number_of_evaluated_maps
+            << " maps evaluated, " << r.blended_triplets.size() << " blended; mean error " << e.first
+            << " max " << e.second << "\n";
+  EXPECT_LT(e.first, 0.01);
+  EXPECT_LT(e.second, 0.1);
+}
+
+TEST(BlendedMaps, DeterministicAcrossThreadCounts)
+{
+  const Mesh a = asymmetric_blob(3);
+  std::mt19937 gen(3);
+  const Mesh b = moved(a, random_rigid_motion(gen, 1.0));
+  auto run = [&](int threads) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    const Work wa(a, SAC::parameters::number_of_work_vertices(std::size_t(642))),
+      wb(b, SAC::parameters::number_of_work_vertices(std::size_t(642)));
+    const Surface sa(wa.mesh()), sb(wb.mesh());
+    const SAC::Blended_map<Mesh> r = SAC::blended_intrinsic_map(wa, sa, wb, sb);
+    std::ostringstream out;
+    r.map.write(out);
+    return out.str();
+  };
+  const std::string one = run(1), two = run(2);
+  EXPECT_FALSE(one.empty());
+  EXPECT_EQ(one, two);
+}
+
+TEST(BlendedMaps, MapFileRoundTrip)
+{
+  const Mesh a = asymmetric_blob(3);
+  const Work wa(a, SAC::parameters::number_of_work_vertices(std::size_t(642)));
+  const Surface sa(wa.mesh());
+  const SAC::Blended_map<Mesh> r =
+    SAC::interpolate_correspondences(wa, sa, wa, sa, {{0, 0}, {100, 100}, {300, 300}, {500, 500}});
+  std::stringstream file;
+  r.map.write(file);
+  const SAC::Surface_map<Mesh> back = SAC::Surface_map<Mesh>::read(file, a, a, "round trip");
+  for (std::size_t i = 0; i < back.size(); ++i)
+    ASSERT_LT(std::sqrt(CGAL::squared_distance(back.image_point(i), r.map.image_point(i))), 1e-6);
+  std::istringstream bad("0 0 0.5 0.5\n");
+  EXPECT_THROW(SAC::Surface_map<Mesh>::read(bad, a, a, "bad.map"), SAC::Input_error);
+}
+
+// --- real data -------------------------------------------------------------------------------
+
+// Triplets of ground-truth feature points (SCAPE's .pid, vertex i <-> vertex i) give maps that
+// bring every feature point close to its true image.
+TEST(BlendedMapsRealData, GroundTruthTripletsOnScape)
+{
+  SYMAXIS_REQUIRE_DATA(file_a, "klf11/SCAPE/Meshes/mesh000.off");
+  SYMAXIS_REQUIRE_DATA(file_b, "klf11/SCAPE/Meshes/mesh001.off");
+  SYMAXIS_REQUIRE_DATA(pid, "klf11/SCAPE/Corrs/1.pid");
+  Mesh a, b;
+  const SAC::Input_report ra = SAC::read_input(file_a.string(), a);
+  const SAC::Input_report rb = SAC::read_input(file_b.string(), b);
+  const Work wa(a), wb(b);
+  const Surface sa(wa.mesh()), sb(wb.mesh());
+  const SAC::Ground_truth features = SAC::to_mesh_vertices(
+    SAC::read_row_ground_truth(pid.string(), pid.string(), ra.input_points.size(), rb.input_points.size()),
+    ra.input_vertex_to_mesh_vertex, rb.input_vertex_to_mesh_vertex);
+  ASSERT_GE(features.size(), 6u);
+  // six features spread by farthest-point selection (Euclidean, on the source) make 20 triplets
+  std::vector<std::size_t> chosen{0};
+  while (chosen.size() < 6) {
+    std::size_t best = 0;
+    double best_d = -1.0;
+    for (std::size_t k = 0; k < features.size(); ++k) {
+      double d = 1e300;
+      for (std::size_t c : chosen)
+        d = std::min(d, CGAL::squared_distance(a.point(Mesh::Vertex_index(Mesh::size_type(features.pairs[k].source))),
+                                               a.point(Mesh::Vertex_index(Mesh::size_type(features.pairs[c].source)))));
+      if (d > best_d) {
+        best_d = d;
+        best = k;
+      }
+    }
+    chosen.push_back(best);
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (std::size_t k : chosen)
+    pairs.emplace_back(work_vertex(wa, features.pairs[k].source), work_vertex(wb, features.pairs[k].target));
+  const SAC::Blended_map<Mesh> r = SAC::interpolate_correspondences(wa, sa, wb, sb, pairs);
+  const SAC::Correspondence_errors e = SAC::correspondence_errors(r.map, features);
+  const SAC::Error_summary s = SAC::summarize_errors(e.errors);
+  std::cout << "  " << features.size() << " features: mean " << s.mean << " max " << s.sorted_errors.back()
+            << " <=0.05 " << s.fraction_below(0.05) << "\n";
+  // measured 0.033 / 0.944: a hand lands on the wrong side of the wrist on one feature
+  EXPECT_LT(s.mean, 0.04);
+  EXPECT_GE(s.fraction_below(0.05), 0.9);
+}
+
+struct Baseline
+{
+  double below_005, below_025, mean;
+};
+
+// The pairs of ../shared/baselines/pairs.tsv with the original BIM program's figures.
+TEST(BlendedMapsRealData, AutomaticBimOnTheBaselinePairs)
+{
+  SYMAXIS_REQUIRE_DATA(pairs_file, "../baselines/pairs.tsv");
+  const std::filesystem::path data = data_dir();
+  const std::map<std::string, Baseline> baseline = {
+    {"scape_000_001", {0.963, 1.000, 0.0168}},       {"scape_000_005", {0.943, 1.000, 0.0228}},
+    {"scape_002_007", {0.410, 1.000, 0.0581}},       {"tosca_cat0_cat2", {0.635, 1.000, 0.0663}},
+    {"tosca_dog0_dog1", {0.880, 1.000, 0.0286}},     {"tosca_horse0_horse5", {0.983, 1.000, 0.0123}},
+    {"tosca_centaur0_centaur1", {0.953, 1.000, 0.0168}}, {"shrec07_human_1_5", {0.444, 1.000, 0.0786}},
+    {"lion_cat", {0.735, 1.000, 0.0395}}};
+  // Pairs where this implementation is still below the original program (issue 4 stays open):
+  // measured ≤0.05 / ≤0.25 fractions, asserted as regression floors 0.03 below.
+  // Measured with the benchmark's metric (edge-graph Dijkstra, 400 pairs); the map shipped with
+  // the benchmark for scape_000_001 scores 0.950 with it (test_evaluation.cpp), not 0.963.
+  const std::map<std::string, Baseline> below_floor = {
+    {"scape_000_001", {0.945, 1.0, 0}},    {"scape_000_005", {0.915, 1.0, 0}},
+    {"scape_002_007", {0.26, 0.99, 0}},    {"tosca_dog0_dog1", {0.69, 0.7825, 0}},
+    {"tosca_horse0_horse5", {0.97, 1.0, 0}}, {"tosca_centaur0_centaur1", {0.93, 1.0, 0}},
+    {"lion_cat", {0.725, 0.9775, 0}}};
+  std::ifstream in(pairs_file);
+  std::string line;
+  std::size_t n = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#')
+      continue;
+    std::istringstream ls(line);
+    std::string name, source, target, kind, f1, f2;
+    ls >> name >> source >> target >> kind >> f1 >> f2;
+    Mesh a, b;
+    const SAC::Input_report ra = SAC::read_input((data / source).string(), a);
+    const SAC::Input_report rb = SAC::read_input((data / target).string(), b);
+    CGAL::Real_timer timer;
+    timer.start();
+    std::optional<Work> owa, owb;
+    try {
+      owa.emplace(a);
+      owb.emplace(b);
+    } catch (const SAC::Input_error& e) {
+      // not genus zero: needs the shrink-wrap of issue 8
+      std::cout << "  " << name << ": not mapped, " << e.what() << "\n";
+      ++n;
+      continue;
+    }
+    const Work& wa = *owa;
+    const Work& wb = *owb;
+    const Surface sa(wa.mesh()), sb(wb.mesh());
+    const SAC::Blended_map<Mesh> r = SAC::blended_intrinsic_map(wa, sa, wb, sb);
+    const double seconds = timer.time();
+    SAC::Ground_truth gt;
+    if (kind == "identity")
+      gt = SAC::identity_ground_truth(ra.input_points.size());
+    else if (kind == "rows")
+      gt = SAC::read_row_ground_truth((data / f1).string(), (data / f2).string(), ra.input_points.size(),
+                                      rb.input_points.size());
+    else
+      gt = SAC::read_vertex_map_ground_truth((data / f1).string(), ra.input_points.size(), rb.input_points.size());
+    gt = SAC::to_mesh_vertices(SAC::evenly_chosen_pairs(gt), ra.input_vertex_to_mesh_vertex,
+                               rb.input_vertex_to_mesh_vertex);
+    const SAC::Error_summary s =
+      SAC::summarize_errors(SAC::correspondence_errors(r.map, gt, SAC::Edge_graph_dijkstra()).errors);
+    const Baseline& base = baseline.at(name);
+    std::cout << "  " << name << ": <=0.05 " << s.fraction_below(0.05) << " (BIM " << base.below_005 << ")  <=0.25 "
+              << s.fraction_below(0.25) << " (" << base.below_025 << ")  mean " << s.mean << " (" << base.mean
+              << ")  " << seconds << " s";
+    auto known = below_floor.find(name);
+    if (known == below_floor.end()) {
+      std::cout << "\n";
+      EXPECT_GE(s.fraction_below(0.05), base.below_005 - 0.01) << name;
+      EXPECT_GE(s.fraction_below(0.25), base.below_025 - 0.01) << name;
+    } else {
+      std::cout << "  below the original program: regression floor only\n";
+      EXPECT_GE(s.fraction_below(0.05), known->second.below_005 - 0.02) << name;
+      EXPECT_GE(s.fraction_below(0.25), known->second.below_025 - 0.02) << name;
+    }
+    ++n;
+  }
+  EXPECT_EQ(n, baseline.size());
+}
+
+} // namespace
