@@ -46,7 +46,8 @@ def main():
             p = subprocess.run(["/usr/bin/time", "-f", "%e %M", a.symaxis, "map", A, B, "--method", "bim", "--out", out],
                                capture_output=True, text=True)
             if p.returncode != 0:
-                failed = p.stderr.strip().splitlines()[-2] if p.stderr.strip() else "exit %d" % p.returncode
+                msgs = [l for l in p.stderr.splitlines() if "error" in l]
+                failed = msgs[0].split("error: ")[-1] if msgs else "exit %d" % p.returncode
                 break
             wall, mem = p.stderr.strip().splitlines()[-1].split()
             walls.append(float(wall)); mems.append(int(mem) / 1024.0)
