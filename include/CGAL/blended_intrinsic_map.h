@@ -56,9 +56,6 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(agreement_radius)
 /// disagree with the set and still join it (default 0.05).
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_disagreement)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Normalised similarity two maps need to join one consistent set (default 0.7).
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(consistency_threshold)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Rounds of neighbour averaging of each map's confidence before blending (default 10).
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(confidence_smoothing_iterations)
 
@@ -103,9 +100,6 @@ struct Blended_map
 };
 
 namespace internal {
-
-template <class TriangleMesh>
-using Surface_conformal_map = Conformal_map<TriangleMesh>;
 
 // The dense map on the input vertices of `a` from blended conformal maps between the work meshes.
 template <class TriangleMesh, class NamedParameters>
@@ -241,11 +235,6 @@ inline std::vector<std::size_t> decreasing_order(const std::vector<double>& valu
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{0.05}
 ///   \cgalParamNEnd
-///   \cgalParamNBegin{consistency_threshold}
-///     \cgalParamDescription{normalised similarity a map needs with every member of a set to join it}
-///     \cgalParamType{`double`}
-///     \cgalParamDefault{0.7}
-///   \cgalParamNEnd
 ///   \cgalParamNBegin{confidence_smoothing_iterations}
 ///     \cgalParamDescription{rounds of neighbour averaging of each map's confidence before blending}
 ///     \cgalParamType{`std::size_t`}
@@ -270,7 +259,6 @@ Blended_map<TriangleMesh> blended_intrinsic_map(const Work_mesh<TriangleMesh>& a
   const std::size_t max_blended = static_cast<std::size_t>(
     choose_parameter(get_parameter(np, internal_np::maximum_number_of_blended_maps), std::size_t(25)));
   const double radius = choose_parameter(get_parameter(np, internal_np::consistency_radius), 0.05);
-  const double tau = choose_parameter(get_parameter(np, internal_np::consistency_threshold), 0.7);
 
   Blended_map<TriangleMesh> out(a.input_mesh(), b.input_mesh());
   CGAL::Real_timer timer;
@@ -350,12 +338,9 @@ Blended_map<TriangleMesh> blended_intrinsic_map(const Work_mesh<TriangleMesh>& a
     choose_parameter(get_parameter(np, internal_np::agreement_radius), 0.2) * std::sqrt(sb.area());
   const double max_disagreement = choose_parameter(get_parameter(np, internal_np::maximum_disagreement), 0.05);
   std::vector<std::size_t> best_set;
-  const internal::Consistent_set_selection consistent =
-    internal::select_consistent_maps(top, sample_weights, radius * std::sqrt(sb.area()), tau, 3, 1);
   std::vector<std::size_t> seeds;
-  for (const std::vector<std::size_t>& first : consistent.per_eigenvector)
-    if (!first.empty())
-      seeds.push_back(order[first.front()]);
+  for (std::size_t first : internal::consistency_seeds(top, sample_weights, radius * std::sqrt(sb.area()), 3))
+    seeds.push_back(order[first]);
   for (std::size_t k = 0; k < order.size() && k < 10; ++k)
     seeds.push_back(order[k]);
   // the sets are told apart by their coverage less the isometric distortion of their blend on

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstddef>
 #include <iomanip>
+#include <map>
 #include <istream>
 #include <limits>
 #include <ostream>
@@ -25,6 +26,16 @@
 
 namespace CGAL {
 namespace Symmetry_axis_correspondence {
+
+template <class TriangleMesh>
+class Surface_map;
+
+template <class TriangleMesh>
+Surface_map<TriangleMesh> read_surface_map(std::istream& in, const TriangleMesh& source,
+                                           const TriangleMesh& target,
+                                           const std::vector<std::size_t>& source_input_to_mesh,
+                                           const std::vector<std::size_t>& target_input_to_mesh,
+                                           const std::string& file = std::string());
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 ///
@@ -199,44 +210,14 @@ public:
   static Surface_map read(std::istream& in, const TriangleMesh& source, const TriangleMesh& target,
                           const std::string& file = std::string())
   {
-    Surface_map map(source, target);
-    std::string line;
-    std::size_t row = 0;
-    std::size_t line_number = 0;
-    while (std::getline(in, line)) {
-      ++line_number;
-      std::istringstream ls(line);
-      std::vector<double> values;
-      double x;
-      while (ls >> x)
-        values.push_back(x);
-      if (!ls.eof())
-        fail(file, Input_problem::unreadable_file, line_number, "is not a list of numbers");
-      if (values.empty())
-        continue;
-      if (row >= map.size())
-        fail(file, Input_problem::unreadable_file, line_number,
-             "is one more than the " + std::to_string(map.size()) + " source vertices");
-      if (values.size() == 1) {
-        const std::size_t v = checked_index(values[0], map.m_target_vertices.size(), file, line_number, "vertex");
-        map.m_images[row] = map.vertex_location(v);
-      } else if (values.size() == 5) {
-        const std::size_t f = checked_index(values[1], map.m_target_faces.size(), file, line_number, "face");
-        const std::array<double, 3> w{values[2], values[3], values[4]};
-        for (double c : w)
-          if (!std::isfinite(c))
-            fail(file, Input_problem::invalid_coordinate, line_number, "has a non-finite weight");
-        map.m_images[row] = Face_location{map.m_target_faces[f], from_face_order(w)};
-      } else
-        fail(file, Input_problem::unreadable_file, line_number,
-             "has " + std::to_string(values.size()) + " numbers, expected 1 or 5");
-      ++row;
-    }
-    if (row != map.size())
-      throw Input_error(file, Input_problem::unreadable_file,
-                        "the map has " + std::to_string(row) + " lines for " +
-                          std::to_string(map.size()) + " source vertices");
-    return map;
+    // the meshes' own ids: identity id vectors for the general reader
+    std::vector<std::size_t> s(static_cast<std::size_t>(std::distance(vertices(source).begin(), vertices(source).end())));
+    std::vector<std::size_t> t(static_cast<std::size_t>(std::distance(vertices(target).begin(), vertices(target).end())));
+    for (std::size_t i = 0; i < s.size(); ++i)
+      s[i] = i;
+    for (std::size_t i = 0; i < t.size(); ++i)
+      t[i] = i;
+    return read_surface_map(in, source, target, s, t, file);
   }
 
   /// the weights of a location's corners in the order of the text format (the order of
@@ -270,23 +251,6 @@ private:
 
   // PMP order (source(h), target(h), target(next(h))) -> face order starting at target(h)
   static std::array<double, 3> to_face_order(const std::array<double, 3>& b) { return {{b[1], b[2], b[0]}}; }
-  static std::array<double, 3> from_face_order(const std::array<double, 3>& w) { return {{w[2], w[0], w[1]}}; }
-
-  [[noreturn]] static void fail(const std::string& file, Input_problem p, std::size_t line,
-                                const std::string& what)
-  {
-    throw Input_error(file, p, "line " + std::to_string(line) + " " + what);
-  }
-
-  static std::size_t checked_index(double value, std::size_t size, const std::string& file,
-                                   std::size_t line, const char* what)
-  {
-    if (!(value >= 0.0) || value != std::floor(value) || value >= static_cast<double>(size))
-      fail(file, Input_problem::index_out_of_range, line,
-           std::string("has ") + what + " index " + std::to_string(value) + " outside [0, " +
-             std::to_string(size) + ")");
-    return static_cast<std::size_t>(value);
-  }
 
   const TriangleMesh* m_source;
   const TriangleMesh* m_target;
@@ -297,6 +261,114 @@ private:
   std::vector<face_descriptor> m_target_faces;
   std::vector<Face_location> m_images;
 };
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief reads a map from `source` to `target` whose vertex ids are those of the files the
+/// meshes were read from by `read_input()`.
+///
+/// The map has one non-blank line per point of the source file, in file order: either one
+/// target vertex id of the target file (the `.map` files of the original BIM program), or
+/// `target_vertex face w0 w1 w2` (the format of `Surface_map::write()`: a face index of `target`
+/// in `faces()` order and the weights of its corners in `vertices_around_face(halfedge(f))`
+/// order; the first number is not used). File points merged by `read_input()` take the image of
+/// the first of them; points no face uses are skipped; the copies `read_input()` makes of a
+/// non-manifold point take the image of that point.
+/// \param in the map text
+/// \param source, target the meshes built by `read_input()`
+/// \param source_input_to_mesh, target_input_to_mesh `Input_report::input_vertex_to_mesh_vertex`
+///        of the two files (identity vectors for meshes indexed as their files)
+/// \param file the name reported in errors
+/// \throws Input_error naming the file and the line of a malformed line or an id out of range,
+///         or when the number of lines is not the number of source file points
+template <class TriangleMesh>
+Surface_map<TriangleMesh> read_surface_map(std::istream& in, const TriangleMesh& source,
+                                           const TriangleMesh& target,
+                                           const std::vector<std::size_t>& source_input_to_mesh,
+                                           const std::vector<std::size_t>& target_input_to_mesh,
+                                           const std::string& file)
+{
+  using Map = Surface_map<TriangleMesh>;
+  using Face_location = typename Map::Face_location;
+  const std::size_t none = std::numeric_limits<std::size_t>::max(); // Input_report::no_vertex
+  const std::vector<typename Map::vertex_descriptor> tv(vertices(target).begin(), vertices(target).end());
+  const std::vector<typename Map::face_descriptor> tf(faces(target).begin(), faces(target).end());
+  auto fail = [&](Input_problem p, std::size_t line, const std::string& what) {
+    throw Input_error(file, p, "line " + std::to_string(line) + " " + what);
+  };
+  auto index = [&](double x, std::size_t bound, std::size_t line, const char* what) {
+    if (!(x >= 0.0) || x != std::floor(x) || x >= double(bound))
+      fail(Input_problem::index_out_of_range, line,
+           std::string("has ") + what + " index " + std::to_string(static_cast<long long>(x)) +
+             " outside [0, " + std::to_string(bound) + ")");
+    return static_cast<std::size_t>(x);
+  };
+  std::vector<Face_location> images(num_vertices(source));
+  std::vector<bool> done(images.size(), false);
+  std::string text;
+  std::size_t line = 0, row = 0;
+  while (std::getline(in, text)) {
+    ++line;
+    std::istringstream ls(text);
+    std::vector<double> v;
+    double x;
+    while (ls >> x)
+      v.push_back(x);
+    if (!ls.eof())
+      fail(Input_problem::unreadable_file, line, "is not a list of numbers");
+    if (v.empty())
+      continue;
+    if (row >= source_input_to_mesh.size())
+      fail(Input_problem::unreadable_file, line,
+           "is one more than the " + std::to_string(source_input_to_mesh.size()) + " source vertices");
+    Face_location loc;
+    if (v.size() == 1) {
+      const std::size_t t = target_input_to_mesh[index(v[0], target_input_to_mesh.size(), line, "vertex")];
+      if (t == none || t >= tv.size())
+        fail(Input_problem::index_out_of_range, line,
+             "maps to target point " + std::to_string(static_cast<long long>(v[0])) + ", which no face uses");
+      loc = CGAL::Polygon_mesh_processing::locate_vertex<double>(tv[t], target);
+    } else if (v.size() == 5) {
+      const std::size_t f = index(v[1], tf.size(), line, "face");
+      for (int k = 2; k < 5; ++k)
+        if (!std::isfinite(v[k]))
+          fail(Input_problem::invalid_coordinate, line, "has a non-finite weight");
+      // face order starts at target(halfedge(f)); PMP's at source(halfedge(f))
+      loc = Face_location{tf[f], {{v[4], v[2], v[3]}}};
+    } else
+      fail(Input_problem::unreadable_file, line,
+           "has " + std::to_string(v.size()) + " numbers, expected 1 or 5");
+    const std::size_t s = source_input_to_mesh[row];
+    if (s != none && s < images.size() && !done[s]) {
+      images[s] = loc;
+      done[s] = true;
+    }
+    ++row;
+  }
+  if (row != source_input_to_mesh.size())
+    throw Input_error(file, Input_problem::unreadable_file,
+                      "the map has " + std::to_string(row) + " lines for " +
+                        std::to_string(source_input_to_mesh.size()) + " source vertices");
+  // read_input() splits a non-manifold point into one vertex per fan: the copies, which no file
+  // point designates, take the image of the vertex at the same position
+  const std::vector<typename Map::vertex_descriptor> sv(vertices(source).begin(), vertices(source).end());
+  auto key = [&](std::size_t s) {
+    const auto& p = get(CGAL::vertex_point, source, sv[s]);
+    return std::array<double, 3>{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+  };
+  std::map<std::array<double, 3>, std::size_t> covered;
+  for (std::size_t s = 0; s < done.size(); ++s)
+    if (done[s])
+      covered.emplace(key(s), s);
+  for (std::size_t s = 0; s < done.size(); ++s)
+    if (!done[s]) {
+      const auto it = covered.find(key(s));
+      if (it == covered.end())
+        throw Input_error(file, Input_problem::unreadable_file,
+                          "no line gives the image of source mesh vertex " + std::to_string(s));
+      images[s] = images[it->second];
+    }
+  return Map(source, target, std::move(images));
+}
 
 } // namespace Symmetry_axis_correspondence
 } // namespace CGAL

@@ -132,113 +132,6 @@ inline void write_error_curve_csv(std::ostream& out, const Error_summary& summar
     out << std::setprecision(6) << p.first << ',' << std::setprecision(9) << p.second << '\n';
 }
 
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// \brief reads a map from `source` to `target` whose vertex ids are those of the files the
-/// meshes were read from by `read_input()`.
-///
-/// The map has one non-blank line per point of the source file, in file order: either one
-/// target vertex id of the target file (the `.map` files of the original BIM program), or
-/// `target_vertex face w0 w1 w2` (the format of `Surface_map::write()`: a face index of `target`
-/// in `faces()` order and the weights of its corners in `vertices_around_face(halfedge(f))`
-/// order; the first number is not used). File points merged by `read_input()` take the image of
-/// the first of them; points no face uses are skipped; the copies `read_input()` makes of a
-/// non-manifold point take the image of that point.
-/// \param in the map text
-/// \param source, target the meshes built by `read_input()`
-/// \param source_input_to_mesh, target_input_to_mesh `Input_report::input_vertex_to_mesh_vertex`
-///        of the two files (identity vectors for meshes indexed as their files)
-/// \param file the name reported in errors
-/// \throws Input_error naming the file and the line of a malformed line or an id out of range,
-///         or when the number of lines is not the number of source file points
-template <class TriangleMesh>
-Surface_map<TriangleMesh> read_surface_map(std::istream& in, const TriangleMesh& source,
-                                           const TriangleMesh& target,
-                                           const std::vector<std::size_t>& source_input_to_mesh,
-                                           const std::vector<std::size_t>& target_input_to_mesh,
-                                           const std::string& file = std::string())
-{
-  using Map = Surface_map<TriangleMesh>;
-  using Face_location = typename Map::Face_location;
-  const std::size_t none = std::numeric_limits<std::size_t>::max(); // Input_report::no_vertex
-  const std::vector<typename Map::vertex_descriptor> tv(vertices(target).begin(), vertices(target).end());
-  const std::vector<typename Map::face_descriptor> tf(faces(target).begin(), faces(target).end());
-  auto fail = [&](Input_problem p, std::size_t line, const std::string& what) {
-    throw Input_error(file, p, "line " + std::to_string(line) + " " + what);
-  };
-  auto index = [&](double x, std::size_t bound, std::size_t line, const char* what) {
-    if (!(x >= 0.0) || x != std::floor(x) || x >= double(bound))
-      fail(Input_problem::index_out_of_range, line,
-           std::string("has ") + what + " index " + std::to_string(static_cast<long long>(x)) +
-             " outside [0, " + std::to_string(bound) + ")");
-    return static_cast<std::size_t>(x);
-  };
-  std::vector<Face_location> images(num_vertices(source));
-  std::vector<bool> done(images.size(), false);
-  std::string text;
-  std::size_t line = 0, row = 0;
-  while (std::getline(in, text)) {
-    ++line;
-    std::istringstream ls(text);
-    std::vector<double> v;
-    double x;
-    while (ls >> x)
-      v.push_back(x);
-    if (!ls.eof())
-      fail(Input_problem::unreadable_file, line, "is not a list of numbers");
-    if (v.empty())
-      continue;
-    if (row >= source_input_to_mesh.size())
-      fail(Input_problem::unreadable_file, line,
-           "is one more than the " + std::to_string(source_input_to_mesh.size()) + " source vertices");
-    Face_location loc;
-    if (v.size() == 1) {
-      const std::size_t t = target_input_to_mesh[index(v[0], target_input_to_mesh.size(), line, "vertex")];
-      if (t == none || t >= tv.size())
-        fail(Input_problem::index_out_of_range, line,
-             "maps to target point " + std::to_string(static_cast<long long>(v[0])) + ", which no face uses");
-      loc = CGAL::Polygon_mesh_processing::locate_vertex<double>(tv[t], target);
-    } else if (v.size() == 5) {
-      const std::size_t f = index(v[1], tf.size(), line, "face");
-      for (int k = 2; k < 5; ++k)
-        if (!std::isfinite(v[k]))
-          fail(Input_problem::invalid_coordinate, line, "has a non-finite weight");
-      // face order starts at target(halfedge(f)); PMP's at source(halfedge(f))
-      loc = Face_location{tf[f], {{v[4], v[2], v[3]}}};
-    } else
-      fail(Input_problem::unreadable_file, line,
-           "has " + std::to_string(v.size()) + " numbers, expected 1 or 5");
-    const std::size_t s = source_input_to_mesh[row];
-    if (s != none && s < images.size() && !done[s]) {
-      images[s] = loc;
-      done[s] = true;
-    }
-    ++row;
-  }
-  if (row != source_input_to_mesh.size())
-    throw Input_error(file, Input_problem::unreadable_file,
-                      "the map has " + std::to_string(row) + " lines for " +
-                        std::to_string(source_input_to_mesh.size()) + " source vertices");
-  // read_input() splits a non-manifold point into one vertex per fan: the copies, which no file
-  // point designates, take the image of the vertex at the same position
-  const std::vector<typename Map::vertex_descriptor> sv(vertices(source).begin(), vertices(source).end());
-  auto key = [&](std::size_t s) {
-    const auto& p = get(CGAL::vertex_point, source, sv[s]);
-    return std::array<double, 3>{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
-  };
-  std::map<std::array<double, 3>, std::size_t> covered;
-  for (std::size_t s = 0; s < done.size(); ++s)
-    if (done[s])
-      covered.emplace(key(s), s);
-  for (std::size_t s = 0; s < done.size(); ++s)
-    if (!done[s]) {
-      const auto it = covered.find(key(s));
-      if (it == covered.end())
-        throw Input_error(file, Input_problem::unreadable_file,
-                          "no line gives the image of source mesh vertex " + std::to_string(s));
-      images[s] = images[it->second];
-    }
-  return Map(source, target, std::move(images));
-}
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief reads a map file whose ids are the meshes' own vertex indices (`vertices()` order):
@@ -251,12 +144,7 @@ Surface_map<TriangleMesh> read_surface_map(const std::string& file, const Triang
   std::ifstream in(file);
   if (!in)
     throw Input_error(file, Input_problem::missing_file, "cannot open the map file");
-  std::vector<std::size_t> s(num_vertices(source)), t(num_vertices(target));
-  for (std::size_t i = 0; i < s.size(); ++i)
-    s[i] = i;
-  for (std::size_t i = 0; i < t.size(); ++i)
-    t[i] = i;
-  return read_surface_map(in, source, target, s, t, file);
+  return Surface_map<TriangleMesh>::read(in, source, target, file);
 }
 
 namespace internal {

@@ -76,31 +76,19 @@ Evaluated_map evaluate_map(const Map& map, const std::vector<std::size_t>& sampl
   return out;
 }
 
-// Consistent sets of maps (KLF11): the similarity of two maps is the weighted mean over the
-// samples of c_i c_j exp(-|m_i - m_j|^2 / 2 sigma^2); maps are taken greedily in the order of
-// each top eigenvector of that matrix, each joining only when its normalised similarity to
-// every member reaches `tau`; the set whose samples are best covered (mean of the largest
-// member confidence) wins. Returns indices into `maps`.
-struct Consistent_set_selection
+// Seeds of consistent sets (KLF11): the similarity of two maps is the weighted mean over the
+// samples of c_i c_j exp(-|m_i - m_j|^2 / 2 sigma^2); the map of largest entry in each of the
+// top `number_of_eigenvectors` eigenvectors of that matrix is one seed (a dominant cluster of
+// maps that agree). Returns indices into `maps`, one per eigenvector with a positive entry.
+inline std::vector<std::size_t> consistency_seeds(const std::vector<Evaluated_map>& maps,
+                                                  const std::vector<double>& sample_weights, double sigma,
+                                                  std::size_t number_of_eigenvectors)
 {
-  std::vector<std::size_t> chosen;
-  std::size_t eigenvector = 0;
-  double score = 0.0;
-  std::vector<std::vector<std::size_t>> per_eigenvector; // the set of each eigenvector, best first
-};
-
-inline Consistent_set_selection select_consistent_maps(const std::vector<Evaluated_map>& maps,
-                                                       const std::vector<double>& sample_weights,
-                                                       double sigma, double tau,
-                                                       std::size_t number_of_eigenvectors,
-                                                       std::size_t maximum_set_size)
-{
-  Consistent_set_selection best;
+  std::vector<std::size_t> seeds;
   const std::size_t n = maps.size();
   if (n == 0)
-    return best;
+    return seeds;
   const std::size_t ns = sample_weights.size();
-  const double wsum = std::accumulate(sample_weights.begin(), sample_weights.end(), 0.0);
   Eigen::MatrixXd S(n, n);
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
     for (std::size_t j = i; j < n; ++j) {
@@ -110,54 +98,25 @@ inline Consistent_set_selection select_consistent_maps(const std::vector<Evaluat
         s += sample_weights[k] * maps[i].confidence[k] * maps[j].confidence[k] *
              std::exp(-d2 / (2.0 * sigma * sigma));
       }
-      S(i, j) = s / wsum;
+      S(i, j) = s;
     }
   });
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < i; ++j)
       S(i, j) = S(j, i);
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(S);
-  const std::size_t ne = (std::min)(number_of_eigenvectors, n);
-  for (std::size_t e = 0; e < ne; ++e) {
+  for (std::size_t e = 0; e < (std::min)(number_of_eigenvectors, n); ++e) {
     Eigen::VectorXd x = eig.eigenvectors().col(static_cast<Eigen::Index>(n - 1 - e));
     if (x.sum() < 0.0)
       x = -x;
-    std::vector<std::size_t> order(n);
-    std::iota(order.begin(), order.end(), std::size_t(0));
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return x[a] > x[b]; });
-    const double top = x[order[0]];
-    if (!(top > 0.0))
-      continue;
-    std::vector<std::size_t> set;
-    for (std::size_t i : order) {
-      if (x[i] < 0.05 * top || set.size() >= maximum_set_size)
-        break;
-      bool consistent = true;
-      for (std::size_t j : set)
-        if (S(i, j) < tau * std::sqrt(S(i, i) * S(j, j))) {
-          consistent = false;
-          break;
-        }
-      if (consistent)
-        set.push_back(i);
-    }
-    double score = 0.0;
-    for (std::size_t k = 0; k < ns; ++k) {
-      double m = 0.0;
-      for (std::size_t i : set)
-        m = (std::max)(m, maps[i].confidence[k]);
-      score += sample_weights[k] * m;
-    }
-    score /= wsum;
-    best.per_eigenvector.push_back(set);
-    if (set.size() > 0 && score > best.score) {
-      best.chosen = set;
-      best.eigenvector = e;
-      best.score = score;
-    }
+    std::size_t top = 0; // the first index of the largest entry
+    for (std::size_t i = 1; i < n; ++i)
+      if (x[i] > x[top])
+        top = i;
+    if (x[top] > 0.0)
+      seeds.push_back(top);
   }
-  return best;
+  return seeds;
 }
 
 // Grows a set of maps from `seed` greedily by coverage (KLF11 blend where each map is trusted
