@@ -101,11 +101,13 @@ struct Blended_map
 
 namespace internal {
 
-// The dense map on the input vertices of `a` from blended conformal maps between the work meshes.
+// The dense map on the input vertices of `a` from blended conformal maps between the work meshes
+// (`masks`: see `blend_maps_at_vertices()`).
 template <class TriangleMesh, class NamedParameters>
 void blend_to_input(const std::vector<Conformal_map<TriangleMesh>>& maps, const Work_mesh<TriangleMesh>& a,
                     const Conformal_surface<TriangleMesh>& sa, const Work_mesh<TriangleMesh>& b,
-                    double target_area, const NamedParameters& np, Blended_map<TriangleMesh>& out)
+                    double target_area, const NamedParameters& np, Blended_map<TriangleMesh>& out,
+                    const std::vector<std::vector<float>>* masks = nullptr)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -120,7 +122,7 @@ void blend_to_input(const std::vector<Conformal_map<TriangleMesh>>& maps, const 
   std::vector<double> confidence;
   const double mode_radius = 2.0 * choose_parameter(get_parameter(np, internal_np::consistency_radius), 0.05) *
                              std::sqrt(target_area);
-  blend_maps_at_vertices(maps, smoothing, 0.05, mode_radius, blended, confidence);
+  blend_maps_at_vertices(maps, smoothing, 0.05, mode_radius, blended, confidence, masks);
   const std::vector<double>& vertex_area = sa.solver().vertex_areas();
   double csum = 0.0, asum = 0.0;
   for (std::size_t v = 0; v < confidence.size(); ++v) {
@@ -179,6 +181,76 @@ inline std::vector<std::size_t> decreasing_order(const std::vector<double>& valu
   return order;
 }
 
+
+// The set of maps to blend, chosen among `evaluated` (maps from `sa`'s surface to `sb`'s): seeds
+// are the first member of the consistent set of each of the top three eigenvectors of the
+// consistency matrix of the 200 most confident maps, and the ten most confident maps; each seed
+// grows into a covering set (`grow_covering_set()`), and the set of best coverage less
+// isometric distortion wins. The sets are told apart by their coverage less the isometric
+// distortion of their blend on the samples (each sample taken by its most confident member): a
+// set with a limb on the wrong limb stretches geodesic distances, which area distortion alone
+// does not see, while distortion alone cannot tell a person from its front-back turned copy.
+template <class TriangleMesh, class NamedParameters>
+std::vector<std::size_t> best_covering_set(const std::vector<Evaluated_map>& evaluated,
+                                           const Conformal_surface<TriangleMesh>& sa,
+                                           const Conformal_surface<TriangleMesh>& sb, const NamedParameters& np,
+                                           double* distortion_out)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const std::size_t max_blended = static_cast<std::size_t>(
+    choose_parameter(get_parameter(np, internal_np::maximum_number_of_blended_maps), std::size_t(25)));
+  const double radius = choose_parameter(get_parameter(np, internal_np::consistency_radius), 0.05);
+  std::vector<double> mean(evaluated.size());
+  for (std::size_t m = 0; m < evaluated.size(); ++m)
+    mean[m] = evaluated[m].mean_confidence;
+  std::vector<std::size_t> order = decreasing_order(mean);
+  order.resize((std::min)(order.size(), std::size_t(200)));
+  std::vector<Evaluated_map> top;
+  for (std::size_t m : order)
+    top.push_back(evaluated[m]);
+  const std::vector<double>& sample_weights = sa.features().samples.voronoi_areas;
+  const double agreement_radius =
+    choose_parameter(get_parameter(np, internal_np::agreement_radius), 0.2) * std::sqrt(sb.area());
+  const double max_disagreement = choose_parameter(get_parameter(np, internal_np::maximum_disagreement), 0.05);
+  std::vector<std::size_t> seeds;
+  for (std::size_t first : consistency_seeds(top, sample_weights, radius * std::sqrt(sb.area()), 3))
+    seeds.push_back(order[first]);
+  for (std::size_t k = 0; k < order.size() && k < 10; ++k)
+    seeds.push_back(order[k]);
+  std::vector<char> tried(evaluated.size(), 0);
+  std::vector<std::size_t> best_set;
+  double best_distortion = std::numeric_limits<double>::infinity();
+  double best_score = -std::numeric_limits<double>::infinity();
+  const std::size_t ns = sample_weights.size();
+  for (std::size_t seed : seeds) {
+    if (tried[seed])
+      continue;
+    tried[seed] = 1;
+    double coverage = 0.0;
+    std::vector<std::size_t> set = grow_covering_set(evaluated, sample_weights, sb.features().samples, seed,
+                                                     agreement_radius, max_disagreement, 0.005, max_blended, &coverage);
+    std::vector<std::size_t> image_vertices(ns);
+    for (std::size_t k = 0; k < ns; ++k) {
+      std::size_t owner = set.front();
+      for (std::size_t m : set)
+        if (evaluated[m].confidence[k] > evaluated[owner].confidence[k])
+          owner = m;
+      image_vertices[k] = evaluated[owner].image_vertices[k];
+    }
+    const double distortion =
+      isometric_distortion(image_vertices, sa.features().samples, sb.features().samples, sample_weights);
+    const double score = coverage - distortion;
+    if (score > best_score) {
+      best_score = score;
+      best_distortion = distortion;
+      best_set = set;
+    }
+  }
+  if (distortion_out)
+    *distortion_out = best_distortion;
+  return best_set;
+}
 } // namespace internal
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
@@ -256,9 +328,6 @@ Blended_map<TriangleMesh> blended_intrinsic_map(const Work_mesh<TriangleMesh>& a
   using CGAL::parameters::get_parameter;
   const std::size_t max_candidates = static_cast<std::size_t>(
     choose_parameter(get_parameter(np, internal_np::maximum_number_of_candidate_maps), std::size_t(1000)));
-  const std::size_t max_blended = static_cast<std::size_t>(
-    choose_parameter(get_parameter(np, internal_np::maximum_number_of_blended_maps), std::size_t(25)));
-  const double radius = choose_parameter(get_parameter(np, internal_np::consistency_radius), 0.05);
 
   Blended_map<TriangleMesh> out(a.input_mesh(), b.input_mesh());
   CGAL::Real_timer timer;
@@ -322,60 +391,11 @@ Blended_map<TriangleMesh> blended_intrinsic_map(const Work_mesh<TriangleMesh>& a
   if (evaluated.empty())
     throw std::runtime_error("blended_intrinsic_map: no candidate map could be built");
 
-  // seeds: the first member of the consistent set of each top eigenvector of the consistency
-  // matrix of the most confident candidates; each seed grows into a covering set, the set that
-  // covers the surface best wins
   std::vector<double> mean(evaluated.size());
   for (std::size_t m = 0; m < evaluated.size(); ++m)
     mean[m] = evaluated[m].mean_confidence;
-  std::vector<std::size_t> order = internal::decreasing_order(mean);
-  order.resize((std::min)(order.size(), std::size_t(200)));
-  std::vector<internal::Evaluated_map> top;
-  for (std::size_t m : order)
-    top.push_back(evaluated[m]);
-  const std::vector<double>& sample_weights = sa.features().samples.voronoi_areas;
-  const double agreement_radius =
-    choose_parameter(get_parameter(np, internal_np::agreement_radius), 0.2) * std::sqrt(sb.area());
-  const double max_disagreement = choose_parameter(get_parameter(np, internal_np::maximum_disagreement), 0.05);
-  std::vector<std::size_t> best_set;
-  std::vector<std::size_t> seeds;
-  for (std::size_t first : internal::consistency_seeds(top, sample_weights, radius * std::sqrt(sb.area()), 3))
-    seeds.push_back(order[first]);
-  for (std::size_t k = 0; k < order.size() && k < 10; ++k)
-    seeds.push_back(order[k]);
-  // the sets are told apart by their coverage less the isometric distortion of their blend on
-  // the samples (each sample taken by its most confident member): a set with a limb on the
-  // wrong limb stretches geodesic distances, which area distortion alone does not see, while
-  // distortion alone cannot tell a person from its front-back turned copy
-  std::vector<char> tried(evaluated.size(), 0);
-  double best_distortion = std::numeric_limits<double>::infinity();
-  double best_score = -std::numeric_limits<double>::infinity();
-  const std::size_t ns = sample_weights.size();
-  for (std::size_t seed : seeds) {
-    if (tried[seed])
-      continue;
-    tried[seed] = 1;
-    double coverage = 0.0;
-    std::vector<std::size_t> set = internal::grow_covering_set(evaluated, sample_weights, sb.features().samples, seed,
-                                                               agreement_radius, max_disagreement, 0.005,
-                                                               max_blended, &coverage);
-    std::vector<std::size_t> image_vertices(ns);
-    for (std::size_t k = 0; k < ns; ++k) {
-      std::size_t owner = set.front();
-      for (std::size_t m : set)
-        if (evaluated[m].confidence[k] > evaluated[owner].confidence[k])
-          owner = m;
-      image_vertices[k] = evaluated[owner].image_vertices[k];
-    }
-    const double distortion = internal::isometric_distortion(image_vertices, sa.features().samples,
-                                                             sb.features().samples, sample_weights);
-    const double score = coverage - distortion;
-    if (score > best_score) {
-      best_score = score;
-      best_distortion = distortion;
-      best_set = set;
-    }
-  }
+  double best_distortion = 0.0;
+  const std::vector<std::size_t> best_set = internal::best_covering_set(evaluated, sa, sb, np, &best_distortion);
   out.isometric_distortion = best_distortion;
   out.timings.emplace_back("consistent sets", timer.time());
   timer.reset();

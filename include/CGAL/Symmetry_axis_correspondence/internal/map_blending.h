@@ -231,11 +231,13 @@ std::vector<std::vector<std::size_t>> vertex_neighbours(const TriangleMesh& tm)
 // smoothed by `smoothing_iterations` rounds of neighbour averaging, weights normalised, weights
 // below `minimum_weight` of the largest dropped, and the image points within `mode_radius` of
 // the weighted mode averaged (on the target, not yet projected onto it). Also returns the
-// blended confidence per vertex.
+// blended confidence per vertex. `masks`, when given, multiplies the confidence of map m at
+// vertex v by masks[m][v] before smoothing (an empty mask leaves that map as it is).
 template <class Map>
 void blend_maps_at_vertices(const std::vector<Map>& maps, std::size_t smoothing_iterations,
                             double minimum_weight, double mode_radius, std::vector<Point3>& blended,
-                            std::vector<double>& blended_confidence)
+                            std::vector<double>& blended_confidence,
+                            const std::vector<std::vector<float>>* masks = nullptr)
 {
   const auto& source = maps.front().source().mesh();
   const auto& target = maps.front().target().mesh();
@@ -246,6 +248,8 @@ void blend_maps_at_vertices(const std::vector<Map>& maps, std::size_t smoothing_
   tbb::parallel_for(std::size_t(0), nm * nv, [&](std::size_t k) {
     const std::size_t m = k / nv, v = k % nv;
     const auto loc = maps[m].image_and_confidence(v, conf[m][v]);
+    if (masks && !(*masks)[m].empty())
+      conf[m][v] *= (*masks)[m][v];
     images[m][v] = point_of(loc, target);
   });
   const std::vector<std::vector<std::size_t>> adj = vertex_neighbours(source);

@@ -1,0 +1,92 @@
+// Copyright (c) 2026 The Symmetry_axis_correspondence authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_SURFACE_CORRESPONDENCE_H
+#define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_SURFACE_CORRESPONDENCE_H
+
+#include <CGAL/Symmetry_axis_correspondence/Axis_alignment.h>
+#include <CGAL/Symmetry_axis_correspondence/Surface_map.h>
+#include <CGAL/blended_intrinsic_map.h>
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_axis_correspondence {
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief The exception thrown by `find_surface_correspondence()` when a surface has no
+/// reflective symmetry axis to align.
+class No_symmetry_error : public std::runtime_error
+{
+public:
+  /// the error for surface `which` (0: the source, 1: the target)
+  No_symmetry_error(int which, const std::string& message) : std::runtime_error(message), m_which(which) {}
+  /// 0 when the source surface has no axis, 1 when the target has none
+  int surface() const { return m_which; }
+
+private:
+  int m_which;
+};
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief A feature point of the extrapolation stage: a persistent maximum of the geodesic
+/// distance from the chosen symmetry axis (the tip of a limb, an ear, a wing).
+struct Axis_feature
+{
+  /// the work-mesh vertex
+  std::size_t vertex = 0;
+  /// its geodesic distance from the axis, over sqrt(area)
+  double axis_distance = 0;
+  /// its persistence, over sqrt(area)
+  double persistence = 0;
+  /// the side of the axis loop it lies on: +1 left of the loop walked in its order (seen from
+  /// outside), -1 right
+  int side = 0;
+  /// the distance between the feature and its image by the axis's symmetry map, over
+  /// sqrt(area): small for a feature on the symmetry plane (a tail), whose side means little
+  double mirror_distance = 0;
+};
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief The result of `find_surface_correspondence()` and `extrapolate_correspondences()`:
+/// the dense map between the two input surfaces and everything found on the way.
+///
+/// Vertex indices are work-mesh vertex indices unless the member says input.
+template <class TriangleMesh>
+struct Surface_correspondence
+{
+  /// the dense map: every vertex of the first input mesh to a point of the second
+  Surface_map<TriangleMesh> map;
+  /// the alignment of the chosen pair of axes; its `vertex_pairs` are the axis
+  /// correspondences cC
+  Axis_alignment alignment;
+  /// the feature points of the first and of the second surface
+  std::vector<Axis_feature> features_1, features_2;
+  /// the feature correspondences cF: (position in `features_1`, position in `features_2`)
+  std::vector<std::pair<std::size_t, std::size_t>> feature_pairs;
+  /// the cost of each pair of `feature_pairs`: the mean difference of the two features'
+  /// geodesic distances to the axis correspondences, over sqrt(area)
+  std::vector<double> feature_pair_costs;
+  /// the number of triplets the dense map was built from
+  std::size_t number_of_triplets = 0;
+  /// the triplets of the blended conformal maps and their mean confidences
+  std::vector<Triplet_correspondence> blended_triplets;
+  /// the mean confidence of each blended map
+  std::vector<double> blended_confidences;
+  /// the area-weighted mean confidence of the blended map on the first work mesh, in [0, 1]
+  double confidence = 0;
+  /// seconds of each step, prefixed by the surface ("A: ", "B: ") for the per-surface ones
+  std::vector<std::pair<std::string, double>> timings;
+
+  /// an empty result between the two input meshes
+  Surface_correspondence(const TriangleMesh& source, const TriangleMesh& target) : map(source, target) {}
+};
+
+} // namespace Symmetry_axis_correspondence
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_AXIS_CORRESPONDENCE_SURFACE_CORRESPONDENCE_H

@@ -1,0 +1,412 @@
+// Copyright (c) 2026 The Symmetry_axis_correspondence authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_FIND_SURFACE_CORRESPONDENCE_H
+#define CGAL_FIND_SURFACE_CORRESPONDENCE_H
+
+/// \file find_surface_correspondence.h
+/// The symmetry-axis method end to end (`find_surface_correspondence()`) and its last stage,
+/// the extrapolation of axis correspondences to a dense map (`extrapolate_correspondences()`).
+
+#include <CGAL/Symmetry_axis_correspondence/Surface_analysis.h>
+#include <CGAL/Symmetry_axis_correspondence/Surface_correspondence.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/axis_features.h>
+#include <CGAL/Symmetry_axis_correspondence/parameters.h>
+#include <CGAL/align_symmetry_axes.h>
+#include <CGAL/blended_intrinsic_map.h>
+
+#include <CGAL/Real_timer.h>
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_axis_correspondence {
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Smallest persistence, as a fraction of sqrt(area), of a maximum of the geodesic distance
+/// from the axis for it to be a feature point of the extrapolation (default 0.05).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(feature_persistence)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Largest number of feature points per surface in the extrapolation (default 16).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_number_of_axis_features)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Largest cost (mean difference of normalised geodesic distances to the axis correspondences)
+/// of a feature pair; a feature whose every partner costs more stays unmatched (default 0.15).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_feature_pair_cost)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Distance, as a fraction of sqrt(area), beyond which a conformal map that sends a matched
+/// feature away from its partner is not trusted around that feature (default 0.1).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(feature_break_radius)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Number M of evenly spaced axis correspondences the triplets are built on (default 50).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_triplet_axis_points)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Distance along the axis, as a fraction of its length, from the first to the second axis
+/// point of a triplet (default 0.1).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(triplet_axis_spacing)
+
+namespace internal {
+
+// The features of one surface: persistent maxima of the distance from the axis loop, off the loop.
+template <class TriangleMesh>
+std::vector<Axis_feature> axis_features(const Surface_analysis<TriangleMesh>& s, std::size_t axis_index,
+                                        double persistence, std::size_t max_features)
+{
+  const auto& axis = s.axes()[axis_index];
+  const std::vector<std::size_t>& loop = axis.loop;
+  const auto& solver = s.conformal_surface().solver();
+  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> sources;
+  for (std::size_t v : loop)
+    sources.push_back(solver.vertex(v));
+  const std::vector<double> d = solver.distances_from_vertices(sources);
+  const double scale = 1.0 / std::sqrt(s.conformal_surface().area());
+  const std::vector<int> side = axis_loop_sides(s.work_mesh().mesh(), s.vertex_neighbours(), loop);
+  std::vector<Axis_feature> out;
+  for (const auto& m : persistent_maxima(s.vertex_neighbours(), d, persistence / scale)) {
+    if (side[m.first] == 0)
+      continue;
+    out.push_back({m.first, d[m.first] * scale, m.second * scale, side[m.first], axis.image_distance[m.first] * scale});
+    if (out.size() == max_features)
+      break;
+  }
+  return out;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+///
+/// \brief extrapolates the axis correspondences of an alignment to a dense map between two
+/// surfaces (section 4.3 of the paper).
+///
+/// <b>Features.</b> On each surface, the persistent maxima of the geodesic distance from the
+/// chosen axis loop (persistence at least `feature_persistence`; the tips of limbs, ears, a
+/// tail), each on one side of the loop.
+///
+/// <b>Feature correspondences cF.</b> Each feature is described by its geodesic distances to
+/// the axis correspondences cC (`alignment.vertex_pairs`), over sqrt(area); the cost of a pair
+/// is the mean absolute difference of the two descriptions. Points on a symmetry axis are
+/// equidistant from mirror-image features, so this cost cannot tell left from right: the
+/// alignment's direction does. The true map preserves orientation, so the left side of the
+/// source loop goes to the left side of the target loop walked in the aligned direction (the
+/// right side of the target's own order when `alignment.reversed`); pairs across are
+/// forbidden. The assignment of least total cost (Hungarian method) in which a feature may stay
+/// unmatched at half `maximum_feature_pair_cost` gives cF (parts present on one surface only,
+/// as a centaur's arms against a horse, stay unmatched).
+///
+/// <b>Dense map.</b> `number_of_triplet_axis_points` evenly spaced axis correspondences, each
+/// with the one `triplet_axis_spacing` of the axis further on, combined with each feature pair
+/// (and, so that a surface without features still gets a map, with the axis correspondences a
+/// third and two thirds of the way round). Each triplet defines a conformal map with an
+/// area-distortion confidence (`Conformal_map`). A map is only right near its triplet: where it
+/// sends a matched feature farther than `feature_break_radius` from the feature's partner (often
+/// onto the mirror limb, where area distortion does not show), its confidence is zero within
+/// half the feature's axis distance of the feature. The maps are then chosen and blended as in
+/// `blended_intrinsic_map()` (covering sets grown from the most confident and most consistent
+/// maps, the set of best coverage less isometric distortion, per-point confidence-weighted
+/// mode), and the map is carried to the input vertices.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+/// \param a the analysis of the source surface
+/// \param b the analysis of the target surface
+/// \param alignment the alignment of an axis of `a` with an axis of `b`
+///   (`align_symmetry_axes()` on their descriptors)
+/// \param np optional named parameters among the ones listed below, and those of
+///   `blend_triplet_maps()` (`maximum_number_of_blended_maps`, `confidence_smoothing_iterations`)
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{feature_persistence}
+///     \cgalParamDescription{smallest persistence of a feature point, as a fraction of sqrt(area)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.05}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{maximum_number_of_axis_features}
+///     \cgalParamDescription{largest number of feature points per surface (the most persistent)}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{16}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{maximum_feature_pair_cost}
+///     \cgalParamDescription{largest cost of a feature pair}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.15}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{feature_break_radius}
+///     \cgalParamDescription{distance (fraction of sqrt(area) of the target) beyond which a
+///       conformal map that sends a matched feature away from its partner loses its confidence
+///       around that feature}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.1}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_triplet_axis_points}
+///     \cgalParamDescription{the number M of axis points the triplets are built on}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{50}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{triplet_axis_spacing}
+///     \cgalParamDescription{distance along the axis between the two axis points of a triplet,
+///       as a fraction of the number of axis correspondences}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.1}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \returns the map with the features, cF and the blended triplets; `alignment` is copied in.
+/// \throws std::invalid_argument when the alignment has fewer than 3 vertex pairs or does not
+///   refer to axes of `a` and `b`
+template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
+Surface_correspondence<TriangleMesh>
+extrapolate_correspondences(const Surface_analysis<TriangleMesh>& a, const Surface_analysis<TriangleMesh>& b,
+                            const Axis_alignment& alignment,
+                            const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const double persistence = choose_parameter(get_parameter(np, internal_np::feature_persistence), 0.05);
+  const std::size_t max_features = static_cast<std::size_t>(
+    choose_parameter(get_parameter(np, internal_np::maximum_number_of_axis_features), std::size_t(16)));
+  const double max_cost = choose_parameter(get_parameter(np, internal_np::maximum_feature_pair_cost), 0.15);
+  const std::size_t M = static_cast<std::size_t>(
+    choose_parameter(get_parameter(np, internal_np::number_of_triplet_axis_points), std::size_t(50)));
+  const double spacing = choose_parameter(get_parameter(np, internal_np::triplet_axis_spacing), 0.1);
+  const double break_radius = choose_parameter(get_parameter(np, internal_np::feature_break_radius), 0.1);
+  // a feature closer than this (over sqrt(area)) to its mirror image lies on the symmetry
+  // plane: which side of the loop it falls on is chance (a tail)
+  const double on_plane = 0.05;
+  if (alignment.axis_1 >= a.axes().size() || alignment.axis_2 >= b.axes().size())
+    throw std::invalid_argument("extrapolate_correspondences: the alignment does not refer to axes of the surfaces");
+  const std::vector<std::pair<std::size_t, std::size_t>>& cc = alignment.vertex_pairs;
+  if (cc.size() < 3)
+    throw std::invalid_argument("extrapolate_correspondences: fewer than 3 axis correspondences");
+
+  Surface_correspondence<TriangleMesh> out(a.input_mesh(), b.input_mesh());
+  out.alignment = alignment;
+  CGAL::Real_timer timer;
+  timer.start();
+
+  // features and their distance fields
+  out.features_1 = internal::axis_features(a, alignment.axis_1, persistence, max_features);
+  out.features_2 = internal::axis_features(b, alignment.axis_2, persistence, max_features);
+  auto fields = [](const Surface_analysis<TriangleMesh>& s, const std::vector<Axis_feature>& f) {
+    std::vector<std::size_t> ids;
+    for (const Axis_feature& x : f)
+      ids.push_back(x.vertex);
+    return s.conformal_surface().solver().distances_from_many_indices(ids);
+  };
+  const std::vector<std::vector<double>> d1 = fields(a, out.features_1);
+  const std::vector<std::vector<double>> d2 = fields(b, out.features_2);
+  out.timings.emplace_back("features", timer.time());
+  timer.reset();
+
+  // cF: assignment on the distances to cC, orientation kept
+  const std::size_t n1 = out.features_1.size(), n2 = out.features_2.size();
+  const double s1 = 1.0 / std::sqrt(a.conformal_surface().area()), s2 = 1.0 / std::sqrt(b.conformal_surface().area());
+  std::vector<double> cost(n1 * n2, std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < n1; ++i)
+    for (std::size_t j = 0; j < n2; ++j) {
+      const Axis_feature& f = out.features_1[i];
+      const Axis_feature& g = out.features_2[j];
+      const int expected = alignment.reversed ? -f.side : f.side;
+      if (g.side != expected && f.mirror_distance > on_plane && g.mirror_distance > on_plane)
+        continue;
+      double sum = 0.0;
+      for (const auto& p : cc)
+        sum += std::abs(d1[i][p.first] * s1 - d2[j][p.second] * s2);
+      cost[i * n2 + j] = sum / double(cc.size());
+    }
+  for (const auto& p : internal::assignment_with_unmatched(cost, n1, n2, 0.5 * max_cost)) {
+    out.feature_pairs.push_back(p);
+    out.feature_pair_costs.push_back(cost[p.first * n2 + p.second]);
+  }
+  out.timings.emplace_back("feature correspondences", timer.time());
+  timer.reset();
+
+  // triplets: M axis points, each with the one `spacing` further on, with every feature pair;
+  // and with the axis points a third and two thirds of the way round
+  const std::size_t P = cc.size();
+  const std::size_t step = (std::max)(std::size_t(1), static_cast<std::size_t>(std::lround(spacing * double(P))));
+  const std::size_t m_used = (std::min)(M, P);
+  std::vector<Triplet_correspondence> triplets;
+  for (std::size_t m = 0; m < m_used; ++m) {
+    const std::size_t k = m * P / m_used;
+    const auto& p = cc[k];
+    const auto& q = cc[(k + step) % P];
+    for (const auto& f : out.feature_pairs)
+      triplets.push_back({{{p.first, q.first, out.features_1[f.first].vertex}},
+                          {{p.second, q.second, out.features_2[f.second].vertex}}});
+    const auto& r1 = cc[(k + P / 3) % P];
+    const auto& r2 = cc[(k + 2 * P / 3) % P];
+    triplets.push_back({{{p.first, r1.first, r2.first}}, {{p.second, r1.second, r2.second}}});
+  }
+  out.number_of_triplets = triplets.size();
+  std::vector<Conformal_map<TriangleMesh>> maps;
+  std::vector<Triplet_correspondence> kept;
+  for (const Triplet_correspondence& t : triplets) {
+    std::optional<Conformal_map<TriangleMesh>> m = Conformal_map<TriangleMesh>::from_triplet(
+      a.conformal_surface().flattening(), b.conformal_surface().flattening(), t.source, t.target);
+    if (m) {
+      maps.push_back(*m);
+      kept.push_back(t);
+    }
+  }
+  if (maps.empty())
+    throw std::runtime_error("extrapolate_correspondences: no triplet defines a conformal map");
+  std::vector<internal::Evaluated_map> evaluated = internal::evaluate_maps(maps, a.conformal_surface());
+
+  // A conformal map is only right near its triplet. Where it sends a matched feature farther
+  // than `feature_break_radius` from the feature's partner, it is wrong on that limb (often on
+  // the mirror limb, where area distortion does not show it): its confidence is set to zero
+  // within half the feature's axis distance from the feature, for the choice of maps and for
+  // the blend.
+  const TriangleMesh& tb = b.work_mesh().mesh();
+  const auto vim_b = CGAL::get_initialized_vertex_index_map(tb);
+  std::vector<std::vector<std::size_t>> broken(maps.size());
+  tbb::parallel_for(std::size_t(0), maps.size(), [&](std::size_t m) {
+    for (std::size_t q = 0; q < out.feature_pairs.size(); ++q) {
+      const auto& f = out.feature_pairs[q];
+      const auto loc = maps[m](out.features_1[f.first].vertex);
+      const auto h = halfedge(loc.first, tb);
+      const int c = int(std::max_element(loc.second.begin(), loc.second.end()) - loc.second.begin());
+      const auto v = c == 0 ? source(h, tb) : (c == 1 ? target(h, tb) : target(next(h, tb), tb));
+      if (d2[f.second][get(vim_b, v)] * s2 > break_radius)
+        broken[m].push_back(f.first);
+    }
+  });
+  auto in_broken_region = [&](std::size_t m, std::size_t v) {
+    for (std::size_t f : broken[m])
+      if (d1[f][v] * s1 < 0.5 * out.features_1[f].axis_distance)
+        return true;
+    return false;
+  };
+  const std::vector<std::size_t>& samples = a.conformal_surface().features().samples.samples;
+  const std::vector<double>& weights = a.conformal_surface().features().samples.voronoi_areas;
+  for (std::size_t m = 0; m < maps.size(); ++m) {
+    if (broken[m].empty())
+      continue;
+    double sum = 0.0, wsum = 0.0;
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      if (in_broken_region(m, samples[k]))
+        evaluated[m].confidence[k] = 0.0;
+      sum += weights[k] * evaluated[m].confidence[k];
+      wsum += weights[k];
+    }
+    evaluated[m].mean_confidence = wsum > 0.0 ? sum / wsum : 0.0;
+  }
+  out.timings.emplace_back("conformal maps", timer.time());
+  timer.reset();
+
+  // the covering set of best coverage less isometric distortion (as in
+  // `blended_intrinsic_map()`), blended with the same masks
+  const std::vector<std::size_t> set =
+    internal::best_covering_set(evaluated, a.conformal_surface(), b.conformal_surface(), np, nullptr);
+  std::vector<Conformal_map<TriangleMesh>> chosen;
+  std::vector<std::vector<float>> masks;
+  const std::size_t nv = num_vertices(a.work_mesh().mesh());
+  for (std::size_t k : set) {
+    chosen.push_back(maps[k]);
+    out.blended_triplets.push_back(kept[k]);
+    out.blended_confidences.push_back(evaluated[k].mean_confidence);
+    masks.emplace_back();
+    if (!broken[k].empty()) {
+      masks.back().assign(nv, 1.0f);
+      for (std::size_t v = 0; v < nv; ++v)
+        if (in_broken_region(k, v))
+          masks.back()[v] = 0.0f;
+    }
+  }
+  out.timings.emplace_back("covering set", timer.time());
+  Blended_map<TriangleMesh> blended(a.input_mesh(), b.input_mesh());
+  internal::blend_to_input(chosen, a.work_mesh(), a.conformal_surface(), b.work_mesh(), b.conformal_surface().area(),
+                           np, blended, &masks);
+  out.map = blended.map;
+  out.confidence = blended.mean_confidence;
+  out.timings.insert(out.timings.end(), blended.timings.begin(), blended.timings.end());
+  return out;
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+///
+/// \brief computes a dense map between two analysed surfaces by the symmetry-axis method:
+/// aligns their axes (`align_symmetry_axes()` on the descriptors of the analyses) and
+/// extrapolates the alignment (`extrapolate_correspondences()`).
+///
+/// Use this overload to map one surface to several others: each analysis is computed once.
+///
+/// \param a the analysis of the source surface
+/// \param b the analysis of the target surface
+/// \param np named parameters of `align_symmetry_axes()` and `extrapolate_correspondences()`
+/// \returns the map from the input vertices of `a` to the input mesh of `b` with the alignment
+///   (its `input_vertex_pairs` on the input meshes), the features, cF, the blended triplets, a
+///   confidence score and the time of each pairwise step. The output does not depend on the
+///   number of threads.
+/// \throws No_symmetry_error when a surface has no symmetry axis
+template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
+Surface_correspondence<TriangleMesh>
+find_surface_correspondence(const Surface_analysis<TriangleMesh>& a, const Surface_analysis<TriangleMesh>& b,
+                            const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+{
+  if (a.axes().empty())
+    throw No_symmetry_error(0, "find_surface_correspondence: the source surface has no reflective symmetry axis");
+  if (b.axes().empty())
+    throw No_symmetry_error(1, "find_surface_correspondence: the target surface has no reflective symmetry axis");
+  CGAL::Real_timer timer;
+  timer.start();
+  Axis_alignment alignment = align_symmetry_axes(a.axis_descriptors(), b.axis_descriptors(), np);
+  std::set<std::size_t> used1, used2;
+  for (const auto& p : alignment.vertex_pairs) {
+    const std::size_t i1 = internal::input_vertex_of_work_vertex(a.work_mesh(), p.first);
+    const std::size_t i2 = internal::input_vertex_of_work_vertex(b.work_mesh(), p.second);
+    if (used1.count(i1) || used2.count(i2))
+      continue;
+    used1.insert(i1);
+    used2.insert(i2);
+    alignment.input_vertex_pairs.emplace_back(i1, i2);
+  }
+  const double t_align = timer.time();
+  Surface_correspondence<TriangleMesh> out = extrapolate_correspondences(a, b, alignment, np);
+  out.timings.insert(out.timings.begin(), {"axis alignment", t_align});
+  return out;
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+///
+/// \brief computes a dense map between two surfaces by the symmetry-axis method of Liu, Kim and
+/// Funkhouser (2012), from the input meshes to the map on their vertices.
+///
+/// Analyses both surfaces (`Surface_analysis`: work mesh, geodesics, flattening, symmetry
+/// axes, axis descriptors) and runs the overload taking the analyses; the per-surface steps
+/// appear first in `timings`, prefixed `"A: "` and `"B: "`.
+///
+/// \param tm1 the source surface: a connected, manifold, genus-zero triangle mesh
+/// \param tm2 the target surface, of the same kind
+/// \param np named parameters of `Surface_analysis`, `align_symmetry_axes()` and
+///   `extrapolate_correspondences()`
+/// \throws Input_error when a surface cannot have a genus-zero work mesh
+/// \throws No_symmetry_error when a surface has no symmetry axis
+template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
+Surface_correspondence<TriangleMesh> find_surface_correspondence(const TriangleMesh& tm1, const TriangleMesh& tm2,
+                                                                 const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+{
+  const Surface_analysis<TriangleMesh> a(tm1, np), b(tm2, np);
+  Surface_correspondence<TriangleMesh> out = find_surface_correspondence(a, b, np);
+  std::vector<std::pair<std::string, double>> t;
+  for (const auto& x : a.timings())
+    t.emplace_back("A: " + x.first, x.second);
+  for (const auto& x : b.timings())
+    t.emplace_back("B: " + x.first, x.second);
+  out.timings.insert(out.timings.begin(), t.begin(), t.end());
+  return out;
+}
+
+} // namespace Symmetry_axis_correspondence
+} // namespace CGAL
+
+#endif // CGAL_FIND_SURFACE_CORRESPONDENCE_H
