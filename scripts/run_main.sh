@@ -1,20 +1,28 @@
 #!/usr/bin/env bash
-# The main job on a default input: installs what is needed, builds symaxis in Release and runs
-# `symaxis info` and `symaxis axes` on CGAL's camel (from Debian's libcgal-demo data).
-# Usage: scripts/run_main.sh [MESH]; the files are written to build/main/<mesh name>/.
+# The main job on a default input: installs what is needed, builds symaxis in Release and maps
+# CGAL's camel onto CGAL's cow (both from Debian's libcgal-demo data) with the symmetry-axis
+# method, after `symaxis info` and `symaxis axes` on the camel.
+# Usage: scripts/run_main.sh [A B]; the files are written to build/main/<A>_to_<B>/ and
+# build/main/<A>/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_dependencies.sh
 build=${SYMAXIS_BUILD_DIR:-build}
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DSYMAXIS_BUILD_TESTS=OFF -DSYMAXIS_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j"$(nproc)" --target symaxis
-mesh=${1:-}
-if [ -z "$mesh" ]; then
+a=${1:-}
+b=${2:-}
+if [ -z "$a" ]; then
   mkdir -p "$build/data"
-  tar -xzf /usr/share/doc/libcgal-dev/data.tar.gz -C "$build/data" data/meshes/camel.off
-  mesh="$build/data/data/meshes/camel.off"
+  tar -xzf /usr/share/doc/libcgal-dev/data.tar.gz -C "$build/data" data/meshes/camel.off data/meshes/cow.off
+  a="$build/data/data/meshes/camel.off"
+  b="$build/data/data/meshes/cow.off"
 fi
 symaxis="$build/examples/Symmetry_axis_correspondence/symaxis"
-"$symaxis" info "$mesh"
-name=$(basename "${mesh%.*}")
-"$symaxis" axes "$mesh" --out "$build/main/$name"
+name_a=$(basename "${a%.*}")
+"$symaxis" info "$a"
+"$symaxis" axes "$a" --out "$build/main/$name_a"
+if [ -n "$b" ]; then
+  name_b=$(basename "${b%.*}")
+  "$symaxis" map "$a" "$b" --out "$build/main/${name_a}_to_${name_b}"
+fi

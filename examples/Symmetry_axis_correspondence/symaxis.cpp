@@ -2,8 +2,14 @@
 //
 //   symaxis info MESH [--vertices N]     input report, work mesh, time of each step
 //   symaxis axes MESH [--out DIR]        symmetry planes, axis curves, symmetry map
+//                                        (--kind auto|extrinsic|intrinsic: intrinsic self-maps)
+//   symaxis eval-symmetry MESH SYM_INFO PID_OR_VTS [--map FILE]   a self-map against mirror pairs
 //   symaxis align A B [--out DIR]        optimal alignment of the symmetry axes of A and B
-//   symaxis map A B [--method bim]       dense map from A to B
+//   symaxis map A B [--method symaxis|bim]  dense map from A to B
+//   symaxis wrap IN OUT                  genus-zero wrap of a soup or any surface
+//
+// Every subcommand that reads a mesh takes --wrap always|auto|never (default auto): inputs that
+// are not closed connected manifolds of genus zero are worked on through their genus-zero wrap.
 //
 // Exit codes: 0 success, 1 bad command line, 2 bad input (message on stderr),
 // 3 no reflective symmetry (subcommands that need one), 4 internal error.
@@ -11,8 +17,10 @@
 #include "symaxis/command_align.h"
 #include "symaxis/command_axes.h"
 #include "symaxis/command_eval.h"
+#include "symaxis/command_eval_symmetry.h"
 #include "symaxis/command_info.h"
 #include "symaxis/command_map.h"
+#include "symaxis/command_wrap.h"
 #include "symaxis/common.h"
 
 #include <CGAL/Symmetry_axis_correspondence/Input_error.h>
@@ -33,16 +41,22 @@ struct Command
 
 const Command commands[] = {
   {"info", "MESH [--vertices N]   report on the input and its work mesh", &symaxis::run_info},
-  {"axes", "MESH [--out DIR] [--vertices N] [--threshold T]\n"
+  {"axes", "MESH [--out DIR] [--vertices N] [--threshold T] [--kind auto|extrinsic|intrinsic]\n"
            "                              reflective symmetry planes and axis curves", &symaxis::run_axes},
+  {"eval-symmetry", "MESH SYM_INFO PID_OR_VTS [--map FILE | --kind K] [--vertices N]\n"
+                    "                              a reflective self-map against mirror ground truth",
+   &symaxis::run_eval_symmetry},
   {"align", "A B [--out DIR] [--vertices N] [--threshold T] [--samples N] [--gap G]\n"
             "                              optimal alignment of the symmetry axes of two surfaces", &symaxis::run_align},
   {"eval", "SOURCE TARGET MAP [--gt-identity | --gt-rows F1 F2 | --gt-map FILE | --gt-pid F1 F2]\n"
            "                              [--sym-info FILE | --sym-map FILE] [--pairs all|400]\n"
            "                              [--geodesics heat|dijkstra] [--out DIR]\n"
            "                              benchmark errors of a map against ground truth", &symaxis::run_eval},
-  {"map", "A B [--method bim] [--out DIR] [--vertices N] [--candidates N]\n"
-          "                              dense map from A to B (Blended Intrinsic Maps)", &symaxis::run_map},
+  {"map", "A B [--method symaxis|bim] [--out DIR] [--vertices N] [--candidates N] [--quiet]\n"
+          "                              dense map from A to B (symmetry axes, or Blended Intrinsic Maps)",
+   &symaxis::run_map},
+  {"wrap", "IN OUT [--vertices N] [--method best|shrink|alpha] [--resolution N]\n"
+           "                              genus-zero wrap of a soup or any surface (OFF/PLY/OBJ)", &symaxis::run_wrap},
 };
 
 void print_usage(std::ostream& out)
@@ -50,6 +64,7 @@ void print_usage(std::ostream& out)
   out << "usage: symaxis COMMAND [ARGS]\n\ncommands:\n";
   for (const Command& c : commands)
     out << "  " << c.name << " " << c.summary << "\n";
+  out << "\ninfo, axes, align and map take --wrap always|auto|never (default auto)\n";
   out << "\nexit codes: 0 success, 1 bad command line, 2 bad input, 3 no symmetry, 4 internal error\n";
 }
 

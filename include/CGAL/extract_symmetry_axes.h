@@ -4,9 +4,12 @@
 #ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_EXTRACT_SYMMETRY_AXES_H
 #define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_EXTRACT_SYMMETRY_AXES_H
 
+#include <CGAL/Symmetry_axis_correspondence/Conformal_surface.h>
+#include <CGAL/blended_intrinsic_map.h>
 #include <CGAL/Symmetry_axis_correspondence/Symmetry_axis.h>
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/axis_extraction.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/intrinsic_symmetry.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/nearest_vertex.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/reflection_planes.h>
 #include <CGAL/Symmetry_axis_correspondence/parameters.h>
@@ -15,6 +18,8 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/Polyhedron_3_fwd.h>
+#include <CGAL/Polyhedron_items_with_id_3.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Real_timer.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -23,6 +28,9 @@
 #include <tbb/parallel_for.h>
 
 #include <cmath>
+#include <memory>
+#include <type_traits>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -46,6 +54,25 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(plane_candidates_output)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// An output iterator receiving `std::pair<std::string, double>` timings of each step.
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(timings_output)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Which kinds of symmetry `extract_symmetry_axes()` looks for: a `Symmetry_kind_selection`
+/// (default `Symmetry_kind_selection::automatic`).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(symmetry_kind_selection)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Largest number of self-triplet conformal maps evaluated for intrinsic symmetries (default 300).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_number_of_symmetry_maps)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Number of top eigenvectors of the consistency matrix, each giving one candidate intrinsic
+/// symmetry map (default 5).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_symmetry_eigenvectors)
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// The kinds of reflective symmetry that `extract_symmetry_axes()` looks for.
+enum class Symmetry_kind_selection {
+  automatic, ///< the paper's order: extrinsic planes, intrinsic maps only if no plane is accepted
+  extrinsic, ///< symmetry planes only
+  intrinsic  ///< intrinsic self-maps only (the planes are not searched)
+};
 
 namespace internal {
 
@@ -115,64 +142,14 @@ bool extract_axis_curve(const TriangleMesh& tm, const std::vector<Point>& positi
 
 } // namespace internal
 
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// \brief finds the extrinsic reflective symmetries of a work mesh and their axis curves.
-///
-/// The surface is centred and rotated to its principal axes; the three principal planes and ten
-/// extra starting planes (the 45-degree bisectors of the principal axes, for surfaces whose
-/// principal axes are degenerate or misaligned) are scored by delta, the mean distance between
-/// reflected uniform surface samples and the surface (AABB tree) over sqrt(area). The two best
-/// starts and every other start below the threshold are refined by reflective ICP (reflect,
-/// match closest points, refit the plane to the pairs; the refinement is kept only if it lowers
-/// delta), deduplicated, and every plane whose delta is below
-/// `symmetry_threshold` and either at most `relative_symmetry_threshold` times the best delta or
-/// below 0.4 times the threshold gives an axis. (CGAL's elephant, in a walking pose with its trunk to one side, has no plane below
-/// 0.03, no better than a scalene tetrahedron: it is left to the intrinsic symmetries.) For
-/// each: its symmetry map r (each vertex to the vertex nearest to
-/// its reflection), f(v) = |v - r(v)|, and the closed simple vertex loop along the valley of f
-/// with a smooth polyline through it. QAxis is the polyline's length over sqrt(area).
-///
-/// \tparam TriangleMesh a model of `FaceListGraph`.
-/// \tparam OutputIterator an output iterator accepting `Symmetry_axis<Point>`.
-/// \param work the work mesh (and through it the input mesh, for the map on input vertices).
-/// \param out receives the axes, best (lowest delta) first.
-/// \param np optional named parameters among the following:
-/// \cgalNamedParamsBegin
-///   \cgalParamNBegin{symmetry_threshold}
-///     \cgalParamDescription{acceptance threshold on delta (over sqrt(area))}
-///     \cgalParamType{`double`}
-///     \cgalParamDefault{0.012, calibrated on the benchmark meshes: the true planes of SCAPE,
-///       TOSCA, SHREC'07, CGAL's and Oded Stein's animals score 0.0003 to 0.005, the best wrong
-///       planes 0.0176 (SHREC'07 1) and 0.0184 (SCAPE mesh000), and a scalene tetrahedron 0.019}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{relative_symmetry_threshold}
-///     \cgalParamDescription{a plane is accepted only if its delta is at most this times the
-///       best plane's delta}
-///     \cgalParamType{`double`}
-///     \cgalParamDefault{2.0}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{number_of_symmetry_samples}
-///     \cgalParamDescription{surface samples of the reflective ICP; the final delta uses three
-///       times as many}
-///     \cgalParamType{`std::size_t`}
-///     \cgalParamDefault{1500}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{plane_candidates_output}
-///     \cgalParamDescription{receives every refined candidate plane with its delta}
-///     \cgalParamType{an output iterator accepting `Symmetry_plane`}
-///     \cgalParamDefault{none}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{timings_output}
-///     \cgalParamDescription{receives the seconds of each step}
-///     \cgalParamType{an output iterator accepting `std::pair<std::string, double>`}
-///     \cgalParamDefault{none}
-///   \cgalParamNEnd
-/// \cgalNamedParamsEnd
-/// \returns `out` past the last axis written.
-template <class TriangleMesh, class OutputIterator, class CGAL_NP_TEMPLATE_PARAMETERS>
-OutputIterator extract_symmetry_axes(const Work_mesh<TriangleMesh>& work, OutputIterator out,
-                                     const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+namespace internal {
+
+// The extrinsic axes (see extract_symmetry_axes()); `count` receives the number written.
+template <class TriangleMesh, class OutputIterator, class NamedParameters>
+OutputIterator extrinsic_symmetry_axes(const Work_mesh<TriangleMesh>& work, OutputIterator out,
+                                       const NamedParameters& np, std::size_t& count)
 {
+  count = 0;
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   using Point = typename Work_mesh<TriangleMesh>::Point;
@@ -264,14 +241,271 @@ OutputIterator extract_symmetry_axes(const Work_mesh<TriangleMesh>& work, Output
       axis.length = internal::closed_length(axis.polyline);
       axis.quality = axis.length / std::sqrt(area);
       *out++ = std::move(axis);
+      ++count;
     }
     lap("axis curve");
   }
   return out;
 }
 
+} // namespace internal
+
+namespace internal {
+
+// The intrinsic axes of the work mesh analysed by `cs` (see extract_symmetry_axes()), best first.
+template <class TriangleMesh, class OutputIterator, class NamedParameters>
+OutputIterator intrinsic_symmetry_axes(const Work_mesh<TriangleMesh>& work, const Conformal_surface<TriangleMesh>& cs,
+                                       OutputIterator out, const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using Point = typename Work_mesh<TriangleMesh>::Point;
+  using VPM = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type;
+  auto timings_out =
+    choose_parameter(get_parameter(np, internal_np::timings_output), CGAL::Emptyset_iterator());
+  Intrinsic_symmetry_settings settings;
+  settings.maximum_candidate_maps = static_cast<std::size_t>(
+    choose_parameter(get_parameter(np, internal_np::maximum_number_of_symmetry_maps), std::size_t(300)));
+  settings.number_of_eigenvectors = static_cast<std::size_t>(
+    choose_parameter(get_parameter(np, internal_np::number_of_symmetry_eigenvectors), std::size_t(5)));
+  settings.maximum_blended_maps = static_cast<std::size_t>(
+    choose_parameter(get_parameter(np, internal_np::maximum_number_of_blended_maps), std::size_t(25)));
+  settings.consistency_radius = choose_parameter(get_parameter(np, internal_np::consistency_radius), 0.05);
+
+  const TriangleMesh& tm = work.mesh();
+  if (&cs.mesh() != &tm)
+    throw std::invalid_argument("extract_symmetry_axes: the Conformal_surface is not that of work.mesh()");
+  VPM vpm = get(CGAL::vertex_point, tm);
+  std::vector<Point> positions;
+  for (auto v : vertices(tm))
+    positions.push_back(get(vpm, v));
+  std::vector<std::pair<std::string, double>> steps;
+  std::vector<Intrinsic_symmetry_candidate> candidates =
+    intrinsic_symmetry_candidates(cs, positions, settings, steps);
+
+  CGAL::Real_timer timer;
+  timer.start();
+  Face_tree<TriangleMesh, VPM> tree;
+  build_face_tree(tm, vpm, tree);
+  const double sqrt_area = std::sqrt(cs.area());
+  // the candidates come by decreasing mean confidence, the paper's ranking of the symmetry
+  // maps, which the output keeps: QAxis rewards long loops, and the loop of a wrong map is
+  // often long and winding
+  std::vector<Symmetry_axis<Point>> axes;
+  for (Intrinsic_symmetry_candidate& c : candidates) {
+    Symmetry_axis<Point> axis;
+    axis.kind = Symmetry_kind::intrinsic;
+    axis.work_map = c.work_map;
+    axis.image_distance = landmark_image_distance(cs, axis.work_map, settings.number_of_landmarks);
+    if (!extract_axis_curve(tm, positions, tree, axis))
+      continue;
+    axis.quality = axis.length / sqrt_area * (c.mean_confidence - settings.confidence_threshold) /
+                   (1.0 - settings.confidence_threshold);
+    if (axis.quality < 0.0)
+      continue;
+    axis.input_map = input_self_map(work, c.blended, axis.work_map);
+    axes.push_back(std::move(axis));
+  }
+  steps.emplace_back("intrinsic axis curves", timer.time());
+  for (const auto& st : steps)
+    *timings_out++ = st;
+  for (Symmetry_axis<Point>& a : axes)
+    *out++ = std::move(a);
+  return out;
+}
+
+// Whether the conformal analysis (Mid_edge_flattening, which reads edge indices) is available
+// for a mesh type: not for a Polyhedron_3 whose items carry no ids.
+template <class TriangleMesh>
+struct Supports_intrinsic_symmetry : std::true_type
+{};
+template <class Gt, class Items, template <class T, class I, class A> class HDS, class Alloc>
+struct Supports_intrinsic_symmetry<CGAL::Polyhedron_3<Gt, Items, HDS, Alloc>>
+  : std::is_same<Items, CGAL::Polyhedron_items_with_id_3>
+{};
+
+template <class TriangleMesh, class OutputIterator, class NamedParameters>
+OutputIterator symmetry_axes(const Work_mesh<TriangleMesh>& work, const Conformal_surface<TriangleMesh>* cs,
+                             OutputIterator out, const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const Symmetry_kind_selection kind =
+    choose_parameter(get_parameter(np, internal_np::symmetry_kind_selection), Symmetry_kind_selection::automatic);
+  if (cs != nullptr && &cs->mesh() != &work.mesh())
+    throw std::invalid_argument("extract_symmetry_axes: the Conformal_surface is not that of work.mesh()");
+  std::size_t count = 0;
+  if (kind != Symmetry_kind_selection::intrinsic) {
+    out = extrinsic_symmetry_axes(work, out, np, count);
+    if (count > 0 || kind == Symmetry_kind_selection::extrinsic)
+      return out;
+  }
+  if constexpr (!Supports_intrinsic_symmetry<TriangleMesh>::value) {
+    if (kind == Symmetry_kind_selection::intrinsic)
+      throw std::invalid_argument("extract_symmetry_axes: intrinsic symmetries need a mesh with edge indices "
+                                  "(Surface_mesh, or Polyhedron_3 with Polyhedron_items_with_id_3)");
+    return out;
+  } else {
+  if (work.genus() != 0) {
+    if (kind == Symmetry_kind_selection::intrinsic)
+      throw std::invalid_argument("extract_symmetry_axes: intrinsic symmetries need a genus-zero work mesh (genus " +
+                                  std::to_string(work.genus()) + ")");
+    return out;
+  }
+  if (cs != nullptr)
+    return intrinsic_symmetry_axes(work, *cs, out, np);
+  CGAL::Real_timer timer;
+  timer.start();
+  const Conformal_surface<TriangleMesh> surface(work.mesh(), np);
+  auto timings_out =
+    choose_parameter(get_parameter(np, internal_np::timings_output), CGAL::Emptyset_iterator());
+  *timings_out++ = std::make_pair(std::string("conformal surface"), timer.time());
+  return intrinsic_symmetry_axes(work, surface, out, np);
+  }
+}
+
+} // namespace internal
+
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// \brief builds the work mesh of `tm` and finds its extrinsic symmetry axes: see the overload
+/// \brief finds the reflective symmetries of a work mesh and their axis curves: extrinsic
+/// (symmetry planes) and intrinsic (isometric self-maps).
+///
+/// <b>Extrinsic symmetries.</b> The surface is centred and rotated to its principal axes; the three principal planes and ten
+/// extra starting planes (the 45-degree bisectors of the principal axes, for surfaces whose
+/// principal axes are degenerate or misaligned) are scored by delta, the mean distance between
+/// reflected uniform surface samples and the surface (AABB tree) over sqrt(area). The two best
+/// starts and every other start below the threshold are refined by reflective ICP (reflect,
+/// match closest points, refit the plane to the pairs; the refinement is kept only if it lowers
+/// delta), deduplicated, and every plane whose delta is below
+/// `symmetry_threshold` and either at most `relative_symmetry_threshold` times the best delta or
+/// below 0.4 times the threshold gives an axis. (CGAL's elephant, in a walking pose with its trunk to one side, has no plane below
+/// 0.03, no better than a scalene tetrahedron: it is left to the intrinsic symmetries.) For
+/// each: its symmetry map r (each vertex to the vertex nearest to
+/// its reflection), f(v) = |v - r(v)|, and the closed simple vertex loop along the valley of f
+/// with a smooth polyline through it. QAxis is the polyline's length over sqrt(area).
+///
+/// <b>Intrinsic symmetries</b> (by default only when no plane is accepted; see
+/// `symmetry_kind_selection`). Self-triplets (a -> a, b -> c, c -> b) are formed from the AGD
+/// feature points of `Conformal_surface`: b and c are features alike in AGD and in their
+/// profile of geodesic distances to the farthest-point samples (mirror images share both), and
+/// a is a feature point or one of the first 64 farthest-point samples nearly equidistant from
+/// b and c (the hypothesis that a lies on the axis). Each triplet gives an orientation-reversing
+/// conformal self-map (the flattening conjugated), evaluated at the farthest-point samples
+/// (area-distortion confidence). Each of the top `number_of_symmetry_eigenvectors` eigenvectors
+/// of their consistency matrix gives one candidate map: at each sample, the blend of its maps of
+/// entry at least half the largest (at most `maximum_number_of_blended_maps`), weighted by entry
+/// times confidence, around the weighted mode of the images, sent to the nearest work vertex;
+/// candidates that agree with a better one on 90% of the samples' area are dropped. Every work
+/// vertex starts from the image of its nearest sample and descends, over mesh neighbours, to the
+/// vertex that best keeps its geodesic distances to 64 landmarks (the first samples) as distances
+/// to their images (two rounds, the landmark images updated in between). f(v) is the
+/// geodesic d(v, r(v)), estimated from below by the largest of the bounds
+/// |d(s, v) - d(r(s), v)| over the 64 landmarks s (for an isometric reflection
+/// d(r(s), v) = d(s, r(v)), and the triangle inequality bounds the difference by d(v, r(v)));
+/// the estimate is 0 on the axis and depends on the map only through the landmark images, so
+/// its valley is smooth. The axis curve is extracted from it as for the extrinsic axes, and QAxis = Length / sqrt(area) *
+/// (avg c - 0.5) / (1 - 0.5), with avg c the area-weighted mean confidence of the blend; a
+/// candidate of negative QAxis is dropped. Intrinsic axes have no plane; their input map sends
+/// each input vertex through its work-mesh location to the input vertex nearest to the blended
+/// image.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`.
+/// \tparam OutputIterator an output iterator accepting `Symmetry_axis<Point>`.
+/// \param work the work mesh (and through it the input mesh, for the map on input vertices).
+/// \param out receives the axes: extrinsic ones best (lowest delta) first, then intrinsic
+///   ones best first: by decreasing mean confidence avg c of their maps, the paper's ranking
+///   of the symmetry maps (QAxis, which also grows with the length of the loop, is not used
+///   for the order: the loop of a wrong map tends to be long and winding).
+/// \param np optional named parameters among the following:
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{symmetry_kind_selection}
+///     \cgalParamDescription{which kinds of symmetry are searched: `automatic` (planes first,
+///       intrinsic maps only when no plane is accepted), `extrinsic` or `intrinsic`}
+///     \cgalParamType{`Symmetry_kind_selection`}
+///     \cgalParamDefault{`Symmetry_kind_selection::automatic`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{symmetry_threshold}
+///     \cgalParamDescription{acceptance threshold on delta (over sqrt(area))}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.012, calibrated on the benchmark meshes: the true planes of SCAPE,
+///       TOSCA, SHREC'07, CGAL's and Oded Stein's animals score 0.0003 to 0.005, the best wrong
+///       planes 0.0176 (SHREC'07 1) and 0.0184 (SCAPE mesh000), and a scalene tetrahedron 0.019}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{relative_symmetry_threshold}
+///     \cgalParamDescription{a plane is accepted only if its delta is at most this times the
+///       best plane's delta}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{2.0}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_symmetry_samples}
+///     \cgalParamDescription{surface samples of the reflective ICP; the final delta uses three
+///       times as many}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{1500}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{plane_candidates_output}
+///     \cgalParamDescription{receives every refined candidate plane with its delta}
+///     \cgalParamType{an output iterator accepting `Symmetry_plane`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{maximum_number_of_symmetry_maps}
+///     \cgalParamDescription{the largest number of self-triplet maps evaluated (intrinsic)}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{300}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_symmetry_eigenvectors}
+///     \cgalParamDescription{top eigenvectors of the consistency matrix, one candidate
+///       intrinsic map each}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{5}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{maximum_number_of_blended_maps}
+///     \cgalParamDescription{the largest number of triplet maps blended into one intrinsic candidate}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{25}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{consistency_radius}
+///     \cgalParamDescription{sigma of the consistency matrix, as a fraction of sqrt(area); the
+///       blend averages the images within twice that of the mode}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.05}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{timings_output}
+///     \cgalParamDescription{receives the seconds of each step}
+///     \cgalParamType{an output iterator accepting `std::pair<std::string, double>`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// The `Conformal_surface` of the work mesh (and its named parameters, e.g. `number_of_samples`)
+/// is built only when intrinsic symmetries are searched; the overload taking one reuses it.
+/// \returns `out` past the last axis written.
+/// \throws std::invalid_argument when intrinsic symmetries are forced on a work mesh of genus
+/// above zero, or on a `Polyhedron_3` without ids (the flattening needs edge indices; the
+/// automatic search then returns the extrinsic axes only). The output does not depend on the number of threads.
+template <class TriangleMesh, class OutputIterator, class CGAL_NP_TEMPLATE_PARAMETERS>
+OutputIterator extract_symmetry_axes(const Work_mesh<TriangleMesh>& work, OutputIterator out,
+                                     const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+{
+  return internal::symmetry_axes(work, static_cast<const Conformal_surface<TriangleMesh>*>(nullptr), out, np);
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief finds the reflective symmetries of a work mesh as the overload above, reusing the
+/// conformal analysis `surface` of `work.mesh()` for the intrinsic symmetries.
+/// \param work the work mesh
+/// \param surface the `Conformal_surface` of `work.mesh()` (of that very mesh object)
+/// \param out receives the axes (see the overload above)
+/// \param np the named parameters of the overload above
+/// \throws std::invalid_argument when `surface` is not that of `work.mesh()`
+template <class TriangleMesh, class OutputIterator, class CGAL_NP_TEMPLATE_PARAMETERS>
+OutputIterator extract_symmetry_axes(const Work_mesh<TriangleMesh>& work, const Conformal_surface<TriangleMesh>& surface,
+                                     OutputIterator out, const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+{
+  return internal::symmetry_axes(work, &surface, out, np);
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief builds the work mesh of `tm` and finds its symmetry axes: see the overload
 /// taking a `Work_mesh`. `np` is passed to both (e.g. `number_of_work_vertices`); a closed
 /// surface of higher genus is accepted.
 template <class TriangleMesh, class OutputIterator, class CGAL_NP_TEMPLATE_PARAMETERS>

@@ -355,11 +355,13 @@ std::unique_ptr<Prepared> prepare(const std::filesystem::path& file)
   t.start();
   p->report = SAC::read_input(file.string(), p->input);
   p->work = std::make_unique<SAC::Work_mesh<Mesh>>(p->input, SAC::parameters::allow_higher_genus(true));
-  SAC::extract_symmetry_axes(*p->work, std::back_inserter(p->axes));
+  // extrinsic axes: the floors below were set on them (the method's own pairs, with intrinsic
+  // axes, are measured by test_surface_correspondence.cpp)
+  const auto extrinsic = SAC::parameters::symmetry_kind_selection(SAC::Symmetry_kind_selection::extrinsic);
+  SAC::extract_symmetry_axes(*p->work, std::back_inserter(p->axes), extrinsic);
   if (p->axes.empty()) {
-    // a pose too far from mirror-symmetric for the calibrated threshold (intrinsic axes are
-    // not available yet): the paper's threshold 0.03
-    SAC::extract_symmetry_axes(*p->work, std::back_inserter(p->axes), SAC::parameters::symmetry_threshold(0.03));
+    // a pose too far from mirror-symmetric for the calibrated threshold: the paper's 0.03
+    SAC::extract_symmetry_axes(*p->work, std::back_inserter(p->axes), SAC::parameters::symmetry_threshold(0.03, extrinsic));
     p->relaxed = true;
   }
   p->solver = std::make_unique<SAC::Geodesic_distance_solver<Mesh>>(p->work->mesh());

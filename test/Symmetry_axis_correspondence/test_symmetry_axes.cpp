@@ -39,12 +39,15 @@ struct Extraction
   Mesh work_mesh;   // a copy, for adjacency checks
 };
 
+// the extrinsic axes only (the intrinsic ones have their own suite)
 Extraction extract(const Mesh& input)
 {
   Extraction e;
   const SAC::Work_mesh<Mesh> work(input, SAC::parameters::allow_higher_genus(true));
   SAC::extract_symmetry_axes(work, std::back_inserter(e.axes),
-                             SAC::parameters::plane_candidates_output(std::back_inserter(e.candidates)));
+                             SAC::parameters::plane_candidates_output(
+                               std::back_inserter(e.candidates),
+                               SAC::parameters::symmetry_kind_selection(SAC::Symmetry_kind_selection::extrinsic)));
   e.work_vertices = num_vertices(work.mesh());
   e.area = CGAL::Polygon_mesh_processing::area(input);
   e.work_mesh = work.mesh();

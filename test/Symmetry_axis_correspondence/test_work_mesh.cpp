@@ -111,7 +111,8 @@ TEST(WorkMesh, HolesAreFilledKeepingTheInputVertices)
   EXPECT_TRUE(SAC::classify_mesh(r.mesh()).is_closed_genus_zero_manifold());
   EXPECT_LT(r.deviation(), 0.1 * r.target_edge_length());
   // filling can be switched off
-  EXPECT_THROW(SAC::Work_mesh<Mesh>(holed, SAC::parameters::fill_holes(false)), SAC::Input_error);
+  EXPECT_THROW(SAC::Work_mesh<Mesh>(holed, SAC::parameters::fill_holes(false, SAC::parameters::wrap_mode(SAC::Wrap_mode::never))),
+               SAC::Input_error);
 }
 
 TEST(WorkMesh, RefusesSurfacesThatNeedTheWrap)
@@ -121,7 +122,7 @@ TEST(WorkMesh, RefusesSurfacesThatNeedTheWrap)
   torus_soup(24, 12, 2.0, 0.5, p, t);
   const Mesh torus = mesh_from_soup(p, t);
   try {
-    SAC::Work_mesh<Mesh> w(torus);
+    SAC::Work_mesh<Mesh> w(torus, SAC::parameters::wrap_mode(SAC::Wrap_mode::never));
     ADD_FAILURE() << "a torus was accepted";
   } catch (const SAC::Input_error& e) {
     EXPECT_EQ(e.problem(), SAC::Input_problem::unsupported_surface);
@@ -133,7 +134,7 @@ TEST(WorkMesh, RefusesSurfacesThatNeedTheWrap)
   open_cylinder_soup(16, 5, q, d);
   const Mesh tube = mesh_from_soup(q, d);
   try {
-    SAC::Work_mesh<Mesh> w(tube);
+    SAC::Work_mesh<Mesh> w(tube, SAC::parameters::wrap_mode(SAC::Wrap_mode::never));
     ADD_FAILURE() << "an open tube was accepted";
   } catch (const SAC::Input_error& e) {
     EXPECT_EQ(e.problem(), SAC::Input_problem::unsupported_surface);

@@ -18,7 +18,6 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <tuple>
 
 namespace symaxis {
 
@@ -38,7 +37,8 @@ struct Aligned_input
 };
 
 inline void load(Aligned_input& in, std::size_t target, double threshold,
-                 std::vector<std::pair<std::string, double>>& timings, const std::string& tag)
+                 std::vector<std::pair<std::string, double>>& timings, const std::string& tag,
+                 SAC::Wrap_mode wrap = SAC::Wrap_mode::automatic)
 {
   CGAL::Real_timer timer;
   timer.start();
@@ -46,7 +46,7 @@ inline void load(Aligned_input& in, std::size_t target, double threshold,
   timings.emplace_back("read " + tag, timer.time());
   timer.reset();
   in.work = std::make_unique<SAC::Work_mesh<Mesh>>(
-    in.input, SAC::parameters::number_of_work_vertices(target, SAC::parameters::allow_higher_genus(true)));
+    in.input, SAC::parameters::number_of_work_vertices(target, SAC::parameters::allow_higher_genus(true, SAC::parameters::wrap_mode(wrap))));
   timings.emplace_back("work mesh " + tag, timer.time());
   timer.reset();
   SAC::extract_symmetry_axes(*in.work, std::back_inserter(in.axes), SAC::parameters::symmetry_threshold(threshold));
@@ -65,7 +65,7 @@ inline int run_align(const std::vector<std::string>& argv)
 {
   namespace SAC = CGAL::Symmetry_axis_correspondence;
   using align_detail::Aligned_input;
-  const Arguments args(argv, {}, {"out", "vertices", "threshold", "samples", "gap"});
+  const Arguments args(argv, {}, {"out", "vertices", "threshold", "samples", "gap", "wrap"});
   if (args.positional().size() != 2)
     throw Usage_error("usage: symaxis align A B [--out DIR] [--vertices N] [--threshold T] [--samples N] [--gap G]");
   const long target = args.get_integer("vertices", 10000);
@@ -92,8 +92,8 @@ inline int run_align(const std::vector<std::string>& argv)
     "out", std::filesystem::path(a.file).stem().string() + "-" + std::filesystem::path(b.file).stem().string());
 
   std::vector<std::pair<std::string, double>> timings;
-  align_detail::load(a, std::size_t(target), threshold, timings, "A");
-  align_detail::load(b, std::size_t(target), threshold, timings, "B");
+  align_detail::load(a, std::size_t(target), threshold, timings, "A", wrap_mode(args));
+  align_detail::load(b, std::size_t(target), threshold, timings, "B", wrap_mode(args));
   for (const Aligned_input* in : {&a, &b})
     if (in->axes.empty()) {
       std::cout << "no reflective symmetry on " << in->file << " (threshold " << threshold << ")\n";
@@ -111,39 +111,15 @@ inline int run_align(const std::vector<std::string>& argv)
   // both inputs side by side along x, the aligned vertices (and their neighbours) in matching
   // colours running along the first axis, everything else grey
   {
-    Mesh both;
-    const CGAL::Bbox_3 ba = CGAL::Polygon_mesh_processing::bbox(a.input);
-    const CGAL::Bbox_3 bb = CGAL::Polygon_mesh_processing::bbox(b.input);
-    const double dx = ba.xmax() - bb.xmin() + 0.2 * (ba.xmax() - ba.xmin());
-    for (auto v : a.input.vertices())
-      both.add_vertex(a.input.point(v));
-    for (auto v : b.input.vertices())
-      both.add_vertex(b.input.point(v) + Kernel::Vector_3(dx, 0, 0));
-    const std::size_t na = num_vertices(a.input);
-    auto add_faces = [&both](const Mesh& m, std::size_t offset) {
-      for (auto f : m.faces()) {
-        std::vector<Mesh::Vertex_index> vs;
-        for (auto v : vertices_around_face(m.halfedge(f), m))
-          vs.push_back(Mesh::Vertex_index(Mesh::size_type(v.idx() + offset)));
-        both.add_face(vs);
-      }
-    };
-    add_faces(a.input, 0);
-    add_faces(b.input, na);
-    std::vector<std::array<int, 3>> colours(num_vertices(both), std::array<int, 3>{190, 190, 190});
-    std::size_t k = 0;
-    for (const auto& p : al.input_vertex_pairs) {
+    std::vector<std::array<int, 3>> ca(num_vertices(a.input), std::array<int, 3>{190, 190, 190});
+    std::vector<std::array<int, 3>> cb(num_vertices(b.input), std::array<int, 3>{190, 190, 190});
+    for (std::size_t k = 0; k < al.input_vertex_pairs.size(); ++k) {
       // the colour of the pair: its position along the first axis (pairs are in axis order)
-      const auto c = ramp_colour(double(k++) / double(std::max<std::size_t>(1, al.input_vertex_pairs.size())));
-      for (const auto& [mesh, v, offset] : {std::tuple<const Mesh*, std::size_t, std::size_t>{&a.input, p.first, 0},
-                                            std::tuple<const Mesh*, std::size_t, std::size_t>{&b.input, p.second, na}}) {
-        const Mesh::Vertex_index vi{Mesh::size_type(v)};
-        colours[v + offset] = c;
-        for (auto u : vertices_around_target(mesh->halfedge(vi), *mesh))
-          colours[u.idx() + offset] = c;
-      }
+      const auto c = ramp_colour(double(k) / double(std::max<std::size_t>(1, al.input_vertex_pairs.size())));
+      paint_around(a.input, al.input_vertex_pairs[k].first, c, 1, ca);
+      paint_around(b.input, al.input_vertex_pairs[k].second, c, 1, cb);
     }
-    write_coloured_ply((out_dir / "alignment.ply").string(), both, colours);
+    write_side_by_side_ply((out_dir / "alignment.ply").string(), a.input, b.input, ca, cb);
   }
   timings.emplace_back("write", timer.time());
   {

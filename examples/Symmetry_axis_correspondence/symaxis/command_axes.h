@@ -1,4 +1,5 @@
-// symaxis axes MESH [--out DIR]: the reflective symmetries of a surface and their axis curves.
+// symaxis axes MESH [--out DIR] [--kind auto|extrinsic|intrinsic]: the reflective symmetries of a
+// surface (planes, or intrinsic self-maps when no plane is accepted) and their axis curves.
 #ifndef SYMAXIS_COMMAND_AXES_H
 #define SYMAXIS_COMMAND_AXES_H
 
@@ -22,9 +23,18 @@ namespace symaxis {
 inline int run_axes(const std::vector<std::string>& argv)
 {
   namespace SAC = CGAL::Symmetry_axis_correspondence;
-  const Arguments args(argv, {}, {"out", "vertices", "threshold"});
+  const Arguments args(argv, {}, {"out", "vertices", "threshold", "wrap", "kind"});
   if (args.positional().size() != 1)
-    throw Usage_error("usage: symaxis axes MESH [--out DIR] [--vertices N] [--threshold T]");
+    throw Usage_error("usage: symaxis axes MESH [--out DIR] [--vertices N] [--threshold T] "
+                      "[--kind auto|extrinsic|intrinsic]");
+  const std::string kind_name = args.get("kind", "auto");
+  SAC::Symmetry_kind_selection kind = SAC::Symmetry_kind_selection::automatic;
+  if (kind_name == "extrinsic")
+    kind = SAC::Symmetry_kind_selection::extrinsic;
+  else if (kind_name == "intrinsic")
+    kind = SAC::Symmetry_kind_selection::intrinsic;
+  else if (kind_name != "auto")
+    throw Usage_error("--kind expects auto, extrinsic or intrinsic, got '" + kind_name + "'");
   const std::string file = args.positional()[0];
   const long target = args.get_integer("vertices", 10000);
   if (target < 4)
@@ -46,7 +56,7 @@ inline int run_axes(const std::vector<std::string>& argv)
   timings.emplace_back("read", timer.time());
   timer.reset();
   const SAC::Work_mesh<Mesh> work(input, SAC::parameters::number_of_work_vertices(
-                                           std::size_t(target), SAC::parameters::allow_higher_genus(true)));
+                                           std::size_t(target), SAC::parameters::allow_higher_genus(true, SAC::parameters::wrap_mode(wrap_mode(args)))));
   timings.emplace_back("work mesh", timer.time());
   timer.reset();
 
@@ -57,7 +67,8 @@ inline int run_axes(const std::vector<std::string>& argv)
     work, std::back_inserter(axes),
     SAC::parameters::symmetry_threshold(threshold,
       SAC::parameters::plane_candidates_output(std::back_inserter(candidates),
-        SAC::parameters::timings_output(std::back_inserter(steps)))));
+        SAC::parameters::timings_output(std::back_inserter(steps),
+          SAC::parameters::symmetry_kind_selection(kind)))));
   for (const auto& s : steps) {
     auto it = std::find_if(timings.begin(), timings.end(), [&](const auto& t) { return t.first == s.first; });
     if (it == timings.end())
@@ -82,8 +93,14 @@ inline int run_axes(const std::vector<std::string>& argv)
     double best = std::numeric_limits<double>::infinity();
     for (const auto& c : candidates)
       best = std::min(best, c.delta);
-    std::cout << "no reflective symmetry: best delta " << best << " (threshold " << threshold
-              << ")\n";
+    std::cout << "no reflective symmetry";
+    if (kind != SAC::Symmetry_kind_selection::intrinsic)
+      std::cout << ": best delta " << best << " (threshold " << threshold << ")";
+    if (kind != SAC::Symmetry_kind_selection::extrinsic)
+      std::cout << (kind == SAC::Symmetry_kind_selection::intrinsic ? ": " : "; ")
+                << (work.genus() > 0 ? "no intrinsic search on a surface of higher genus"
+                                     : "no intrinsic self-map of positive quality");
+    std::cout << "\n";
     return exit_no_symmetry;
   }
 
@@ -147,12 +164,21 @@ inline int run_axes(const std::vector<std::string>& argv)
     axis_ids.push_back(ids);
   }
   {
-    // f on the input vertices, the axis of the best symmetry in a contrasting colour
+    // f on the input vertices (Euclidean for a plane; for an intrinsic map, the geodesic f of
+    // the work vertex at the input vertex), the axis of the best symmetry in a contrasting colour
     std::vector<double> f(num_vertices(input));
     double fmax = 0;
     for (auto v : input.vertices()) {
-      f[v.idx()] = std::sqrt(CGAL::squared_distance(
-        input.point(v), input.point(Mesh::Vertex_index(Mesh::size_type(best.input_map[v.idx()])))));
+      if (best.kind == SAC::Symmetry_kind::intrinsic) {
+        const auto& loc = work.input_vertex_location(v.idx());
+        const Mesh& wm = work.mesh();
+        const auto h = wm.halfedge(loc.first);
+        f[v.idx()] = loc.second[0] * best.image_distance[wm.source(h).idx()] +
+                     loc.second[1] * best.image_distance[wm.target(h).idx()] +
+                     loc.second[2] * best.image_distance[wm.target(wm.next(h)).idx()];
+      } else
+        f[v.idx()] = std::sqrt(CGAL::squared_distance(
+          input.point(v), input.point(Mesh::Vertex_index(Mesh::size_type(best.input_map[v.idx()])))));
       fmax = std::max(fmax, f[v.idx()]);
     }
     std::vector<std::array<int, 3>> colours(num_vertices(input));
@@ -171,11 +197,14 @@ inline int run_axes(const std::vector<std::string>& argv)
        << json_number(report.area) << ",\n  \"axes\": [";
     for (std::size_t k = 0; k < axes.size(); ++k) {
       const auto& a = axes[k];
-      js << (k ? "," : "") << "\n    {\"kind\": \"extrinsic\", \"quality\": " << json_number(a.quality)
-         << ", \"delta\": " << json_number(a.plane->delta) << ", \"plane\": ["
-         << json_number(a.plane->normal[0]) << ", " << json_number(a.plane->normal[1]) << ", "
-         << json_number(a.plane->normal[2]) << ", " << json_number(a.plane->offset)
-         << "], \"length\": " << json_number(a.length) << ",\n     \"points\": [";
+      js << (k ? "," : "") << "\n    {\"kind\": \""
+         << (a.kind == SAC::Symmetry_kind::intrinsic ? "intrinsic" : "extrinsic")
+         << "\", \"quality\": " << json_number(a.quality);
+      if (a.plane)
+        js << ", \"delta\": " << json_number(a.plane->delta) << ", \"plane\": ["
+           << json_number(a.plane->normal[0]) << ", " << json_number(a.plane->normal[1]) << ", "
+           << json_number(a.plane->normal[2]) << ", " << json_number(a.plane->offset) << "]";
+      js << ", \"length\": " << json_number(a.length) << ",\n     \"points\": [";
       for (std::size_t i = 0; i < a.polyline.size(); ++i)
         js << (i ? ", " : "") << "[" << json_number(a.polyline[i].x()) << ", "
            << json_number(a.polyline[i].y()) << ", " << json_number(a.polyline[i].z()) << "]";
@@ -200,10 +229,13 @@ inline int run_axes(const std::vector<std::string>& argv)
   }
 
   std::cout << axes.size() << (axes.size() == 1 ? " axis" : " axes") << " (best first):\n";
-  for (const auto& a : axes)
-    std::cout << "  extrinsic  quality " << std::setprecision(4) << a.quality << "  delta "
-              << a.plane->delta << "  length " << a.length << " (" << a.length / sqrt_area
-              << " sqrt(area))  " << a.loop.size() << " loop vertices\n";
+  for (const auto& a : axes) {
+    std::cout << "  " << (a.plane ? "extrinsic" : "intrinsic") << "  quality " << std::setprecision(4) << a.quality;
+    if (a.plane)
+      std::cout << "  delta " << a.plane->delta;
+    std::cout << "  length " << a.length << " (" << a.length / sqrt_area << " sqrt(area))  " << a.loop.size()
+              << " loop vertices\n";
+  }
   std::cout << "timings:\n";
   print_timings(std::cout, timings, "");
   std::cout << "wrote " << (out_dir / "axes.json").string() << ", symmetry_map.txt, "

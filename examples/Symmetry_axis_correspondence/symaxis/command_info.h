@@ -61,7 +61,7 @@ inline void print_timings(std::ostream& out,
 inline int run_info(const std::vector<std::string>& argv)
 {
   namespace SAC = CGAL::Symmetry_axis_correspondence;
-  const Arguments args(argv, {}, {"vertices"});
+  const Arguments args(argv, {}, {"vertices", "wrap"});
   if (args.positional().size() != 1)
     throw Usage_error("usage: symaxis info MESH [--vertices N]");
   const long target = args.get_integer("vertices", 10000);
@@ -75,10 +75,14 @@ inline int run_info(const std::vector<std::string>& argv)
   std::cout << "work mesh: ";
   try {
     const SAC::Work_mesh<Mesh> work(input,
-                                    SAC::parameters::number_of_work_vertices(std::size_t(target)));
+                                    SAC::parameters::number_of_work_vertices(std::size_t(target),
+                                      SAC::parameters::wrap_mode(wrap_mode(args))));
     std::cout << num_vertices(work.mesh()) << " vertices, " << num_faces(work.mesh())
               << " triangles ("
-              << (work.is_remeshed() ? "isotropically remeshed, edge length " +
+              << (work.is_wrapped() ? "genus-zero wrap (" + std::string(SAC::to_string(work.wrap_report().method)) +
+                                        "), fit " + std::to_string(100.0 * work.wrap_report().relative_distance()) +
+                                        "% of the diagonal, deviation " + std::to_string(work.deviation())
+                  : work.is_remeshed() ? "isotropically remeshed, edge length " +
                                          std::to_string(work.target_edge_length()) +
                                          ", deviation " + std::to_string(work.deviation())
                                      : std::string("the input, untouched"));

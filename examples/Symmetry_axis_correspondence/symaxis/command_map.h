@@ -1,4 +1,4 @@
-// symaxis map: a dense map between two surfaces.
+// symaxis map: a dense map between two surfaces, by the symmetry-axis method (default) or BIM.
 #ifndef SYMAXIS_COMMAND_MAP_H
 #define SYMAXIS_COMMAND_MAP_H
 
@@ -9,6 +9,7 @@
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
 #include <CGAL/blended_intrinsic_map.h>
+#include <CGAL/find_surface_correspondence.h>
 
 #include <CGAL/Real_timer.h>
 
@@ -82,55 +83,11 @@ inline std::vector<std::array<int, 3>> position_colours(const Mesh& mesh)
   return c;
 }
 
-} // namespace map_detail
-
-inline int run_map(const std::vector<std::string>& argv)
+// map.txt, A.colored.ply and B.colored.ply (shared by both methods), in file vertex ids
+inline void write_map_files(const std::filesystem::path& out_dir, const SAC::Surface_map<Mesh>& map,
+                            const SAC::Input_report& report_a, const Mesh& mesh_a, const SAC::Input_report& report_b,
+                            const Mesh& mesh_b, const std::string& stem_a, const std::string& stem_b)
 {
-  namespace SAC = CGAL::Symmetry_axis_correspondence;
-  using namespace map_detail;
-  const Arguments args(argv, {}, {"out", "method", "vertices", "candidates"});
-  if (args.positional().size() != 2)
-    throw Usage_error("usage: symaxis map A B [--method bim] [--out DIR] [--vertices N] [--candidates N]");
-  const std::string method = args.get("method", "bim");
-  if (method == "symaxis")
-    throw Usage_error("--method symaxis needs the extrapolation stage, not in this version; use --method bim");
-  if (method != "bim")
-    throw Usage_error("unknown --method '" + method + "' (bim)");
-  const std::string file_a = args.positional()[0], file_b = args.positional()[1];
-  const long target = args.get_integer("vertices", 10000);
-  if (target < 4)
-    throw Usage_error("--vertices must be at least 4");
-  const long candidates = args.get_integer("candidates", 1000);
-  if (candidates < 1)
-    throw Usage_error("--candidates must be at least 1");
-  const std::string stem_a = std::filesystem::path(file_a).stem().string();
-  const std::string stem_b = std::filesystem::path(file_b).stem().string();
-  const std::filesystem::path out_dir = args.get("out", stem_a + "_to_" + stem_b);
-
-  std::vector<std::pair<std::string, double>> timings;
-  CGAL::Real_timer timer, total;
-  timer.start();
-  total.start();
-  Mesh mesh_a, mesh_b;
-  const SAC::Input_report report_a = SAC::read_input(file_a, mesh_a);
-  const SAC::Input_report report_b = SAC::read_input(file_b, mesh_b);
-  timings.emplace_back("read", timer.time());
-  timer.reset();
-  const auto np = SAC::parameters::number_of_work_vertices(std::size_t(target));
-  const SAC::Work_mesh<Mesh> work_a(mesh_a, np), work_b(mesh_b, np);
-  timings.emplace_back("work meshes", timer.time());
-  timer.reset();
-  const SAC::Conformal_surface<Mesh> surface_a(work_a.mesh()), surface_b(work_b.mesh());
-  timings.emplace_back("geodesics and flattening", timer.time());
-  timer.reset();
-  const SAC::Blended_map<Mesh> result = SAC::blended_intrinsic_map(
-    work_a, surface_a, work_b, surface_b,
-    SAC::parameters::maximum_number_of_candidate_maps(std::size_t(candidates)));
-  for (const auto& t : result.timings)
-    timings.push_back(t);
-  timer.reset();
-
-  // outputs, in file vertex ids
   std::filesystem::create_directories(out_dir);
   const std::vector<std::size_t> ids_b = file_ids(report_b, mesh_b);
   const std::size_t n_file_a = report_a.input_points.size();
@@ -139,18 +96,65 @@ inline int run_map(const std::vector<std::string>& argv)
     out << std::setprecision(9);
     for (std::size_t i = 0; i < n_file_a; ++i) {
       const std::size_t v = mesh_vertex_of_file_vertex(report_a, mesh_a, i);
-      const auto& loc = result.map.image(v);
+      const auto& loc = map.image(v);
       const std::array<double, 3> w = SAC::Surface_map<Mesh>::weights_in_face_order(loc);
-      out << ids_b[result.map.nearest_target_vertex(v)] << ' ' << loc.first.idx() << ' ' << w[0] << ' '
-          << w[1] << ' ' << w[2] << '\n';
+      out << ids_b[map.nearest_target_vertex(v)] << ' ' << loc.first.idx() << ' ' << w[0] << ' ' << w[1] << ' '
+          << w[2] << '\n';
     }
   }
   const std::vector<std::array<int, 3>> colours_a = position_colours(mesh_a);
   write_coloured_ply((out_dir / (stem_a + ".colored.ply")).string(), mesh_a, colours_a);
-  write_coloured_ply((out_dir / (stem_b + ".colored.ply")).string(), mesh_b, result.map.push_forward(colours_a));
+  write_coloured_ply((out_dir / (stem_b + ".colored.ply")).string(), mesh_b, map.push_forward(colours_a));
+}
+
+// progress messages on stderr unless --quiet
+struct Progress
+{
+  bool quiet;
+  CGAL::Real_timer clock;
+  explicit Progress(bool q) : quiet(q) { clock.start(); }
+  void operator()(const std::string& what)
+  {
+    if (!quiet)
+      std::cerr << "[" << std::fixed << std::setprecision(1) << clock.time() << " s] " << what << std::endl
+                << std::defaultfloat;
+  }
+};
+
+inline int run_map_bim(const std::string& file_a, const std::string& file_b, const Mesh& mesh_a,
+                       const SAC::Input_report& report_a, const Mesh& mesh_b, const SAC::Input_report& report_b,
+                       const Arguments& args, const std::filesystem::path& out_dir, long target,
+                       std::vector<std::pair<std::string, double>>& timings, Progress& progress)
+{
+  const long candidates = args.get_integer("candidates", 1000);
+  if (candidates < 1)
+    throw Usage_error("--candidates must be at least 1");
+  const std::string stem_a = std::filesystem::path(file_a).stem().string();
+  const std::string stem_b = std::filesystem::path(file_b).stem().string();
+  CGAL::Real_timer timer, total;
+  timer.start();
+  total.start();
+  const auto np = SAC::parameters::number_of_work_vertices(std::size_t(target), SAC::parameters::wrap_mode(wrap_mode(args)));
+  progress("work meshes");
+  const SAC::Work_mesh<Mesh> work_a(mesh_a, np), work_b(mesh_b, np);
+  timings.emplace_back("work meshes", timer.time());
+  timer.reset();
+  progress("geodesics and flattening");
+  const SAC::Conformal_surface<Mesh> surface_a(work_a.mesh()), surface_b(work_b.mesh());
+  timings.emplace_back("geodesics and flattening", timer.time());
+  timer.reset();
+  progress("blended intrinsic maps");
+  const SAC::Blended_map<Mesh> result = SAC::blended_intrinsic_map(
+    work_a, surface_a, work_b, surface_b,
+    SAC::parameters::maximum_number_of_candidate_maps(std::size_t(candidates)));
+  for (const auto& t : result.timings)
+    timings.push_back(t);
+  timer.reset();
+  progress("writing");
+  write_map_files(out_dir, result.map, report_a, mesh_a, report_b, mesh_b, stem_a, stem_b);
   timings.emplace_back("write", timer.time());
 
-  const std::vector<std::size_t> ids_a = file_ids(report_a, mesh_a);
+  const std::vector<std::size_t> ids_a = file_ids(report_a, mesh_a), ids_b = file_ids(report_b, mesh_b);
   auto triplet_ids = [&](const std::array<std::size_t, 3>& t, const SAC::Work_mesh<Mesh>& work,
                          const std::vector<std::size_t>& ids) {
     std::string s = "[";
@@ -161,12 +165,13 @@ inline int run_map(const std::vector<std::string>& argv)
   {
     std::ofstream js((out_dir / "summary.json").string());
     js << "{\n  \"method\": \"bim\",\n  \"source\": " << json_string(file_a) << ",\n  \"target\": "
-       << json_string(file_b) << ",\n  \"source_vertices\": " << n_file_a << ",\n  \"target_vertices\": "
-       << report_b.input_points.size() << ",\n  \"work_vertices\": [" << num_vertices(work_a.mesh()) << ", "
-       << num_vertices(work_b.mesh()) << "],\n  \"number_of_candidate_triplets\": "
-       << result.number_of_candidate_triplets << ",\n  \"number_of_candidate_maps\": "
-       << result.number_of_evaluated_maps << ",\n  \"mean_confidence\": " << json_number(result.mean_confidence)
-       << ",\n  \"blended\": [";
+       << json_string(file_b) << ",\n  \"source_vertices\": " << report_a.input_points.size()
+       << ",\n  \"target_vertices\": " << report_b.input_points.size() << ",\n  \"work_vertices\": ["
+       << num_vertices(work_a.mesh()) << ", " << num_vertices(work_b.mesh())
+       << "],\n  \"number_of_candidate_triplets\": " << result.number_of_candidate_triplets
+       << ",\n  \"number_of_candidate_maps\": " << result.number_of_evaluated_maps
+       << ",\n  \"mean_confidence\": " << json_number(result.mean_confidence)
+       << ",\n  \"confidence\": " << json_number(result.mean_confidence) << ",\n  \"blended\": [";
     for (std::size_t k = 0; k < result.blended_triplets.size(); ++k)
       js << (k ? "," : "") << "\n    {\"source\": " << triplet_ids(result.blended_triplets[k].source, work_a, ids_a)
          << ", \"target\": " << triplet_ids(result.blended_triplets[k].target, work_b, ids_b)
@@ -185,9 +190,158 @@ inline int run_map(const std::vector<std::string>& argv)
             << ", mean confidence " << result.mean_confidence << "\n  time";
   for (const auto& t : timings)
     std::cout << "  " << t.first << " " << std::setprecision(3) << t.second << " s";
-  std::cout << "\n  total " << total.time() << " s\n  wrote " << (out_dir / "map.txt").string() << ", summary.json, "
-            << stem_a << ".colored.ply, " << stem_b << ".colored.ply\n";
+  std::cout << "\n  wrote " << (out_dir / "map.txt").string() << ", summary.json, " << stem_a << ".colored.ply, "
+            << stem_b << ".colored.ply\n";
   return exit_ok;
+}
+
+inline int run_map_symaxis(const std::string& file_a, const std::string& file_b, const Mesh& mesh_a,
+                           const SAC::Input_report& report_a, const Mesh& mesh_b, const SAC::Input_report& report_b,
+                           const Arguments& args, const std::filesystem::path& out_dir, long target,
+                           std::vector<std::pair<std::string, double>>& timings, Progress& progress)
+{
+  const std::string stem_a = std::filesystem::path(file_a).stem().string();
+  const std::string stem_b = std::filesystem::path(file_b).stem().string();
+  CGAL::Real_timer timer;
+  timer.start();
+  const auto np = SAC::parameters::number_of_work_vertices(std::size_t(target), SAC::parameters::wrap_mode(wrap_mode(args)));
+  progress("analysing " + file_a + ": work mesh, geodesics, flattening, symmetry axes");
+  const SAC::Surface_analysis<Mesh> a(mesh_a, np);
+  progress("analysing " + file_b);
+  const SAC::Surface_analysis<Mesh> b(mesh_b, np);
+  for (const auto* s : {&a, &b})
+    for (const auto& t : s->timings())
+      timings.emplace_back((s == &a ? "A: " : "B: ") + t.first, t.second);
+  for (const auto* s : {&a, &b})
+    if (s->axes().empty()) {
+      std::cout << "no reflective symmetry axis on " << (s == &a ? file_a : file_b)
+                << ": the symmetry-axis method cannot map it (try --method bim)\n";
+      return exit_no_symmetry;
+    }
+  progress("aligning the axes and extrapolating");
+  timer.reset();
+  const SAC::Surface_correspondence<Mesh> result = SAC::find_surface_correspondence(a, b);
+  timings.insert(timings.end(), result.timings.begin(), result.timings.end());
+  timer.reset();
+  progress("writing");
+  write_map_files(out_dir, result.map, report_a, mesh_a, report_b, mesh_b, stem_a, stem_b);
+
+  // axes.ply: both inputs side by side, the axis correspondences in matching colours along the
+  // first axis, the feature pairs in matching colours, everything else grey
+  const std::vector<std::size_t> ids_a = file_ids(report_a, mesh_a), ids_b = file_ids(report_b, mesh_b);
+  const SAC::Axis_alignment& al = result.alignment;
+  {
+    std::vector<std::array<int, 3>> ca(num_vertices(mesh_a), std::array<int, 3>{190, 190, 190});
+    std::vector<std::array<int, 3>> cb(num_vertices(mesh_b), std::array<int, 3>{190, 190, 190});
+    for (std::size_t k = 0; k < al.input_vertex_pairs.size(); ++k) {
+      const auto c = ramp_colour(double(k) / double(std::max<std::size_t>(1, al.input_vertex_pairs.size())));
+      paint_around(mesh_a, al.input_vertex_pairs[k].first, c, 1, ca);
+      paint_around(mesh_b, al.input_vertex_pairs[k].second, c, 1, cb);
+    }
+    const std::array<std::array<int, 3>, 6> palette{
+      {{230, 25, 75}, {60, 180, 75}, {255, 225, 25}, {0, 130, 200}, {245, 130, 48}, {145, 30, 180}}};
+    for (std::size_t k = 0; k < result.feature_pairs.size(); ++k) {
+      const auto& c = palette[k % palette.size()];
+      const int rings = 3 + int(k / palette.size()); // later pairs repeat a colour with a larger disc
+      paint_around(mesh_a, SAC::internal::input_vertex_of_work_vertex(a.work_mesh(),
+                                                                     result.features_1[result.feature_pairs[k].first].vertex),
+                   c, rings, ca);
+      paint_around(mesh_b, SAC::internal::input_vertex_of_work_vertex(b.work_mesh(),
+                                                                     result.features_2[result.feature_pairs[k].second].vertex),
+                   c, rings, cb);
+    }
+    write_side_by_side_ply((out_dir / "axes.ply").string(), mesh_a, mesh_b, ca, cb);
+  }
+  timings.emplace_back("write", timer.time());
+
+  auto input_id = [&](const SAC::Surface_analysis<Mesh>& s, const std::vector<std::size_t>& ids, std::size_t w) {
+    return ids[SAC::internal::input_vertex_of_work_vertex(s.work_mesh(), w)];
+  };
+  {
+    std::ofstream js((out_dir / "summary.json").string());
+    js << "{\n  \"method\": \"symaxis\",\n  \"source\": " << json_string(file_a) << ",\n  \"target\": "
+       << json_string(file_b) << ",\n  \"source_vertices\": " << report_a.input_points.size()
+       << ",\n  \"target_vertices\": " << report_b.input_points.size() << ",\n  \"work_vertices\": ["
+       << num_vertices(a.work_mesh().mesh()) << ", " << num_vertices(b.work_mesh().mesh()) << "],\n  \"axes\": ["
+       << a.axes().size() << ", " << b.axes().size() << "],\n  \"axis_a\": " << al.axis_1 << ",\n  \"axis_b\": "
+       << al.axis_2 << ",\n  \"axis_kinds\": ["
+       << json_string(a.axes()[al.axis_1].kind == SAC::Symmetry_kind::extrinsic ? "extrinsic" : "intrinsic") << ", "
+       << json_string(b.axes()[al.axis_2].kind == SAC::Symmetry_kind::extrinsic ? "extrinsic" : "intrinsic")
+       << "],\n  \"direction\": " << json_string(al.reversed ? "backwards" : "forwards")
+       << ",\n  \"alignment_cost\": " << json_number(al.cost)
+       << ",\n  \"number_of_axis_correspondences\": " << al.vertex_pairs.size()
+       << ",\n  \"number_of_features\": [" << result.features_1.size() << ", " << result.features_2.size()
+       << "],\n  \"number_of_feature_correspondences\": " << result.feature_pairs.size()
+       << ",\n  \"feature_correspondences\": [";
+    for (std::size_t k = 0; k < result.feature_pairs.size(); ++k)
+      js << (k ? ", " : "") << "{\"source\": " << input_id(a, ids_a, result.features_1[result.feature_pairs[k].first].vertex)
+         << ", \"target\": " << input_id(b, ids_b, result.features_2[result.feature_pairs[k].second].vertex)
+         << ", \"cost\": " << json_number(result.feature_pair_costs[k]) << "}";
+    js << "],\n  \"axis_correspondences\": [";
+    for (std::size_t k = 0; k < al.input_vertex_pairs.size(); ++k)
+      js << (k ? ", " : "") << "[" << ids_a[al.input_vertex_pairs[k].first] << ", "
+         << ids_b[al.input_vertex_pairs[k].second] << "]";
+    js << "],\n  \"number_of_triplets\": " << result.number_of_triplets
+       << ",\n  \"number_of_blended_maps\": " << result.blended_triplets.size()
+       << ",\n  \"confidence\": " << json_number(result.confidence) << ",\n  \"timings_s\": {";
+    for (std::size_t k = 0; k < timings.size(); ++k)
+      js << (k ? ", " : "") << json_string(timings[k].first) << ": " << json_number(timings[k].second);
+    js << "}\n}\n";
+  }
+  double total = 0;
+  for (const auto& t : timings)
+    total += t.second;
+  std::cout << file_a << " -> " << file_b << " (method symaxis)\n"
+            << "  work meshes " << num_vertices(a.work_mesh().mesh()) << " / " << num_vertices(b.work_mesh().mesh())
+            << " vertices; axes " << a.axes().size() << " / " << b.axes().size() << ", aligned axis " << al.axis_1
+            << " with axis " << al.axis_2 << " " << (al.reversed ? "backwards" : "forwards") << ", cost "
+            << std::setprecision(4) << al.cost << "\n"
+            << "  axis correspondences " << al.vertex_pairs.size() << ", features " << result.features_1.size()
+            << " / " << result.features_2.size() << ", feature correspondences " << result.feature_pairs.size()
+            << "\n  triplets " << result.number_of_triplets << ", blended " << result.blended_triplets.size()
+            << ", confidence " << result.confidence << "\n  time " << std::setprecision(3) << total << " s:";
+  for (const auto& t : timings)
+    std::cout << "  " << t.first << " " << t.second;
+  std::cout << "\n  wrote " << (out_dir / "map.txt").string() << ", summary.json, " << stem_a << ".colored.ply, "
+            << stem_b << ".colored.ply, axes.ply\n";
+  return exit_ok;
+}
+
+} // namespace map_detail
+
+inline int run_map(const std::vector<std::string>& argv)
+{
+  using namespace map_detail;
+  const Arguments args(argv, {"quiet"}, {"out", "method", "vertices", "candidates", "wrap"});
+  if (args.positional().size() != 2)
+    throw Usage_error("usage: symaxis map A B [--method symaxis|bim] [--out DIR] [--vertices N] [--candidates N] "
+                      "[--wrap always|auto|never] [--quiet]");
+  const std::string method = args.get("method", "symaxis");
+  if (method != "bim" && method != "symaxis")
+    throw Usage_error("unknown --method '" + method + "' (symaxis or bim)");
+  if (method == "symaxis" && args.has("candidates"))
+    throw Usage_error("--candidates is an option of --method bim");
+  const std::string file_a = args.positional()[0], file_b = args.positional()[1];
+  const long target = args.get_integer("vertices", 10000);
+  if (target < 4)
+    throw Usage_error("--vertices must be at least 4");
+  wrap_mode(args); // validates --wrap before the long steps
+  const std::string stem_a = std::filesystem::path(file_a).stem().string();
+  const std::string stem_b = std::filesystem::path(file_b).stem().string();
+  const std::filesystem::path out_dir = args.get("out", stem_a + "_to_" + stem_b);
+
+  Progress progress(args.has("quiet"));
+  std::vector<std::pair<std::string, double>> timings;
+  CGAL::Real_timer timer;
+  timer.start();
+  progress("reading");
+  Mesh mesh_a, mesh_b;
+  const SAC::Input_report report_a = SAC::read_input(file_a, mesh_a);
+  const SAC::Input_report report_b = SAC::read_input(file_b, mesh_b);
+  timings.emplace_back("read", timer.time());
+  if (method == "bim")
+    return run_map_bim(file_a, file_b, mesh_a, report_a, mesh_b, report_b, args, out_dir, target, timings, progress);
+  return run_map_symaxis(file_a, file_b, mesh_a, report_a, mesh_b, report_b, args, out_dir, target, timings, progress);
 }
 
 } // namespace symaxis

@@ -4,6 +4,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/wrap_genus_zero.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -79,6 +80,21 @@ private:
   std::vector<std::string> m_positional;
   std::map<std::string, std::string> m_values;
 };
+
+/// The value of --wrap always|auto|never (default auto): when the work mesh is the genus-zero
+/// wrap of the input.
+inline CGAL::Symmetry_axis_correspondence::Wrap_mode wrap_mode(const Arguments& args)
+{
+  using CGAL::Symmetry_axis_correspondence::Wrap_mode;
+  const std::string v = args.get("wrap", "auto");
+  if (v == "auto")
+    return Wrap_mode::automatic;
+  if (v == "always")
+    return Wrap_mode::always;
+  if (v == "never")
+    return Wrap_mode::never;
+  throw Usage_error("--wrap expects always, auto or never, got '" + v + "'");
+}
 
 } // namespace symaxis
 

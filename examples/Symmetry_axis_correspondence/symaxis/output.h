@@ -4,6 +4,8 @@
 
 #include "common.h"
 
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -97,6 +99,54 @@ inline void write_closed_polylines(const std::string& file,
     }
     out << "\n";
   }
+}
+
+
+/// Gives `colour` to vertex `v` of `mesh` and to the vertices within `rings` edges of it.
+inline void paint_around(const Mesh& mesh, std::size_t v, const std::array<int, 3>& colour, int rings,
+                         std::vector<std::array<int, 3>>& colours)
+{
+  std::vector<Mesh::Vertex_index> front{Mesh::Vertex_index(Mesh::size_type(v))};
+  colours[v] = colour;
+  for (int r = 0; r < rings; ++r) {
+    std::vector<Mesh::Vertex_index> next;
+    for (auto u : front)
+      for (auto w : vertices_around_target(mesh.halfedge(u), mesh))
+        if (colours[w.idx()] != colour) {
+          colours[w.idx()] = colour;
+          next.push_back(w);
+        }
+    front.swap(next);
+  }
+}
+
+/// Writes meshes `a` and `b` side by side along x (b to the right, a fifth of a's width
+/// apart) as one coloured PLY; `colours_a` and `colours_b` are by vertex index of each mesh.
+inline void write_side_by_side_ply(const std::string& file, const Mesh& a, const Mesh& b,
+                                   const std::vector<std::array<int, 3>>& colours_a,
+                                   const std::vector<std::array<int, 3>>& colours_b)
+{
+  Mesh both;
+  const CGAL::Bbox_3 ba = CGAL::Polygon_mesh_processing::bbox(a);
+  const CGAL::Bbox_3 bb = CGAL::Polygon_mesh_processing::bbox(b);
+  const double dx = ba.xmax() - bb.xmin() + 0.2 * (ba.xmax() - ba.xmin());
+  for (auto v : a.vertices())
+    both.add_vertex(a.point(v));
+  for (auto v : b.vertices())
+    both.add_vertex(b.point(v) + Kernel::Vector_3(dx, 0, 0));
+  auto add_faces = [&both](const Mesh& m, std::size_t offset) {
+    for (auto f : m.faces()) {
+      std::vector<Mesh::Vertex_index> vs;
+      for (auto v : vertices_around_face(m.halfedge(f), m))
+        vs.push_back(Mesh::Vertex_index(Mesh::size_type(v.idx() + offset)));
+      both.add_face(vs);
+    }
+  };
+  add_faces(a, 0);
+  add_faces(b, num_vertices(a));
+  std::vector<std::array<int, 3>> colours(colours_a);
+  colours.insert(colours.end(), colours_b.begin(), colours_b.end());
+  write_coloured_ply(file, both, colours);
 }
 
 } // namespace symaxis

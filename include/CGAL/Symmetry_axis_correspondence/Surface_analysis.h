@@ -41,7 +41,8 @@ public:
   using Point = typename Work_mesh<TriangleMesh>::Point;
 
   /// \brief analyses `input`: builds its work mesh, its `Conformal_surface`, extracts its
-  /// symmetry axes with `extract_symmetry_axes()` and computes their descriptors with
+  /// symmetry axes with `extract_symmetry_axes()` (extrinsic, or intrinsic when no plane is
+  /// accepted, reusing the conformal analysis) and computes their descriptors with
   /// `compute_axis_descriptors()`.
   ///
   /// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
@@ -61,7 +62,7 @@ public:
     m_surface = std::make_unique<Conformal_surface<TriangleMesh>>(m_work->mesh(), np);
     m_timings.emplace_back("geodesics, features and flattening", timer.time());
     timer.reset();
-    extract_symmetry_axes(*m_work, std::back_inserter(m_axes), np);
+    extract_symmetry_axes(*m_work, *m_surface, std::back_inserter(m_axes), np);
     m_timings.emplace_back("symmetry axes", timer.time());
     timer.reset();
     if (!m_axes.empty())

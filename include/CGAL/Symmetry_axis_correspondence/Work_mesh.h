@@ -7,6 +7,7 @@
 #include <CGAL/Symmetry_axis_correspondence/Input_error.h>
 #include <CGAL/Symmetry_axis_correspondence/Mesh_classification.h>
 #include <CGAL/Symmetry_axis_correspondence/parameters.h>
+#include <CGAL/wrap_genus_zero.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -16,19 +17,25 @@
 #include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Real_timer.h>
+#include <CGAL/Search_traits_3.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <Eigen/Dense>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iterator>
 #ifdef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_VERBOSE
 #include <iostream>
 #endif
 #include <cstddef>
+#include <map>
+#include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -49,9 +56,14 @@ namespace Symmetry_axis_correspondence {
 /// and each work vertex on the input, so maps found on the work mesh can be reported on the
 /// user's own vertices. A connected manifold genus-zero input with holes (as many scans, e.g.
 /// the TOSCA meshes, are) has its holes filled first, keeping its vertices, provided the filling
-/// adds less than 10% to its area. Other inputs need a
-/// genus-zero shrink-wrap, which this class refuses with an `Input_error` of kind
-/// `Input_problem::unsupported_surface`.
+/// adds less than 10% to its area. Other inputs (polygon soups of several components, open or
+/// non-manifold surfaces, higher genus unless `allow_higher_genus`) are replaced by their
+/// genus-zero wrap (`wrap_genus_zero()`, remeshed to about `number_of_work_vertices`) under the
+/// default `wrap_mode` `Wrap_mode::automatic`; each input vertex is then located at its
+/// closest point on the wrap and each wrap vertex at its closest point on the input, so that
+/// maps and axes found on the wrap are reported on the input's own vertices. With
+/// `Wrap_mode::never` such inputs are refused with an `Input_error` of kind
+/// `Input_problem::unsupported_surface`; `Wrap_mode::always` wraps every input.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` and `MutableFaceGraph` with an internal
 ///   vertex point property map; the work mesh has the same type.
@@ -103,8 +115,17 @@ public:
   ///     \cgalParamType{`unsigned int`}
   ///     \cgalParamDefault{3}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{wrap_mode}
+  ///     \cgalParamDescription{when the work mesh is the genus-zero wrap of the input}
+  ///     \cgalParamType{`Wrap_mode`}
+  ///     \cgalParamDefault{`Wrap_mode::automatic`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{wrap_method, wrap_resolution}
+  ///     \cgalParamDescription{passed to `wrap_genus_zero()`}
+  ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
-  /// \throws Input_error when `input` is not a connected manifold of genus zero.
+  /// \throws Input_error when `input` is not usable as it is and `wrap_mode` is
+  ///   `Wrap_mode::never`, or when no valid wrap is found.
   template <class CGAL_NP_TEMPLATE_PARAMETERS>
   explicit Work_mesh(const TriangleMesh& input,
                      const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
@@ -123,6 +144,8 @@ public:
     const bool fill_holes = choose_parameter(get_parameter(np, internal_np::fill_holes), true);
     const bool any_genus =
       choose_parameter(get_parameter(np, internal_np::allow_higher_genus), false);
+    const Wrap_mode wrap =
+      choose_parameter(get_parameter(np, internal_np::wrap_mode), Wrap_mode::automatic);
 
     CGAL::Real_timer timer;
     timer.start();
@@ -133,7 +156,12 @@ public:
                                                c.is_closed() && c.is_connected() &&
                                                c.is_manifold() && c.genus > 0;
     m_genus = c.genus;
-    if (!c.is_closed_genus_zero_manifold() && !fillable && !closed_manifold_of_some_genus)
+    const bool usable = c.is_closed_genus_zero_manifold() || fillable || closed_manifold_of_some_genus;
+    if (wrap == Wrap_mode::always || (wrap == Wrap_mode::automatic && !usable)) {
+      build_wrap(np);
+      return;
+    }
+    if (!usable)
       throw Input_error("", Input_problem::unsupported_surface,
                         "the surface is not a connected manifold of genus zero (" +
                           std::to_string(c.number_of_components) + " components, " +
@@ -171,12 +199,24 @@ public:
       }
       // small holes only: a surface that is mostly hole (a disc, an open shell) is not a
       // closed object with gaps, and needs the wrap
+      if (m_filled_area > 0.1 * m_area && wrap == Wrap_mode::automatic) {
+        m_filled_area = 0;
+        m_holes_filled = 0;
+        build_wrap(np);
+        return;
+      }
       if (m_filled_area > 0.1 * m_area)
         throw Input_error("", Input_problem::unsupported_surface,
                           "its " + std::to_string(holes.size()) + " holes would add " +
                             std::to_string(int(100.0 * m_filled_area / m_area)) +
                             "% to its area (more than 10%): it needs the genus-zero shrink-wrap");
       const Mesh_classification cc = classify_mesh(closed);
+      if (!cc.is_closed_genus_zero_manifold() && wrap == Wrap_mode::automatic) {
+        m_filled_area = 0;
+        m_holes_filled = 0;
+        build_wrap(np);
+        return;
+      }
       if (!cc.is_closed_genus_zero_manifold())
         throw Input_error("", Input_problem::unsupported_surface,
                           "filling the " + std::to_string(holes.size()) +
@@ -303,8 +343,13 @@ public:
   const TriangleMesh& mesh() const { return m_work; }
   /// the input mesh it was built from (a reference: it must outlive this object).
   const TriangleMesh& input_mesh() const { return m_input; }
-  /// true when the work mesh was remeshed, false when it is an untouched copy of the input.
+  /// true when the work mesh was remeshed (or is a wrap), false when it is an untouched copy
+  /// of the input.
   bool is_remeshed() const { return m_remeshed; }
+  /// true when the work mesh is the genus-zero wrap of the input (`wrap_genus_zero()`).
+  bool is_wrapped() const { return m_wrapped; }
+  /// what `wrap_genus_zero()` reported (meaningful when `is_wrapped()`).
+  const Wrap_report& wrap_report() const { return m_wrap_report; }
   /// the requested number of vertices.
   std::size_t target_number_of_vertices() const { return m_target; }
   /// the edge length of the last remeshing pass (0 when not remeshed).
@@ -337,10 +382,193 @@ public:
     return CGAL::Polygon_mesh_processing::construct_point(loc, m_input);
   }
 
-  /// seconds of each construction step (fill holes, copy, remesh, locate).
+  /// \brief carries values given at the work vertices (e.g. the images of a map, as points) to
+  /// the input vertices.
+  ///
+  /// An input vertex takes the barycentric interpolation of the values at its location on the
+  /// work mesh. On a wrap, the closest point of an input vertex that lies far inside it (an
+  /// inner face of a soup, farther than `ambiguity_distance` from the wrap) is ambiguous: such
+  /// vertices take instead the radial-basis-function interpolation (kernel r, with a linear
+  /// polynomial) of the values of their 12 nearest unambiguous input vertices, so that the
+  /// values vary smoothly through the inside rather than jumping between opposite sides.
+  /// \param values one value per work vertex, in `vertices(mesh())` order.
+  /// \param ambiguity_distance the distance beyond which a location is ambiguous; negative
+  ///   (the default) for twice the mean edge length of the wrap.
+  /// \returns one value per input vertex, in `vertices(input)` order.
+  template <std::size_t D>
+  std::vector<std::array<double, D>> carry_to_input(const std::vector<std::array<double, D>>& values,
+                                                    double ambiguity_distance = -1) const
+  {
+    if (values.size() != num_vertices(m_work))
+      throw std::invalid_argument("carry_to_input: " + std::to_string(values.size()) +
+                                  " values for " + std::to_string(num_vertices(m_work)) +
+                                  " work vertices");
+    auto vim = CGAL::get_initialized_vertex_index_map(m_work);
+    const std::size_t n = m_input_on_work.size();
+    std::vector<std::array<double, D>> out(n);
+    tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+      const Face_location& loc = m_input_on_work[i];
+      auto h = halfedge(loc.first, m_work);
+      std::array<double, D> x;
+      x.fill(0.0);
+      for (int k = 0; k < 3; ++k) {
+        const std::size_t w = std::size_t(get(vim, source(h, m_work)));
+        for (std::size_t d = 0; d < D; ++d)
+          x[d] += loc.second[k] * values[w][d];
+        h = next(h, m_work);
+      }
+      out[i] = x;
+    });
+    if (!m_wrapped)
+      return out;
+    const double tau = ambiguity_distance >= 0 ? ambiguity_distance : 2.0 * m_edge_length;
+    using Traits = CGAL::Search_traits_3<GT>;
+    using Search = CGAL::Orthogonal_k_neighbor_search<Traits>;
+    using KdTree = typename Search::Tree;
+    std::vector<Point> sure_points;
+    std::vector<std::size_t> sure, unsure;
+    std::map<Point, std::size_t> index_of;
+    std::vector<Point> positions(n);
+    for (auto v : vertices(m_input)) {
+      const std::size_t i = std::size_t(get(CGAL::get_initialized_vertex_index_map(m_input), v));
+      positions[i] = get(CGAL::vertex_point, m_input, v);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (m_input_distance[i] <= tau) {
+        // one sample per position (split non-manifold vertices share theirs)
+        if (index_of.emplace(positions[i], sure_points.size()).second) {
+          sure_points.push_back(positions[i]);
+          sure.push_back(i);
+        }
+      } else
+        unsure.push_back(i);
+    }
+    if (unsure.empty() || sure.size() < 4)
+      return out;
+    const KdTree tree(sure_points.begin(), sure_points.end());
+    const std::size_t k = (std::min)(std::size_t(12), sure.size());
+    // kernel |x - y| and a linear polynomial; tiny regularisation for (near) coincident samples
+    tbb::parallel_for(std::size_t(0), unsure.size(), [&](std::size_t u) {
+      const std::size_t i = unsure[u];
+      std::vector<std::size_t> nb;
+      Search search(tree, positions[i], unsigned(k));
+      for (auto it = search.begin(); it != search.end(); ++it)
+        nb.push_back(index_of.at(it->first));
+      // the search order of equal distances is the tree's: sort for determinism
+      std::sort(nb.begin(), nb.end());
+      const int m = int(nb.size());
+      Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m + 4, m + 4);
+      Eigen::MatrixXd b = Eigen::MatrixXd::Zero(m + 4, int(D));
+      auto coords = [&](std::size_t j) {
+        const Point& p = sure_points[j];
+        return Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+      };
+      const Eigen::Vector3d c = coords(nb[0]);
+      double scale = 0;
+      for (int a = 0; a < m; ++a)
+        scale = (std::max)(scale, (coords(nb[a]) - c).norm());
+      if (!(scale > 0))
+        scale = 1;
+      for (int a = 0; a < m; ++a) {
+        const Eigen::Vector3d pa = (coords(nb[a]) - c) / scale;
+        for (int q = 0; q < m; ++q)
+          A(a, q) = (pa - (coords(nb[q]) - c) / scale).norm();
+        A(a, a) += 1e-9;
+        A(a, m) = A(m, a) = 1.0;
+        for (int d = 0; d < 3; ++d)
+          A(a, m + 1 + d) = A(m + 1 + d, a) = pa[d];
+        for (std::size_t d = 0; d < D; ++d)
+          b(a, int(d)) = out[sure[nb[a]]][d];
+      }
+      const Eigen::MatrixXd coef = A.colPivHouseholderQr().solve(b);
+      const Eigen::Vector3d x = (Eigen::Vector3d(CGAL::to_double(positions[i].x()),
+                                                 CGAL::to_double(positions[i].y()),
+                                                 CGAL::to_double(positions[i].z())) - c) / scale;
+      std::array<double, D> r;
+      for (std::size_t d = 0; d < D; ++d) {
+        double s = coef(m, int(d)) + x.dot(coef.block(m + 1, int(d), 3, 1).col(0));
+        for (int a = 0; a < m; ++a)
+          s += coef(a, int(d)) * (x - (coords(nb[a]) - c) / scale).norm();
+        r[d] = std::isfinite(s) ? s : out[i][d];
+      }
+      out[i] = r;
+    });
+    return out;
+  }
+
+  /// the number of input vertices farther than `distance` from the wrap (ambiguous locations:
+  /// inner faces of a soup); 0 when the work mesh is no wrap.
+  std::size_t number_of_inner_input_vertices(double distance) const
+  {
+    std::size_t count = 0;
+    if (m_wrapped)
+      for (double d : m_input_distance)
+        count += d > distance ? 1 : 0;
+    return count;
+  }
+
+  /// seconds of each construction step (fill holes, copy, remesh, locate; or wrap, locate).
   const std::vector<std::pair<std::string, double>>& timings() const { return m_timings; }
 
 private:
+  // the work mesh is the genus-zero wrap of the input; input and wrap vertices are located at
+  // their closest points on the other surface
+  template <class NP>
+  void build_wrap(const NP& np)
+  {
+    namespace PMP = CGAL::Polygon_mesh_processing;
+    CGAL::Real_timer timer;
+    timer.start();
+    m_wrapped = true;
+    m_remeshed = true;
+    m_genus = 0;
+    m_area = CGAL::to_double(PMP::area(m_input));
+    m_work = TriangleMesh();
+    m_wrap_report = wrap_genus_zero(m_input, m_work, np);
+    m_timings.emplace_back("wrap", timer.time());
+    timer.reset();
+    double length = 0;
+    std::size_t count = 0;
+    for (auto e : edges(m_work)) {
+      length += std::sqrt(CGAL::to_double(CGAL::squared_distance(
+        get(CGAL::vertex_point, m_work, source(halfedge(e, m_work), m_work)),
+        get(CGAL::vertex_point, m_work, target(halfedge(e, m_work), m_work)))));
+      ++count;
+    }
+    m_edge_length = count > 0 ? length / double(count) : 0;
+
+    auto vim_in = CGAL::get_initialized_vertex_index_map(m_input);
+    auto vim_w = CGAL::get_initialized_vertex_index_map(m_work);
+    Tree tree_in, tree_w;
+    PMP::build_AABB_tree(m_input, tree_in);
+    PMP::build_AABB_tree(m_work, tree_w);
+    tree_in.accelerate_distance_queries();
+    tree_w.accelerate_distance_queries();
+    const std::vector<vertex_descriptor> vin(vertices(m_input).begin(), vertices(m_input).end());
+    const std::vector<vertex_descriptor> vw(vertices(m_work).begin(), vertices(m_work).end());
+    m_input_on_work.resize(vin.size());
+    m_work_on_input.resize(vw.size());
+    std::vector<double> distance(vin.size(), 0.0);
+    tbb::parallel_for(std::size_t(0), vin.size(), [&](std::size_t k) {
+      const Point& p = get(CGAL::vertex_point, m_input, vin[k]);
+      const auto loc = PMP::locate_with_AABB_tree(p, tree_w, m_work);
+      m_input_on_work[get(vim_in, vin[k])] = loc;
+      if (halfedge(vin[k], m_input) != boost::graph_traits<TriangleMesh>::null_halfedge())
+        distance[k] = std::sqrt(CGAL::to_double(
+          CGAL::squared_distance(p, PMP::construct_point(loc, m_work))));
+    });
+    m_input_distance.assign(vin.size(), 0.0);
+    for (std::size_t k = 0; k < vin.size(); ++k)
+      m_input_distance[get(vim_in, vin[k])] = distance[k];
+    for (double d : distance)
+      m_deviation = (std::max)(m_deviation, d);
+    tbb::parallel_for(std::size_t(0), vw.size(), [&](std::size_t k) {
+      m_work_on_input[get(vim_w, vw[k])] =
+        PMP::locate_with_AABB_tree(get(CGAL::vertex_point, m_work, vw[k]), tree_in, m_input);
+    });
+    m_timings.emplace_back("locate", timer.time());
+  }
+
   using VPM = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type;
   using GT = typename CGAL::Kernel_traits<Point>::Kernel;
   using Tree = CGAL::AABB_tree<
@@ -349,6 +577,9 @@ private:
   const TriangleMesh& m_input;
   TriangleMesh m_work;
   bool m_remeshed = false;
+  bool m_wrapped = false;
+  std::vector<double> m_input_distance; // input vertex to wrap (wrapped only)
+  Wrap_report m_wrap_report;
   std::size_t m_target = 10000;
   double m_edge_length = 0;
   double m_area = 0;

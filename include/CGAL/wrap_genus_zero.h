@@ -1,0 +1,337 @@
+// Copyright (c) 2026 The Symmetry_axis_correspondence authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_WRAP_GENUS_ZERO_H
+#define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_WRAP_GENUS_ZERO_H
+
+#include <CGAL/Symmetry_axis_correspondence/Input_error.h>
+#include <CGAL/Symmetry_axis_correspondence/Mesh_classification.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/genus_zero_wrap.h>
+#include <CGAL/Symmetry_axis_correspondence/parameters.h>
+
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Real_timer.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+/// \file wrap_genus_zero.h
+/// The genus-zero wrap of polygon soups and other surfaces that are not closed connected
+/// manifolds of genus zero: `wrap_genus_zero()`.
+
+namespace CGAL {
+namespace Symmetry_axis_correspondence {
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// How `wrap_genus_zero()` builds the wrap.
+enum class Wrap_method {
+  shrink_wrap, ///< topology-preserving shrinking of a box onto the input, then a closest-point flow
+  alpha_wrap,  ///< CGAL's `alpha_wrap_3()`, the finest alpha of genus zero among 1/5 ... 1/40 of the diagonal
+  best         ///< both, keeping the valid one of smaller fit distance
+};
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// When `Work_mesh` works on a genus-zero wrap of its input rather than on the input itself.
+enum class Wrap_mode {
+  never,     ///< never: inputs that are not usable as they are raise `Input_error`
+  automatic, ///< when the input is not usable as it is (not a closed connected manifold of genus
+             ///< zero, after filling small holes; of any genus with `allow_higher_genus`)
+  always     ///< always, even for closed genus-zero manifolds
+};
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// A short name of `m` ("shrink_wrap", "alpha_wrap", "best").
+inline const char* to_string(Wrap_method m)
+{
+  switch (m) {
+  case Wrap_method::shrink_wrap: return "shrink_wrap";
+  case Wrap_method::alpha_wrap: return "alpha_wrap";
+  case Wrap_method::best: return "best";
+  }
+  return "unknown";
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// A short name of `m` ("never", "auto", "always").
+inline const char* to_string(Wrap_mode m)
+{
+  switch (m) {
+  case Wrap_mode::never: return "never";
+  case Wrap_mode::automatic: return "auto";
+  case Wrap_mode::always: return "always";
+  }
+  return "unknown";
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// One wrap `wrap_genus_zero()` built and measured.
+struct Wrap_candidate
+{
+  Wrap_method method = Wrap_method::shrink_wrap; ///< how it was built
+  bool valid = false;            ///< closed, connected, manifold, genus zero, no self-intersection
+  std::size_t number_of_vertices = 0; ///< its vertices
+  long euler_characteristic = 0; ///< V - E + F (2 for a sphere)
+  int genus = -1;                ///< its genus (-1 when not a connected manifold)
+  double distance = -1;          ///< one-sided Hausdorff distance from the input's samples to it
+  double parameter = 0;          ///< alpha (alpha wrap) or voxel size (shrink-wrap)
+  double seconds = 0;            ///< time to build it
+};
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// What `wrap_genus_zero()` built.
+struct Wrap_report
+{
+  Wrap_method method = Wrap_method::shrink_wrap; ///< the method of the wrap returned
+  std::size_t number_of_vertices = 0;  ///< vertices of the wrap
+  std::size_t number_of_faces = 0;     ///< triangles of the wrap
+  long euler_characteristic = 0;       ///< V - E + F of the wrap
+  int genus = -1;                      ///< genus of the wrap (0)
+  bool self_intersecting = false;      ///< whether the wrap intersects itself (false)
+  double distance = 0;  ///< one-sided Hausdorff distance from the input's surface samples to the wrap
+  double bounding_box_diagonal = 0;    ///< of the input
+  /// fraction of the input's samples sealed inside it: no voxel of the shrink-wrap's grid that
+  /// the outside reaches through voxels clear of the input (whatever the topology) lies within
+  /// two voxels of them. These are inner parts (faces hidden inside other parts of a soup, a
+  /// closed cavity, or behind gaps narrower than a voxel) that no wrap of the outside reaches.
+  double enclosed_fraction = 0;
+  /// one-sided Hausdorff distance over the samples that are not sealed inside
+  double visible_distance = 0;
+  double seconds = 0;                  ///< total time
+  std::vector<Wrap_candidate> candidates; ///< every wrap built, in order
+  std::vector<std::pair<std::string, double>> timings; ///< seconds of each step
+  /// the fit as a fraction of the bounding-box diagonal.
+  double relative_distance() const
+  {
+    return bounding_box_diagonal > 0 ? distance / bounding_box_diagonal : 0;
+  }
+};
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// The `Wrap_mode` of `Work_mesh` (default `Wrap_mode::automatic`).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(wrap_mode)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// The `Wrap_method` of `wrap_genus_zero()` (default `Wrap_method::best`).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(wrap_method)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Voxels along the longest side of the bounding box in the shrink-wrap (default 96).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(wrap_resolution)
+
+namespace internal {
+
+template <class K, class TriangleMesh, class NP>
+Wrap_report wrap_genus_zero_impl(Wrap_input<K>& in, TriangleMesh& wrap, const NP& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  using Mesh = CGAL::Surface_mesh<typename K::Point_3>;
+
+  const Wrap_method method =
+    choose_parameter(get_parameter(np, internal_np::wrap_method), Wrap_method::best);
+  const int resolution = choose_parameter(get_parameter(np, internal_np::wrap_resolution), 96);
+  const std::size_t target =
+    choose_parameter(get_parameter(np, internal_np::number_of_work_vertices), std::size_t(10000));
+
+  Wrap_report report;
+  CGAL::Real_timer total, timer;
+  total.start();
+  timer.start();
+  in.build();
+  if (in.triangles.empty() || !(in.area > 0))
+    throw Input_error("", Input_problem::zero_area, "the surface to wrap has no area");
+  report.bounding_box_diagonal = in.diagonal;
+  const std::vector<typename K::Point_3> samples = surface_samples(in, 20000);
+  report.timings.emplace_back("input tree and samples", timer.time());
+  timer.reset();
+
+  Mesh best;
+  double best_distance = -1;
+  std::vector<double> best_distances;
+  Reachability reach;
+  auto consider = [&](Mesh& m, Wrap_method how, double parameter, double seconds) {
+    Wrap_candidate c;
+    c.method = how;
+    c.parameter = parameter;
+    c.seconds = seconds;
+    const Mesh_classification mc = classify_mesh(m);
+    c.number_of_vertices = mc.number_of_vertices;
+    c.euler_characteristic = mc.euler_characteristic;
+    c.genus = mc.genus;
+    c.valid = mc.is_closed_genus_zero_manifold() &&
+              !PMP::does_self_intersect<CGAL::Parallel_if_available_tag>(m);
+    std::vector<double> d = distances_to_mesh<K>(samples, m);
+    c.distance = 0;
+    for (double x : d)
+      c.distance = (std::max)(c.distance, x);
+    report.candidates.push_back(c);
+    if (c.valid && (best_distance < 0 || c.distance < best_distance)) {
+      best_distance = c.distance;
+      best_distances.swap(d);
+      best = std::move(m);
+      report.method = how;
+    }
+  };
+  if (method != Wrap_method::alpha_wrap) {
+    CGAL::Real_timer t;
+    t.start();
+    Mesh m;
+    std::vector<std::pair<std::string, double>> steps;
+    const bool ok = shrink_wrap(in, resolution, target, m, steps, &reach);
+    for (const auto& s : steps)
+      report.timings.push_back(s);
+    if (ok)
+      consider(m, Wrap_method::shrink_wrap,
+               (std::max)({in.bbox.xmax() - in.bbox.xmin(), in.bbox.ymax() - in.bbox.ymin(),
+                           in.bbox.zmax() - in.bbox.zmin()}) / resolution,
+               t.time());
+    timer.reset();
+  }
+  if (method == Wrap_method::alpha_wrap) {
+    std::vector<std::pair<std::string, double>> steps;
+    Mesh unused;
+    shrink_wrap(in, resolution, target, unused, steps, &reach, true);
+  }
+  if (method != Wrap_method::shrink_wrap) {
+    CGAL::Real_timer t;
+    t.start();
+    Mesh m;
+    double alpha = 0;
+    if (alpha_wrap_genus_zero(in, m, alpha)) {
+      remesh_to(m, target, 3);
+      report.timings.emplace_back("alpha wrap", timer.time());
+      consider(m, Wrap_method::alpha_wrap, alpha, t.time());
+    } else
+      report.timings.emplace_back("alpha wrap", timer.time());
+    timer.reset();
+  }
+  if (best_distance < 0)
+    throw Input_error("", Input_problem::unsupported_surface,
+                      std::string("no valid genus-zero wrap was found (method ") +
+                        to_string(method) + ")");
+  const Mesh_classification mc = classify_mesh(best);
+  report.number_of_vertices = mc.number_of_vertices;
+  report.number_of_faces = mc.number_of_faces;
+  report.euler_characteristic = mc.euler_characteristic;
+  report.genus = mc.genus;
+  report.self_intersecting = false;
+  report.distance = best_distance;
+  {
+    const std::vector<double>& d = best_distances;
+    std::size_t enclosed = 0;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (!reach.reached.empty() && !reach.near_outside(samples[i]))
+        ++enclosed;
+      else
+        report.visible_distance = (std::max)(report.visible_distance, d[i]);
+    }
+    report.enclosed_fraction = samples.empty() ? 0 : double(enclosed) / double(samples.size());
+  }
+  clear(wrap);
+  CGAL::copy_face_graph(best, wrap);
+  report.seconds = total.time();
+  return report;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief builds a closed, connected, manifold, genus-zero triangle mesh without
+/// self-intersections that hugs the triangle soup `points`/`triangles`.
+///
+/// Two constructions are available, and by default both are built and measured, and the one
+/// of smaller one-sided Hausdorff distance from the input's surface samples to the wrap is kept:
+/// - the shrink-wrap: a voxel box around the input is shrunk onto it, farthest voxels first, by
+///   removing only simple voxels that keep the solid well-composed, down to the voxels that
+///   touch the input; the solid therefore stays a topological ball whose boundary is a closed
+///   manifold of genus zero: it follows thin parts (legs, wing tips) and spans a membrane only
+///   across the input's own handles. Its boundary is smoothed, remeshed
+///   (`CGAL::Polygon_mesh_processing::isotropic_remeshing()`) to about `number_of_work_vertices`
+///   vertices, and flowed toward the closest points of the input (each step moves a vertex by at
+///   most half its mean edge length, and a step creating a self-intersection is undone and ends
+///   the flow); topology never changes.
+/// - CGAL's `alpha_wrap_3()` with alpha = 1/5, 1/10, 1/20, 1/40 of the bounding-box
+///   diagonal (offset alpha/30), in that order until a result is not a connected genus-zero
+///   manifold (V - E + F = 2); the last one that was is kept, remeshed likewise.
+///
+/// \tparam PointRange a random-access range of points of a CGAL kernel.
+/// \tparam TriangleRange a range of triangles, each a random-access range of three indices.
+/// \tparam TriangleMesh a model of `MutableFaceGraph` with an internal vertex point map.
+/// \param np optional named parameters among the following:
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{wrap_method}
+///     \cgalParamDescription{which construction to use}
+///     \cgalParamType{`Wrap_method`}
+///     \cgalParamDefault{`Wrap_method::best`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{wrap_resolution}
+///     \cgalParamDescription{voxels along the longest side of the bounding box (shrink-wrap)}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{96}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_work_vertices}
+///     \cgalParamDescription{the number of vertices the wrap is remeshed to}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{10000}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \returns the report: method kept, size, genus, fit and times of every candidate.
+/// \throws Input_error when the input has no area or no valid wrap was found.
+template <class PointRange, class TriangleRange, class TriangleMesh,
+          class CGAL_NP_TEMPLATE_PARAMETERS>
+Wrap_report wrap_genus_zero(const PointRange& points, const TriangleRange& triangles,
+                            TriangleMesh& wrap,
+                            const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+{
+  using Point = typename std::iterator_traits<typename PointRange::const_iterator>::value_type;
+  using K = typename CGAL::Kernel_traits<Point>::Kernel;
+  internal::Wrap_input<K> in;
+  in.points.assign(points.begin(), points.end());
+  for (const auto& t : triangles) {
+    const std::array<std::size_t, 3> f{{std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])}};
+    if (f[0] != f[1] && f[1] != f[2] && f[0] != f[2])
+      in.faces.push_back(f);
+  }
+  return internal::wrap_genus_zero_impl(in, wrap, np);
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief builds the genus-zero wrap of the triangle mesh `input` (any topology: several
+/// components, boundaries, non-manifold, any genus); see the soup overload.
+/// \tparam InputMesh a model of `FaceListGraph` whose faces are triangles, with an internal
+///   vertex point map.
+/// \tparam TriangleMesh a model of `MutableFaceGraph` with an internal vertex point map.
+template <class InputMesh, class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
+Wrap_report wrap_genus_zero(const InputMesh& input, TriangleMesh& wrap,
+                            const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+{
+  using VPM = typename boost::property_map<InputMesh, CGAL::vertex_point_t>::const_type;
+  using Point = typename boost::property_traits<VPM>::value_type;
+  using K = typename CGAL::Kernel_traits<Point>::Kernel;
+  internal::Wrap_input<K> in;
+  auto vim = CGAL::get_initialized_vertex_index_map(input);
+  in.points.resize(num_vertices(input));
+  for (auto v : vertices(input))
+    in.points[get(vim, v)] = get(CGAL::vertex_point, input, v);
+  for (auto f : faces(input)) {
+    std::array<std::size_t, 3> t;
+    int k = 0;
+    for (auto v : vertices_around_face(halfedge(f, input), input))
+      if (k < 3)
+        t[k++] = std::size_t(get(vim, v));
+    if (k == 3)
+      in.faces.push_back(t);
+  }
+  return internal::wrap_genus_zero_impl(in, wrap, np);
+}
+
+} // namespace Symmetry_axis_correspondence
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_AXIS_CORRESPONDENCE_WRAP_GENUS_ZERO_H
