@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages the package needs to build, test and run (as root).
 set -euo pipefail
 packages=(cmake g++ make libcgal-dev libcgal-demo libeigen3-dev libtbb-dev libboost-graph-dev
-          libgmp-dev libmpfr-dev libgtest-dev ccache)
+          libgmp-dev libmpfr-dev libgtest-dev ccache
+          f3d xvfb xauth) # f3d under xvfb-run draws the pictures (symaxis render, --png)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job on a default input: installs what is needed, builds symaxis in Release and maps
 # CGAL's camel onto CGAL's cow (both from Debian's libcgal-demo data) with the symmetry-axis
-# method, after `symaxis info` and `symaxis axes` on the camel.
+# method, after `symaxis info` and `symaxis axes` on the camel, with pictures (PNG, drawn by f3d).
 # Usage: scripts/run_main.sh [A B]; the files are written to build/main/<A>_to_<B>/ and
 # build/main/<A>/.
 set -euo pipefail
@@ -21,8 +21,8 @@ fi
 symaxis="$build/examples/Symmetry_axis_correspondence/symaxis"
 name_a=$(basename "${a%.*}")
 "$symaxis" info "$a"
-"$symaxis" axes "$a" --out "$build/main/$name_a"
+"$symaxis" axes "$a" --out "$build/main/$name_a" --png
 if [ -n "$b" ]; then
   name_b=$(basename "${b%.*}")
-  "$symaxis" map "$a" "$b" --out "$build/main/${name_a}_to_${name_b}"
+  "$symaxis" map "$a" "$b" --out "$build/main/${name_a}_to_${name_b}" --png
 fi

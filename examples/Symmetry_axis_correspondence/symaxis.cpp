@@ -7,12 +7,14 @@
 //   symaxis align A B [--out DIR]        optimal alignment of the symmetry axes of A and B
 //   symaxis map A B [--method symaxis|bim]  dense map from A to B
 //   symaxis wrap IN OUT                  genus-zero wrap of a soup or any surface
+//   symaxis render IN OUT.png            a mesh file (coloured PLY included) drawn to PNG
 //
 // Every subcommand that reads a mesh takes --wrap always|auto|never (default auto): inputs that
 // are not closed connected manifolds of genus zero are worked on through their genus-zero wrap.
 //
 // Exit codes: 0 success, 1 bad command line, 2 bad input (message on stderr),
-// 3 no reflective symmetry (subcommands that need one), 4 internal error.
+// 3 no reflective symmetry (subcommands that need one), 4 internal error, 5 a picture could not
+// be drawn (render, --png: f3d or xvfb missing; the other outputs are written).
 
 #include "symaxis/command_align.h"
 #include "symaxis/command_axes.h"
@@ -20,6 +22,7 @@
 #include "symaxis/command_eval_symmetry.h"
 #include "symaxis/command_info.h"
 #include "symaxis/command_map.h"
+#include "symaxis/command_render.h"
 #include "symaxis/command_wrap.h"
 #include "symaxis/common.h"
 
@@ -57,6 +60,9 @@ const Command commands[] = {
    &symaxis::run_map},
   {"wrap", "IN OUT [--vertices N] [--method best|shrink|alpha] [--resolution N]\n"
            "                              genus-zero wrap of a soup or any surface (OFF/PLY/OBJ)", &symaxis::run_wrap},
+  {"render", "IN OUT.png [--size WIDTHxHEIGHT] [--view +X|-X|+Y|-Y|+Z|-Z] [--up +X|...|-Z]\n"
+             "                              draw a mesh (coloured PLY included) to PNG, no display needed",
+   &symaxis::run_render},
 };
 
 void print_usage(std::ostream& out)
@@ -65,7 +71,9 @@ void print_usage(std::ostream& out)
   for (const Command& c : commands)
     out << "  " << c.name << " " << c.summary << "\n";
   out << "\ninfo, axes, align and map take --wrap always|auto|never (default auto)\n";
-  out << "\nexit codes: 0 success, 1 bad command line, 2 bad input, 3 no symmetry, 4 internal error\n";
+  out << "axes, align and map take --png [--size WIDTHxHEIGHT]: pictures of the coloured meshes\n";
+  out << "\nexit codes: 0 success, 1 bad command line, 2 bad input, 3 no symmetry, 4 internal error,\n"
+         "            5 a picture could not be drawn\n";
 }
 
 } // namespace
@@ -90,6 +98,9 @@ int main(int argc, char** argv)
     } catch (const symaxis::Usage_error& e) {
       std::cerr << "symaxis " << name << ": " << e.what() << "\n";
       return symaxis::exit_usage;
+    } catch (const symaxis::Render_error& e) {
+      std::cerr << "symaxis " << name << ": " << e.what() << "\n";
+      return symaxis::exit_no_picture;
     } catch (const CGAL::Symmetry_axis_correspondence::Input_error& e) {
       std::cerr << "symaxis " << name << ": error: " << e.what() << "\n";
       return symaxis::exit_bad_input;

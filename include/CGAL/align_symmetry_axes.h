@@ -76,6 +76,25 @@ std::size_t input_vertex_of_work_vertex(const Work_mesh<TriangleMesh>& work, std
   return best;
 }
 
+// Fills `alignment.input_vertex_pairs` from its work-mesh `vertex_pairs`, keeping the pairs
+// one-to-one: a pair whose input vertex on either side is already taken is dropped.
+template <class TriangleMesh>
+void carry_pairs_to_input(const Work_mesh<TriangleMesh>& w1, const Work_mesh<TriangleMesh>& w2,
+                          Axis_alignment& alignment)
+{
+  std::set<std::size_t> used1, used2;
+  alignment.input_vertex_pairs.clear();
+  for (const auto& p : alignment.vertex_pairs) {
+    const std::size_t i1 = input_vertex_of_work_vertex(w1, p.first);
+    const std::size_t i2 = input_vertex_of_work_vertex(w2, p.second);
+    if (used1.count(i1) || used2.count(i2))
+      continue;
+    used1.insert(i1);
+    used2.insert(i2);
+    alignment.input_vertex_pairs.emplace_back(i1, i2);
+  }
+}
+
 } // namespace internal
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
@@ -307,16 +326,7 @@ Axis_alignment align_symmetry_axes(const Work_mesh<TriangleMesh>& w1, const std:
                                    const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
   Axis_alignment result = align_symmetry_axes(w1.mesh(), axes1, w2.mesh(), axes2, np);
-  std::set<std::size_t> used1, used2;
-  for (const auto& p : result.vertex_pairs) {
-    const std::size_t i1 = internal::input_vertex_of_work_vertex(w1, p.first);
-    const std::size_t i2 = internal::input_vertex_of_work_vertex(w2, p.second);
-    if (used1.count(i1) || used2.count(i2))
-      continue;
-    used1.insert(i1);
-    used2.insert(i2);
-    result.input_vertex_pairs.emplace_back(i1, i2);
-  }
+  internal::carry_pairs_to_input(w1, w2, result);
   return result;
 }
 

@@ -506,14 +506,33 @@ OutputIterator extract_symmetry_axes(const Work_mesh<TriangleMesh>& work, const 
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief builds the work mesh of `tm` and finds its symmetry axes: see the overload
-/// taking a `Work_mesh`. `np` is passed to both (e.g. `number_of_work_vertices`); a closed
-/// surface of higher genus is accepted.
+/// taking a `Work_mesh`. `np` is passed to both (e.g. `number_of_work_vertices`, `wrap_mode`).
+/// The planes of a closed surface of higher genus are searched on the surface itself; intrinsic
+/// self-maps need genus zero, so when no plane is accepted there (and `wrap_mode` is
+/// `Wrap_mode::automatic`, `symmetry_kind_selection` not `extrinsic`) the search goes on on its
+/// genus-zero wrap. The axes' `input_map` refers to `tm`.
 template <class TriangleMesh, class OutputIterator, class CGAL_NP_TEMPLATE_PARAMETERS>
 OutputIterator extract_symmetry_axes(const TriangleMesh& tm, OutputIterator out,
                                      const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
-  const Work_mesh<TriangleMesh> work(tm, parameters::allow_higher_genus(true, np));
-  return extract_symmetry_axes(work, out, np);
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using Point = typename Work_mesh<TriangleMesh>::Point;
+  const Wrap_mode wrap = choose_parameter(get_parameter(np, internal_np::wrap_mode), Wrap_mode::automatic);
+  const Symmetry_kind_selection kind =
+    choose_parameter(get_parameter(np, internal_np::symmetry_kind_selection), Symmetry_kind_selection::automatic);
+  std::vector<Symmetry_axis<Point>> axes;
+  std::size_t genus = 0;
+  {
+    const Work_mesh<TriangleMesh> work(tm, parameters::allow_higher_genus(true, np));
+    extract_symmetry_axes(work, std::back_inserter(axes), np);
+    genus = work.genus();
+  }
+  if (axes.empty() && genus > 0 && wrap == Wrap_mode::automatic && kind != Symmetry_kind_selection::extrinsic) {
+    const Work_mesh<TriangleMesh> wrapped(tm, parameters::wrap_mode(Wrap_mode::always, np));
+    extract_symmetry_axes(wrapped, std::back_inserter(axes), np);
+  }
+  return std::move(axes.begin(), axes.end(), out);
 }
 
 } // namespace Symmetry_axis_correspondence

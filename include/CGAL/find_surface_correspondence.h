@@ -48,6 +48,10 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_feature_pair_cost)
 /// feature away from its partner is not trusted around that feature (default 0.1).
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(feature_break_radius)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Distance, as a fraction of sqrt(area), from a feature to its mirror image below which the
+/// feature lies on the symmetry plane and may pair with a feature on either side (default 0.05).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(on_plane_feature_distance)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Number M of evenly spaced axis correspondences the triplets are built on (default 50).
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_triplet_axis_points)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
@@ -100,7 +104,8 @@ std::vector<Axis_feature> axis_features(const Surface_analysis<TriangleMesh>& s,
 /// alignment's direction does. The true map preserves orientation, so the left side of the
 /// source loop goes to the left side of the target loop walked in the aligned direction (the
 /// right side of the target's own order when `alignment.reversed`); pairs across are
-/// forbidden. The assignment of least total cost (Hungarian method) in which a feature may stay
+/// forbidden, except for features closer than `on_plane_feature_distance` to their mirror
+/// image (a tail lies on the plane, on either side of the loop by chance). The assignment of least total cost (Hungarian method) in which a feature may stay
 /// unmatched at half `maximum_feature_pair_cost` gives cF (parts present on one surface only,
 /// as a centaur's arms against a horse, stay unmatched).
 ///
@@ -147,6 +152,12 @@ std::vector<Axis_feature> axis_features(const Surface_analysis<TriangleMesh>& s,
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{0.1}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{on_plane_feature_distance}
+///     \cgalParamDescription{distance (fraction of sqrt(area)) from a feature to its mirror image
+///       below which the feature lies on the symmetry plane (a tail) and may pair across sides}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.05}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{number_of_triplet_axis_points}
 ///     \cgalParamDescription{the number M of axis points the triplets are built on}
 ///     \cgalParamType{`std::size_t`}
@@ -178,9 +189,9 @@ extrapolate_correspondences(const Surface_analysis<TriangleMesh>& a, const Surfa
     choose_parameter(get_parameter(np, internal_np::number_of_triplet_axis_points), std::size_t(50)));
   const double spacing = choose_parameter(get_parameter(np, internal_np::triplet_axis_spacing), 0.1);
   const double break_radius = choose_parameter(get_parameter(np, internal_np::feature_break_radius), 0.1);
-  // a feature closer than this (over sqrt(area)) to its mirror image lies on the symmetry
-  // plane: which side of the loop it falls on is chance (a tail)
-  const double on_plane = 0.05;
+  // a feature this close to its mirror image lies on the symmetry plane: which side of the
+  // loop it falls on is chance (a tail)
+  const double on_plane = choose_parameter(get_parameter(np, internal_np::on_plane_feature_distance), 0.05);
   if (alignment.axis_1 >= a.axes().size() || alignment.axis_2 >= b.axes().size())
     throw std::invalid_argument("extrapolate_correspondences: the alignment does not refer to axes of the surfaces");
   const std::vector<std::pair<std::size_t, std::size_t>>& cc = alignment.vertex_pairs;
@@ -360,16 +371,7 @@ find_surface_correspondence(const Surface_analysis<TriangleMesh>& a, const Surfa
   CGAL::Real_timer timer;
   timer.start();
   Axis_alignment alignment = align_symmetry_axes(a.axis_descriptors(), b.axis_descriptors(), np);
-  std::set<std::size_t> used1, used2;
-  for (const auto& p : alignment.vertex_pairs) {
-    const std::size_t i1 = internal::input_vertex_of_work_vertex(a.work_mesh(), p.first);
-    const std::size_t i2 = internal::input_vertex_of_work_vertex(b.work_mesh(), p.second);
-    if (used1.count(i1) || used2.count(i2))
-      continue;
-    used1.insert(i1);
-    used2.insert(i2);
-    alignment.input_vertex_pairs.emplace_back(i1, i2);
-  }
+  internal::carry_pairs_to_input(a.work_mesh(), b.work_mesh(), alignment);
   const double t_align = timer.time();
   Surface_correspondence<TriangleMesh> out = extrapolate_correspondences(a, b, alignment, np);
   out.timings.insert(out.timings.begin(), {"axis alignment", t_align});

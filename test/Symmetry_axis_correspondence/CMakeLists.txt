@@ -4,9 +4,15 @@ include(GoogleTest)
 
 file(GLOB SYMAXIS_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
 if(SYMAXIS_SANITIZE)
-  # genericity (Polyhedron_3) is a compile-time property, checked by the Release build; leaving
-  # it out keeps the sanitizer build within the CI budget
-  list(FILTER SYMAXIS_TEST_SOURCES EXCLUDE REGEX "test_polyhedron\\.cpp$")
+  # The sanitizer pass covers the unit suites on small generated meshes: readers and their
+  # errors, geodesics, evaluation, flattening and Moebius maps, axis alignment, assignment.
+  # An instrumented CGAL translation unit takes about 3 min to build and the pipeline suites
+  # (wrap, intrinsic symmetry, whole method) run for minutes under ASan, so those, and the
+  # compile-time genericity check (Polyhedron_3), run in the Release pass only.
+  set(SYMAXIS_TEST_SOURCES)
+  foreach(suite input geodesics evaluation conformal alignment axis_features)
+    list(APPEND SYMAXIS_TEST_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.cpp")
+  endforeach()
 endif()
 add_executable(symaxis_tests ${SYMAXIS_TEST_SOURCES})
 target_link_libraries(symaxis_tests PRIVATE CGAL::Symmetry_axis_correspondence GTest::gtest GTest::gtest_main)

@@ -1,5 +1,6 @@
 // Blended conformal maps: interpolation of known correspondences and the automatic BIM mode.
 #include "symmetric_shapes.h"
+#include "baseline_pairs.h"
 #include "test_support.h"
 
 #include <CGAL/Symmetry_axis_correspondence/Ground_truth.h>
@@ -216,89 +217,39 @@ TEST(BlendedMapsRealData, GroundTruthTripletsOnScape)
   EXPECT_GE(s.fraction_below(0.05), 0.9);
 }
 
-struct Baseline
-{
-  double below_005, below_025, mean;
-};
-
-// The pairs of ../shared/baselines/pairs.tsv with the original BIM program's figures.
+// The pairs of ../shared/baselines/pairs.tsv against the original BIM program's figures.
 TEST(BlendedMapsRealData, AutomaticBimOnTheBaselinePairs)
 {
   SYMAXIS_REQUIRE_DATA(pairs_file, "../baselines/pairs.tsv");
   const std::filesystem::path data = data_dir();
-  const std::map<std::string, Baseline> baseline = {
-    {"scape_000_001", {0.963, 1.000, 0.0168}},       {"scape_000_005", {0.943, 1.000, 0.0228}},
-    {"scape_002_007", {0.410, 1.000, 0.0581}},       {"tosca_cat0_cat2", {0.635, 1.000, 0.0663}},
-    {"tosca_dog0_dog1", {0.880, 1.000, 0.0286}},     {"tosca_horse0_horse5", {0.983, 1.000, 0.0123}},
-    {"tosca_centaur0_centaur1", {0.953, 1.000, 0.0168}}, {"shrec07_human_1_5", {0.444, 1.000, 0.0786}},
-    {"lion_cat", {0.735, 1.000, 0.0395}}};
   // Pairs where this implementation is still below the original program (issue 4 stays open):
-  // measured ≤0.05 / ≤0.25 fractions, asserted as regression floors 0.03 below.
+  // measured <=0.05 / <=0.25 fractions, asserted as regression floors 0.02 below.
   // Measured with the benchmark's metric (edge-graph Dijkstra, 400 pairs); the map shipped with
   // the benchmark for scape_000_001 scores 0.950 with it (test_evaluation.cpp), not 0.963.
-  const std::map<std::string, Baseline> below_floor = {
-    {"scape_000_001", {0.945, 1.0, 0}},    {"scape_000_005", {0.915, 1.0, 0}},
-    {"scape_002_007", {0.26, 0.99, 0}},    {"tosca_dog0_dog1", {0.69, 0.7825, 0}},
-    {"tosca_horse0_horse5", {0.97, 1.0, 0}}, {"tosca_centaur0_centaur1", {0.93, 1.0, 0}},
-    {"lion_cat", {0.725, 0.9775, 0}}};
-  std::ifstream in(pairs_file);
-  std::string line;
-  std::size_t n = 0;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#')
-      continue;
-    std::istringstream ls(line);
-    std::string name, source, target, kind, f1, f2;
-    ls >> name >> source >> target >> kind >> f1 >> f2;
+  const std::map<std::string, Pair_figures> below = {
+    {"scape_000_001", {0.945, 1.0}},    {"scape_000_005", {0.915, 1.0}},
+    {"scape_002_007", {0.26, 0.99}},    {"tosca_dog0_dog1", {0.69, 0.7825}},
+    {"tosca_horse0_horse5", {0.97, 1.0}}, {"tosca_centaur0_centaur1", {0.93, 1.0}},
+    {"lion_cat", {0.725, 0.9775}}};
+  const std::vector<Baseline_pair> pairs = read_baseline_pairs(pairs_file);
+  std::size_t mapped = 0;
+  for (const Baseline_pair& p : pairs) {
     Mesh a, b;
-    const SAC::Input_report ra = SAC::read_input((data / source).string(), a);
-    const SAC::Input_report rb = SAC::read_input((data / target).string(), b);
+    const SAC::Input_report ra = SAC::read_input((data / p.source).string(), a);
+    const SAC::Input_report rb = SAC::read_input((data / p.target).string(), b);
     CGAL::Real_timer timer;
     timer.start();
-    std::optional<Work> owa, owb;
-    try {
-      owa.emplace(a);
-      owb.emplace(b);
-    } catch (const SAC::Input_error& e) {
-      // not genus zero: needs the shrink-wrap of issue 8
-      std::cout << "  " << name << ": not mapped, " << e.what() << "\n";
-      ++n;
-      continue;
-    }
-    const Work& wa = *owa;
-    const Work& wb = *owb;
+    const Work wa(a), wb(b); // soups and scans of higher genus go through the genus-zero wrap
     const Surface sa(wa.mesh()), sb(wb.mesh());
     const SAC::Blended_map<Mesh> r = SAC::blended_intrinsic_map(wa, sa, wb, sb);
     const double seconds = timer.time();
-    SAC::Ground_truth gt;
-    if (kind == "identity")
-      gt = SAC::identity_ground_truth(ra.input_points.size());
-    else if (kind == "rows")
-      gt = SAC::read_row_ground_truth((data / f1).string(), (data / f2).string(), ra.input_points.size(),
-                                      rb.input_points.size());
-    else
-      gt = SAC::read_vertex_map_ground_truth((data / f1).string(), ra.input_points.size(), rb.input_points.size());
-    gt = SAC::to_mesh_vertices(SAC::evenly_chosen_pairs(gt), ra.input_vertex_to_mesh_vertex,
-                               rb.input_vertex_to_mesh_vertex);
+    ++mapped;
+    const SAC::Ground_truth gt = protocol_ground_truth(p, data, ra, rb);
     const SAC::Error_summary s =
       SAC::summarize_errors(SAC::correspondence_errors(r.map, gt, SAC::Edge_graph_dijkstra()).errors);
-    const Baseline& base = baseline.at(name);
-    std::cout << "  " << name << ": <=0.05 " << s.fraction_below(0.05) << " (BIM " << base.below_005 << ")  <=0.25 "
-              << s.fraction_below(0.25) << " (" << base.below_025 << ")  mean " << s.mean << " (" << base.mean
-              << ")  " << seconds << " s";
-    auto known = below_floor.find(name);
-    if (known == below_floor.end()) {
-      std::cout << "\n";
-      EXPECT_GE(s.fraction_below(0.05), base.below_005 - 0.01) << name;
-      EXPECT_GE(s.fraction_below(0.25), base.below_025 - 0.01) << name;
-    } else {
-      std::cout << "  below the original program: regression floor only\n";
-      EXPECT_GE(s.fraction_below(0.05), known->second.below_005 - 0.02) << name;
-      EXPECT_GE(s.fraction_below(0.25), known->second.below_025 - 0.02) << name;
-    }
-    ++n;
+    expect_baseline_figures(p, s, below, std::to_string(seconds) + " s");
   }
-  EXPECT_EQ(n, baseline.size());
+  EXPECT_EQ(mapped, pairs.size());
 }
 
 } // namespace

@@ -373,8 +373,9 @@ struct Real_case
   std::string symmetry; // .sym.info file, or empty
   // false for a surface whose symmetry is not extrinsic enough for a plane to be accepted: CGAL's
   // elephant walks with its trunk curled to one side, and its best plane scores delta 0.029,
-  // above wrong planes of people (0.018) and a scalene tetrahedron (0.019). Its axis is for the
-  // intrinsic symmetries; here its figures are printed only.
+  // above wrong planes of people (0.018) and a scalene tetrahedron (0.019). It is a closed
+  // surface of genus 3, so its axis is an intrinsic one found on its genus-zero wrap (the
+  // overload of extract_symmetry_axes() on the mesh itself).
   bool extrinsic = true;
 };
 
@@ -458,10 +459,17 @@ TEST(SymmetryAxesRealData, AxesAndMirrorGroundTruth)
     std::size_t work_vertices = 0;
     try {
       report = SAC::read_input(file.string(), input);
-      const SAC::Work_mesh<Mesh> work(input, SAC::parameters::allow_higher_genus(true));
-      work_vertices = num_vertices(work.mesh());
-      SAC::extract_symmetry_axes(work, std::back_inserter(axes),
-                                 SAC::parameters::plane_candidates_output(std::back_inserter(candidates)));
+      if (c.extrinsic) {
+        const SAC::Work_mesh<Mesh> work(input, SAC::parameters::allow_higher_genus(true));
+        work_vertices = num_vertices(work.mesh());
+        SAC::extract_symmetry_axes(work, std::back_inserter(axes),
+                                   SAC::parameters::plane_candidates_output(std::back_inserter(candidates)));
+      } else {
+        SAC::extract_symmetry_axes(input, std::back_inserter(axes),
+                                   SAC::parameters::plane_candidates_output(std::back_inserter(candidates)));
+        if (!axes.empty())
+          EXPECT_EQ(axes.front().kind, SAC::Symmetry_kind::intrinsic) << c.name;
+      }
     } catch (const std::exception& ex) {
       ADD_FAILURE() << c.name << ": " << ex.what();
       table << std::left << std::setw(11) << c.name << " error: " << ex.what() << "\n";
@@ -470,12 +478,11 @@ TEST(SymmetryAxesRealData, AxesAndMirrorGroundTruth)
     const double seconds = timer.time();
     const double s = std::sqrt(report.area);
     const double best_delta = best_candidate_delta(candidates);
-    if (c.extrinsic)
-      EXPECT_FALSE(axes.empty()) << c.name << ": no axis\n" << describe_candidates(candidates);
+    EXPECT_FALSE(axes.empty()) << c.name << ": no axis\n" << describe_candidates(candidates);
     table << std::left << std::setw(11) << c.name << std::right << std::setw(7) << work_vertices
           << std::setw(6) << axes.size() << std::setw(9) << best_delta << std::setw(9)
           << (axes.empty() ? 0.0 : axes.front().quality);
-    bool failed = axes.empty() && c.extrinsic;
+    bool failed = axes.empty();
     if (!axes.empty() && !c.features.empty()) {
       const Axis& axis = axes.front();
       const std::vector<std::size_t> ids = read_feature_ids(dir / c.features);
@@ -523,7 +530,7 @@ TEST(SymmetryAxesRealData, AxesAndMirrorGroundTruth)
             << std::setw(9) << "-";
     }
     table << std::setw(8) << std::setprecision(2) << seconds << std::setprecision(4)
-          << (failed ? "  FAIL" : "") << (c.extrinsic ? "" : "  (not extrinsic: see the test)") << "\n";
+          << (failed ? "  FAIL" : "") << (c.extrinsic ? "" : "  (intrinsic, on its genus-zero wrap)") << "\n";
     if (failed)
       table << describe_candidates(candidates);
   }

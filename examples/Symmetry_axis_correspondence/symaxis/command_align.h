@@ -5,6 +5,7 @@
 #include "command_info.h"
 #include "common.h"
 #include "output.h"
+#include "render.h"
 
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
@@ -65,7 +66,8 @@ inline int run_align(const std::vector<std::string>& argv)
 {
   namespace SAC = CGAL::Symmetry_axis_correspondence;
   using align_detail::Aligned_input;
-  const Arguments args(argv, {}, {"out", "vertices", "threshold", "samples", "gap", "wrap"});
+  const Arguments args(argv, {"png"}, {"out", "vertices", "threshold", "samples", "gap", "wrap", "size", "view", "up"});
+  Pictures pictures(args);
   if (args.positional().size() != 2)
     throw Usage_error("usage: symaxis align A B [--out DIR] [--vertices N] [--threshold T] [--samples N] [--gap G]");
   const long target = args.get_integer("vertices", 10000);
@@ -108,7 +110,7 @@ inline int run_align(const std::vector<std::string>& argv)
   timer.start();
 
   std::filesystem::create_directories(out_dir);
-  // both inputs side by side along x, the aligned vertices (and their neighbours) in matching
+  // both inputs side by side (B in A's pose), the aligned vertices (and their neighbours) in matching
   // colours running along the first axis, everything else grey
   {
     std::vector<std::array<int, 3>> ca(num_vertices(a.input), std::array<int, 3>{190, 190, 190});
@@ -119,7 +121,9 @@ inline int run_align(const std::vector<std::string>& argv)
       paint_around(a.input, al.input_vertex_pairs[k].first, c, 1, ca);
       paint_around(b.input, al.input_vertex_pairs[k].second, c, 1, cb);
     }
-    write_side_by_side_ply((out_dir / "alignment.ply").string(), a.input, b.input, ca, cb);
+    pictures.add(out_dir / "alignment.ply",
+                 write_side_by_side_ply((out_dir / "alignment.ply").string(), a.input, b.input, ca, cb,
+                                        al.input_vertex_pairs));
   }
   timings.emplace_back("write", timer.time());
   {
@@ -160,6 +164,7 @@ inline int run_align(const std::vector<std::string>& argv)
   print_timings(std::cout, timings, "");
   std::cout << "wrote " << (out_dir / "alignment.json").string() << ", alignment.ply in " << out_dir.string()
             << "\n";
+  pictures.draw();
   return exit_ok;
 }
 

@@ -6,6 +6,7 @@
 #include "command_info.h"
 #include "common.h"
 #include "output.h"
+#include "render.h"
 
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
@@ -17,16 +18,18 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <optional>
 
 namespace symaxis {
 
 inline int run_axes(const std::vector<std::string>& argv)
 {
   namespace SAC = CGAL::Symmetry_axis_correspondence;
-  const Arguments args(argv, {}, {"out", "vertices", "threshold", "wrap", "kind"});
+  const Arguments args(argv, {"png"}, {"out", "vertices", "threshold", "wrap", "kind", "size", "view", "up"});
   if (args.positional().size() != 1)
     throw Usage_error("usage: symaxis axes MESH [--out DIR] [--vertices N] [--threshold T] "
-                      "[--kind auto|extrinsic|intrinsic]");
+                      "[--kind auto|extrinsic|intrinsic] [--png [--size WxH]]");
+  Pictures pictures(args); // checks --size, --view and --up before the long steps
   const std::string kind_name = args.get("kind", "auto");
   SAC::Symmetry_kind_selection kind = SAC::Symmetry_kind_selection::automatic;
   if (kind_name == "extrinsic")
@@ -55,27 +58,49 @@ inline int run_axes(const std::vector<std::string>& argv)
   const SAC::Input_report report = SAC::read_input(file, input);
   timings.emplace_back("read", timer.time());
   timer.reset();
-  const SAC::Work_mesh<Mesh> work(input, SAC::parameters::number_of_work_vertices(
-                                           std::size_t(target), SAC::parameters::allow_higher_genus(true, SAC::parameters::wrap_mode(wrap_mode(args)))));
+  const SAC::Wrap_mode wrap = wrap_mode(args);
+  std::optional<SAC::Work_mesh<Mesh>> work_storage;
+  work_storage.emplace(input, SAC::parameters::number_of_work_vertices(
+                                std::size_t(target), SAC::parameters::allow_higher_genus(true, SAC::parameters::wrap_mode(wrap))));
   timings.emplace_back("work mesh", timer.time());
   timer.reset();
 
   std::vector<SAC::Symmetry_axis<Point>> axes;
   std::vector<SAC::Symmetry_plane> candidates;
-  std::vector<std::pair<std::string, double>> steps;
-  SAC::extract_symmetry_axes(
-    work, std::back_inserter(axes),
-    SAC::parameters::symmetry_threshold(threshold,
-      SAC::parameters::plane_candidates_output(std::back_inserter(candidates),
-        SAC::parameters::timings_output(std::back_inserter(steps),
-          SAC::parameters::symmetry_kind_selection(kind)))));
-  for (const auto& s : steps) {
-    auto it = std::find_if(timings.begin(), timings.end(), [&](const auto& t) { return t.first == s.first; });
-    if (it == timings.end())
-      timings.push_back(s);
-    else
-      it->second += s.second;
+  auto extract = [&]() {
+    std::vector<std::pair<std::string, double>> steps;
+    axes.clear();
+    candidates.clear();
+    SAC::extract_symmetry_axes(
+      *work_storage, std::back_inserter(axes),
+      SAC::parameters::symmetry_threshold(threshold,
+        SAC::parameters::plane_candidates_output(std::back_inserter(candidates),
+          SAC::parameters::timings_output(std::back_inserter(steps),
+            SAC::parameters::symmetry_kind_selection(kind)))));
+    for (const auto& st : steps) {
+      auto it = std::find_if(timings.begin(), timings.end(), [&](const auto& t) { return t.first == st.first; });
+      if (it == timings.end())
+        timings.push_back(st);
+      else
+        it->second += st.second;
+    }
+  };
+  extract();
+  // A closed surface of higher genus has its planes searched as it is; intrinsic self-maps
+  // need genus zero, so without a plane the search goes on on the genus-zero wrap.
+  const std::size_t input_genus = work_storage->genus();
+  if (axes.empty() && input_genus > 0 && wrap == SAC::Wrap_mode::automatic &&
+      kind != SAC::Symmetry_kind_selection::extrinsic) {
+    timer.reset();
+    std::cout << file << ": no symmetry plane on the genus-" << input_genus
+              << " surface; searching intrinsic symmetry on its genus-zero wrap\n";
+    work_storage.emplace(input, SAC::parameters::number_of_work_vertices(
+                                  std::size_t(target), SAC::parameters::wrap_mode(SAC::Wrap_mode::always)));
+    timings.emplace_back("genus-zero wrap", timer.time());
+    timer.reset();
+    extract();
   }
+  const SAC::Work_mesh<Mesh>& work = *work_storage;
   timer.reset();
 
   const double sqrt_area = std::sqrt(report.area);
@@ -98,7 +123,7 @@ inline int run_axes(const std::vector<std::string>& argv)
       std::cout << ": best delta " << best << " (threshold " << threshold << ")";
     if (kind != SAC::Symmetry_kind_selection::extrinsic)
       std::cout << (kind == SAC::Symmetry_kind_selection::intrinsic ? ": " : "; ")
-                << (work.genus() > 0 ? "no intrinsic search on a surface of higher genus"
+                << (work.genus() > 0 ? "no intrinsic search on a surface of higher genus (--wrap never)"
                                      : "no intrinsic self-map of positive quality");
     std::cout << "\n";
     return exit_no_symmetry;
@@ -186,8 +211,9 @@ inline int run_axes(const std::vector<std::string>& argv)
       colours[v] = ramp_colour(fmax > 0 ? f[v] / fmax : 0);
     for (std::size_t w : best.loop)
       colours[input_vertex_of_work_vertex(w)] = {255, 0, 255};
-    write_coloured_ply((out_dir / (std::filesystem::path(file).stem().string() + ".symmetry.ply")).string(),
-                       input, colours);
+    const std::filesystem::path ply = out_dir / (std::filesystem::path(file).stem().string() + ".symmetry.ply");
+    write_coloured_ply(ply.string(), input, colours);
+    pictures.add(ply, input);
   }
   timings.emplace_back("write", timer.time());
   {
@@ -241,6 +267,7 @@ inline int run_axes(const std::vector<std::string>& argv)
   std::cout << "wrote " << (out_dir / "axes.json").string() << ", symmetry_map.txt, "
             << "axes.polylines.txt, " << std::filesystem::path(file).stem().string()
             << ".symmetry.ply in " << out_dir.string() << "\n";
+  pictures.draw();
   return exit_ok;
 }
 

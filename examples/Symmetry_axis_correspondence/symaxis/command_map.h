@@ -4,6 +4,7 @@
 
 #include "common.h"
 #include "output.h"
+#include "render.h"
 
 #include <CGAL/Symmetry_axis_correspondence/Conformal_surface.h>
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
@@ -83,10 +84,12 @@ inline std::vector<std::array<int, 3>> position_colours(const Mesh& mesh)
   return c;
 }
 
-// map.txt, A.colored.ply and B.colored.ply (shared by both methods), in file vertex ids
+// map.txt, A.colored.ply, B.colored.ply and both side by side in map.ply (shared by both
+// methods), in file vertex ids
 inline void write_map_files(const std::filesystem::path& out_dir, const SAC::Surface_map<Mesh>& map,
                             const SAC::Input_report& report_a, const Mesh& mesh_a, const SAC::Input_report& report_b,
-                            const Mesh& mesh_b, const std::string& stem_a, const std::string& stem_b)
+                            const Mesh& mesh_b, const std::string& stem_a, const std::string& stem_b,
+                            Pictures& pictures)
 {
   std::filesystem::create_directories(out_dir);
   const std::vector<std::size_t> ids_b = file_ids(report_b, mesh_b);
@@ -104,7 +107,15 @@ inline void write_map_files(const std::filesystem::path& out_dir, const SAC::Sur
   }
   const std::vector<std::array<int, 3>> colours_a = position_colours(mesh_a);
   write_coloured_ply((out_dir / (stem_a + ".colored.ply")).string(), mesh_a, colours_a);
-  write_coloured_ply((out_dir / (stem_b + ".colored.ply")).string(), mesh_b, map.push_forward(colours_a));
+  const std::vector<std::array<int, 3>> colours_b = map.push_forward(colours_a);
+  write_coloured_ply((out_dir / (stem_b + ".colored.ply")).string(), mesh_b, colours_b);
+  // map.ply: B turned into A's pose by the map itself (a few thousand of its vertex pairs)
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  const std::size_t step = std::max<std::size_t>(1, num_vertices(mesh_a) / 2000);
+  for (std::size_t v = 0; v < num_vertices(mesh_a); v += step)
+    pairs.emplace_back(v, map.nearest_target_vertex(v));
+  pictures.add(out_dir / "map.ply",
+               write_side_by_side_ply((out_dir / "map.ply").string(), mesh_a, mesh_b, colours_a, colours_b, pairs));
 }
 
 // progress messages on stderr unless --quiet
@@ -124,7 +135,8 @@ struct Progress
 inline int run_map_bim(const std::string& file_a, const std::string& file_b, const Mesh& mesh_a,
                        const SAC::Input_report& report_a, const Mesh& mesh_b, const SAC::Input_report& report_b,
                        const Arguments& args, const std::filesystem::path& out_dir, long target,
-                       std::vector<std::pair<std::string, double>>& timings, Progress& progress)
+                       std::vector<std::pair<std::string, double>>& timings, Progress& progress,
+                       Pictures& pictures)
 {
   const long candidates = args.get_integer("candidates", 1000);
   if (candidates < 1)
@@ -151,7 +163,7 @@ inline int run_map_bim(const std::string& file_a, const std::string& file_b, con
     timings.push_back(t);
   timer.reset();
   progress("writing");
-  write_map_files(out_dir, result.map, report_a, mesh_a, report_b, mesh_b, stem_a, stem_b);
+  write_map_files(out_dir, result.map, report_a, mesh_a, report_b, mesh_b, stem_a, stem_b, pictures);
   timings.emplace_back("write", timer.time());
 
   const std::vector<std::size_t> ids_a = file_ids(report_a, mesh_a), ids_b = file_ids(report_b, mesh_b);
@@ -191,14 +203,16 @@ inline int run_map_bim(const std::string& file_a, const std::string& file_b, con
   for (const auto& t : timings)
     std::cout << "  " << t.first << " " << std::setprecision(3) << t.second << " s";
   std::cout << "\n  wrote " << (out_dir / "map.txt").string() << ", summary.json, " << stem_a << ".colored.ply, "
-            << stem_b << ".colored.ply\n";
+            << stem_b << ".colored.ply, map.ply\n";
+  pictures.draw();
   return exit_ok;
 }
 
 inline int run_map_symaxis(const std::string& file_a, const std::string& file_b, const Mesh& mesh_a,
                            const SAC::Input_report& report_a, const Mesh& mesh_b, const SAC::Input_report& report_b,
                            const Arguments& args, const std::filesystem::path& out_dir, long target,
-                           std::vector<std::pair<std::string, double>>& timings, Progress& progress)
+                           std::vector<std::pair<std::string, double>>& timings, Progress& progress,
+                           Pictures& pictures)
 {
   const std::string stem_a = std::filesystem::path(file_a).stem().string();
   const std::string stem_b = std::filesystem::path(file_b).stem().string();
@@ -224,7 +238,7 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
   timings.insert(timings.end(), result.timings.begin(), result.timings.end());
   timer.reset();
   progress("writing");
-  write_map_files(out_dir, result.map, report_a, mesh_a, report_b, mesh_b, stem_a, stem_b);
+  write_map_files(out_dir, result.map, report_a, mesh_a, report_b, mesh_b, stem_a, stem_b, pictures);
 
   // axes.ply: both inputs side by side, the axis correspondences in matching colours along the
   // first axis, the feature pairs in matching colours, everything else grey
@@ -250,7 +264,8 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
                                                                      result.features_2[result.feature_pairs[k].second].vertex),
                    c, rings, cb);
     }
-    write_side_by_side_ply((out_dir / "axes.ply").string(), mesh_a, mesh_b, ca, cb);
+    pictures.add(out_dir / "axes.ply", write_side_by_side_ply((out_dir / "axes.ply").string(), mesh_a, mesh_b, ca,
+                                                              cb, al.input_vertex_pairs));
   }
   timings.emplace_back("write", timer.time());
 
@@ -303,7 +318,8 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
   for (const auto& t : timings)
     std::cout << "  " << t.first << " " << t.second;
   std::cout << "\n  wrote " << (out_dir / "map.txt").string() << ", summary.json, " << stem_a << ".colored.ply, "
-            << stem_b << ".colored.ply, axes.ply\n";
+            << stem_b << ".colored.ply, map.ply, axes.ply\n";
+  pictures.draw();
   return exit_ok;
 }
 
@@ -312,10 +328,11 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
 inline int run_map(const std::vector<std::string>& argv)
 {
   using namespace map_detail;
-  const Arguments args(argv, {"quiet"}, {"out", "method", "vertices", "candidates", "wrap"});
+  const Arguments args(argv, {"quiet", "png"}, {"out", "method", "vertices", "candidates", "wrap", "size", "view", "up"});
   if (args.positional().size() != 2)
     throw Usage_error("usage: symaxis map A B [--method symaxis|bim] [--out DIR] [--vertices N] [--candidates N] "
-                      "[--wrap always|auto|never] [--quiet]");
+                      "[--wrap always|auto|never] [--quiet] [--png [--size WxH]]");
+  Pictures pictures(args); // checks --size, --view and --up before the long steps
   const std::string method = args.get("method", "symaxis");
   if (method != "bim" && method != "symaxis")
     throw Usage_error("unknown --method '" + method + "' (symaxis or bim)");
@@ -340,8 +357,8 @@ inline int run_map(const std::vector<std::string>& argv)
   const SAC::Input_report report_b = SAC::read_input(file_b, mesh_b);
   timings.emplace_back("read", timer.time());
   if (method == "bim")
-    return run_map_bim(file_a, file_b, mesh_a, report_a, mesh_b, report_b, args, out_dir, target, timings, progress);
-  return run_map_symaxis(file_a, file_b, mesh_a, report_a, mesh_b, report_b, args, out_dir, target, timings, progress);
+    return run_map_bim(file_a, file_b, mesh_a, report_a, mesh_b, report_b, args, out_dir, target, timings, progress, pictures);
+  return run_map_symaxis(file_a, file_b, mesh_a, report_a, mesh_b, report_b, args, out_dir, target, timings, progress, pictures);
 }
 
 } // namespace symaxis

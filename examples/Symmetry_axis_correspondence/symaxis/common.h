@@ -26,7 +26,8 @@ enum Exit_code {
   exit_usage = 1,       ///< bad command line
   exit_bad_input = 2,   ///< the input cannot be used (message on stderr)
   exit_no_symmetry = 3, ///< the surface has no reflective symmetry (axes, map)
-  exit_internal_error = 4 ///< a failure of the program itself (please report it)
+  exit_internal_error = 4, ///< a failure of the program itself (please report it)
+  exit_no_picture = 5      ///< a picture could not be drawn (f3d or xvfb missing); other outputs are written
 };
 
 struct Usage_error : std::runtime_error

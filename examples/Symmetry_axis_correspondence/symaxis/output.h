@@ -10,9 +10,11 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace symaxis {
@@ -120,20 +122,98 @@ inline void paint_around(const Mesh& mesh, std::size_t v, const std::array<int, 
   }
 }
 
-/// Writes meshes `a` and `b` side by side along x (b to the right, a fifth of a's width
-/// apart) as one coloured PLY; `colours_a` and `colours_b` are by vertex index of each mesh.
-inline void write_side_by_side_ply(const std::string& file, const Mesh& a, const Mesh& b,
-                                   const std::vector<std::array<int, 3>>& colours_a,
-                                   const std::vector<std::array<int, 3>>& colours_b)
+/// The pose of `b` that best takes its vertices onto their partners in `a` (`pairs`: vertex of
+/// a, vertex of b) in the least-squares sense: a uniform scale, a translation and one of the 24
+/// rotations that permute the coordinate axes (models are drawn upright along an axis, so this
+/// keeps them upright where a free rotation would tilt them towards unlike proportions). The
+/// identity when fewer than 3 pairs are given.
+inline std::function<Point(const Point&)> pose_onto(const Mesh& a, const Mesh& b,
+                                                   const std::vector<std::pair<std::size_t, std::size_t>>& pairs)
 {
+  using V = std::array<double, 3>;
+  if (pairs.size() < 3)
+    return [](const Point& p) { return p; };
+  auto coords = [](const Point& p) { return V{p.x(), p.y(), p.z()}; };
+  V ca{0, 0, 0}, cb{0, 0, 0};
+  for (const auto& [i, j] : pairs)
+    for (int k = 0; k < 3; ++k) {
+      ca[k] += coords(a.point(Mesh::Vertex_index(Mesh::size_type(i))))[k] / double(pairs.size());
+      cb[k] += coords(b.point(Mesh::Vertex_index(Mesh::size_type(j))))[k] / double(pairs.size());
+    }
+  // the sums that the fit of each rotation needs: C = sum x y^T (centred), |y|^2
+  double c[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, yy = 0;
+  for (const auto& [i, j] : pairs) {
+    const V x = coords(a.point(Mesh::Vertex_index(Mesh::size_type(i))));
+    const V y = coords(b.point(Mesh::Vertex_index(Mesh::size_type(j))));
+    for (int r = 0; r < 3; ++r) {
+      yy += (y[r] - cb[r]) * (y[r] - cb[r]);
+      for (int k = 0; k < 3; ++k)
+        c[r][k] += (x[r] - ca[r]) * (y[k] - cb[k]);
+    }
+  }
+  // rotation R: coordinate r of the image is sign[r] * coordinate perm[r]; the best scale is
+  // tr(R^T C) / |y|^2 and the residual falls as tr(R^T C)^2 / |y|^2 grows
+  std::array<int, 3> perm{0, 1, 2}, best_perm{0, 1, 2};
+  V best_sign{1, 1, 1};
+  double best = -1;
+  do {
+    const bool odd = (perm[0] > perm[1]) + (perm[0] > perm[2]) + (perm[1] > perm[2]) == 1 ||
+                     (perm[0] > perm[1]) + (perm[0] > perm[2]) + (perm[1] > perm[2]) == 3;
+    for (int m = 0; m < 8; ++m) {
+      const V sign{m & 1 ? -1.0 : 1.0, m & 2 ? -1.0 : 1.0, m & 4 ? -1.0 : 1.0};
+      if ((sign[0] * sign[1] * sign[2] < 0) != odd)
+        continue; // a mirror
+      const double t = sign[0] * c[0][perm[0]] + sign[1] * c[1][perm[1]] + sign[2] * c[2][perm[2]];
+      if (t > best) {
+        best = t;
+        best_perm = perm;
+        best_sign = sign;
+      }
+    }
+  } while (std::next_permutation(perm.begin(), perm.end()));
+  const double scale = yy > 0 && best > 0 ? best / yy : 1.0;
+  return [=](const Point& p) {
+    const V y = coords(p);
+    V q;
+    for (int r = 0; r < 3; ++r)
+      q[r] = ca[r] + scale * best_sign[r] * (y[best_perm[r]] - cb[best_perm[r]]);
+    return Point(q[0], q[1], q[2]);
+  };
+}
+
+/// Writes meshes `a` and `b` side by side (b beside a, a fifth of a's width apart, across the
+/// direction of a's least extent, along x or z) as one coloured PLY; `colours_a` and `colours_b` are by vertex index of each mesh.
+/// With corresponding vertices `pairs` (vertex of a, vertex of b), `b` is first turned and
+/// scaled into `a`'s pose (`pose_onto()`), so that the two read alike in a picture.
+/// Returns the mesh written (for its picture).
+inline Mesh write_side_by_side_ply(const std::string& file, const Mesh& a, const Mesh& b,
+                                   const std::vector<std::array<int, 3>>& colours_a,
+                                   const std::vector<std::array<int, 3>>& colours_b,
+                                   const std::vector<std::pair<std::size_t, std::size_t>>& pairs = {})
+{
+  Mesh posed = b;
+  const auto onto_a = pose_onto(a, b, pairs);
+  for (auto v : posed.vertices())
+    posed.point(v) = onto_a(posed.point(v));
   Mesh both;
   const CGAL::Bbox_3 ba = CGAL::Polygon_mesh_processing::bbox(a);
-  const CGAL::Bbox_3 bb = CGAL::Polygon_mesh_processing::bbox(b);
-  const double dx = ba.xmax() - bb.xmin() + 0.2 * (ba.xmax() - ba.xmin());
+  const CGAL::Bbox_3 bb = CGAL::Polygon_mesh_processing::bbox(posed);
+  // the pictures look along a's least extent with +Y up (+Z when that is Y): b goes to the
+  // right, along the third axis
+  int view = 0;
+  for (int i = 1; i < 3; ++i)
+    if (ba.max(i) - ba.min(i) < ba.max(view) - ba.min(view))
+      view = i;
+  const int up = view == 1 ? 2 : 1, axis = 3 - view - up;
+  // the camera sits on the + side of the view axis: screen right is (-view) x up
+  const double right = ((view + 1) % 3 == up) ? -1.0 : 1.0;
+  std::array<double, 3> shift = {0, 0, 0};
+  shift[axis] = right > 0 ? ba.max(axis) - bb.min(axis) + 0.2 * (ba.max(axis) - ba.min(axis))
+                          : ba.min(axis) - bb.max(axis) - 0.2 * (ba.max(axis) - ba.min(axis));
   for (auto v : a.vertices())
     both.add_vertex(a.point(v));
-  for (auto v : b.vertices())
-    both.add_vertex(b.point(v) + Kernel::Vector_3(dx, 0, 0));
+  for (auto v : posed.vertices())
+    both.add_vertex(posed.point(v) + Kernel::Vector_3(shift[0], shift[1], shift[2]));
   auto add_faces = [&both](const Mesh& m, std::size_t offset) {
     for (auto f : m.faces()) {
       std::vector<Mesh::Vertex_index> vs;
@@ -143,10 +223,11 @@ inline void write_side_by_side_ply(const std::string& file, const Mesh& a, const
     }
   };
   add_faces(a, 0);
-  add_faces(b, num_vertices(a));
+  add_faces(posed, num_vertices(a));
   std::vector<std::array<int, 3>> colours(colours_a);
   colours.insert(colours.end(), colours_b.begin(), colours_b.end());
   write_coloured_ply(file, both, colours);
+  return both;
 }
 
 } // namespace symaxis

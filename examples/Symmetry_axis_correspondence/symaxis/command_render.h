@@ -1,0 +1,56 @@
+// symaxis render IN OUT.png: a mesh file (coloured PLY included) drawn to PNG without a display.
+#ifndef SYMAXIS_COMMAND_RENDER_H
+#define SYMAXIS_COMMAND_RENDER_H
+
+#include "common.h"
+#include "output.h"
+#include "render.h"
+
+#include <CGAL/Symmetry_axis_correspondence/read_input.h>
+
+#include <cctype>
+#include <filesystem>
+#include <iostream>
+#include <unistd.h>
+
+namespace symaxis {
+
+inline int run_render(const std::vector<std::string>& argv)
+{
+  namespace SAC = CGAL::Symmetry_axis_correspondence;
+  const Arguments args(argv, {}, {"size", "view", "up"});
+  if (args.positional().size() != 2)
+    throw Usage_error("usage: symaxis render IN OUT.png [--size WIDTHxHEIGHT] [--view +X|-X|+Y|-Y|+Z|-Z] "
+                      "[--up +X|-X|+Y|-Y|+Z|-Z]");
+  const std::string in_file = args.positional()[0], png_file = args.positional()[1];
+  const Render_options options = render_options(args);
+  std::string ext = std::filesystem::path(in_file).extension().string();
+  for (char& c : ext)
+    c = char(std::tolower(static_cast<unsigned char>(c)));
+
+  Mesh mesh;
+  SAC::read_input(in_file, mesh); // named errors for files that are not usable meshes
+  // f3d reads PLY (with its vertex colours), OBJ and STL; anything else goes through a PLY copy
+  std::filesystem::path drawn = in_file;
+  const bool copy = ext != ".ply" && ext != ".obj" && ext != ".stl";
+  if (copy) {
+    drawn = std::filesystem::temp_directory_path() /
+            ("symaxis_render_" + std::to_string(::getpid()) + ".ply");
+    write_coloured_ply(drawn.string(), mesh, std::vector<std::array<int, 3>>(num_vertices(mesh), {200, 200, 200}));
+  }
+  try {
+    render_png(drawn.string(), CGAL::Polygon_mesh_processing::bbox(mesh), png_file, options);
+  } catch (...) {
+    if (copy)
+      std::filesystem::remove(drawn);
+    throw;
+  }
+  if (copy)
+    std::filesystem::remove(drawn);
+  std::cout << "wrote " << png_file << " (" << options.width << "x" << options.height << ")\n";
+  return exit_ok;
+}
+
+} // namespace symaxis
+
+#endif // SYMAXIS_COMMAND_RENDER_H
