@@ -52,6 +52,10 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(feature_break_radius)
 /// feature lies on the symmetry plane and may pair with a feature on either side (default 0.05).
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(on_plane_feature_distance)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Whether `find_surface_correspondence()` also computes the Blended Intrinsic Maps of the pair
+/// and keeps the more confident of the two maps (default `true`).
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(blended_intrinsic_map_fallback)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Number M of evenly spaced axis correspondences the triplets are built on (default 50).
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_triplet_axis_points)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
@@ -339,6 +343,7 @@ extrapolate_correspondences(const Surface_analysis<TriangleMesh>& a, const Surfa
                            np, blended, &masks);
   out.map = blended.map;
   out.confidence = blended.mean_confidence;
+  out.symmetry_axis_confidence = blended.mean_confidence;
   out.timings.insert(out.timings.end(), blended.timings.begin(), blended.timings.end());
   return out;
 }
@@ -351,19 +356,40 @@ extrapolate_correspondences(const Surface_analysis<TriangleMesh>& a, const Surfa
 ///
 /// Use this overload to map one surface to several others: each analysis is computed once.
 ///
+/// <b>Fallback.</b> A map built on a wrong axis (an intrinsic self-map gone astray on a posed
+/// shape) or on a poor alignment is wrong nearly everywhere, and its confidence, the
+/// area-weighted mean area-distortion confidence of the blend, falls with it (measured on the
+/// benchmark pairs: 0.48 for a wrong centaur axis against 0.90 for the Blended Intrinsic Maps of
+/// the same pair). Unless `blended_intrinsic_map_fallback` is `false`, the pair's Blended
+/// Intrinsic Maps (`blended_intrinsic_map()` on the analyses' work meshes and conformal
+/// surfaces, so at the cost of its candidate maps only) are computed too, and the map of higher
+/// confidence is kept; `method` says which, and both confidences are reported.
+///
 /// \param a the analysis of the source surface
 /// \param b the analysis of the target surface
-/// \param np named parameters of `align_symmetry_axes()` and `extrapolate_correspondences()`
+/// \param np named parameters of `align_symmetry_axes()`, `extrapolate_correspondences()` and
+///   `blended_intrinsic_map()`, and:
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{blended_intrinsic_map_fallback}
+///     \cgalParamDescription{whether the Blended Intrinsic Maps of the pair are computed too and
+///       kept when more confident than the symmetry-axis map}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 /// \returns the map from the input vertices of `a` to the input mesh of `b` with the alignment
-///   (its `input_vertex_pairs` on the input meshes), the features, cF, the blended triplets, a
-///   confidence score and the time of each pairwise step. The output does not depend on the
-///   number of threads.
+///   (its `input_vertex_pairs` on the input meshes), the features, cF, the blended triplets, the
+///   confidences, the method kept and the time of each pairwise step. The output does not
+///   depend on the number of threads.
 /// \throws No_symmetry_error when a surface has no symmetry axis
 template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
 Surface_correspondence<TriangleMesh>
 find_surface_correspondence(const Surface_analysis<TriangleMesh>& a, const Surface_analysis<TriangleMesh>& b,
                             const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const bool fallback = choose_parameter(get_parameter(np, internal_np::blended_intrinsic_map_fallback), true);
   if (a.axes().empty())
     throw No_symmetry_error(0, "find_surface_correspondence: the source surface has no reflective symmetry axis");
   if (b.axes().empty())
@@ -375,6 +401,18 @@ find_surface_correspondence(const Surface_analysis<TriangleMesh>& a, const Surfa
   const double t_align = timer.time();
   Surface_correspondence<TriangleMesh> out = extrapolate_correspondences(a, b, alignment, np);
   out.timings.insert(out.timings.begin(), {"axis alignment", t_align});
+  if (fallback) {
+    Blended_map<TriangleMesh> bim =
+      blended_intrinsic_map(a.work_mesh(), a.conformal_surface(), b.work_mesh(), b.conformal_surface(), np);
+    for (const auto& t : bim.timings)
+      out.timings.emplace_back("fallback: " + t.first, t.second);
+    out.blended_intrinsic_map_confidence = bim.mean_confidence;
+    if (bim.mean_confidence > out.confidence) {
+      out.map = std::move(bim.map);
+      out.confidence = bim.mean_confidence;
+      out.method = Correspondence_method::blended_intrinsic_maps;
+    }
+  }
   return out;
 }
 
@@ -389,8 +427,8 @@ find_surface_correspondence(const Surface_analysis<TriangleMesh>& a, const Surfa
 ///
 /// \param tm1 the source surface: a connected, manifold, genus-zero triangle mesh
 /// \param tm2 the target surface, of the same kind
-/// \param np named parameters of `Surface_analysis`, `align_symmetry_axes()` and
-///   `extrapolate_correspondences()`
+/// \param np named parameters of `Surface_analysis` and of the overload taking the analyses
+///   (`blended_intrinsic_map_fallback` among them)
 /// \throws Input_error when a surface cannot have a genus-zero work mesh
 /// \throws No_symmetry_error when a surface has no symmetry axis
 template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>

@@ -84,7 +84,11 @@ TEST(SurfaceCorrespondence, DeformedAndRemeshedCopyWithKnownTruth)
   const Analysis sa(a, np), sb(b, np);
   ASSERT_EQ(sa.axes().size(), 1u) << "the warped shape should have one symmetry plane";
   ASSERT_EQ(sb.axes().size(), 1u);
-  const SAC::Surface_correspondence<Mesh> r = SAC::find_surface_correspondence(sa, sb);
+  // the symmetry-axis method itself, without the fallback to the Blended Intrinsic Maps
+  const SAC::Surface_correspondence<Mesh> r =
+    SAC::find_surface_correspondence(sa, sb, SAC::parameters::blended_intrinsic_map_fallback(false));
+  EXPECT_EQ(r.method, SAC::Correspondence_method::symmetry_axes);
+  EXPECT_EQ(r.blended_intrinsic_map_confidence, -1.0);
   const Errors e = euclidean_errors(r.map, a, [&](Mesh::Vertex_index v) { return deformed(a.point(v)); });
   // the mirror-image map would be as good on an exactly symmetric pair: the orientation rule
   // must pick the true one
@@ -101,6 +105,38 @@ TEST(SurfaceCorrespondence, DeformedAndRemeshedCopyWithKnownTruth)
   EXPECT_GT(flipped.mean, 3.0 * e.mean);
   EXPECT_GE(r.feature_pairs.size(), 4u); // the four legs
   EXPECT_GT(r.confidence, 0.5);
+}
+
+TEST(SurfaceCorrespondence, FallbackKeepsTheMoreConfidentMap)
+{
+  // the pair mapped with and without the fallback, and by the Blended Intrinsic Maps alone: the
+  // map kept is the one of higher confidence, unchanged
+  const Mesh a = asymmetric_animal(3);
+  Mesh b = a;
+  for (auto v : b.vertices())
+    b.point(v) = deformed(b.point(v));
+  const auto np = SAC::parameters::number_of_work_vertices(std::size_t(642));
+  const Analysis sa(a, np), sb(b, np);
+  const SAC::Surface_correspondence<Mesh> with = SAC::find_surface_correspondence(sa, sb);
+  const SAC::Surface_correspondence<Mesh> without =
+    SAC::find_surface_correspondence(sa, sb, SAC::parameters::blended_intrinsic_map_fallback(false));
+  const SAC::Blended_map<Mesh> bim =
+    SAC::blended_intrinsic_map(sa.work_mesh(), sa.conformal_surface(), sb.work_mesh(), sb.conformal_surface());
+  EXPECT_EQ(with.symmetry_axis_confidence, without.confidence);
+  EXPECT_EQ(with.blended_intrinsic_map_confidence, bim.mean_confidence);
+  EXPECT_EQ(with.confidence, std::max(without.confidence, bim.mean_confidence));
+  const bool bim_kept = bim.mean_confidence > without.confidence;
+  EXPECT_EQ(with.method, bim_kept ? SAC::Correspondence_method::blended_intrinsic_maps
+                                  : SAC::Correspondence_method::symmetry_axes);
+  std::ostringstream kept, expected;
+  with.map.write(kept);
+  (bim_kept ? bim.map : without.map).write(expected);
+  EXPECT_EQ(kept.str(), expected.str());
+  // whichever is kept, it is a good map of the pair
+  const Errors e = euclidean_errors(with.map, a, [&](Mesh::Vertex_index v) { return deformed(a.point(v)); });
+  EXPECT_LT(e.mean, 0.03);
+  std::cout << "  confidence: symmetry axes " << without.confidence << ", Blended Intrinsic Maps "
+            << bim.mean_confidence << "; the kept map's mean error " << e.mean << "\n";
 }
 
 TEST(SurfaceCorrespondence, DeterministicAcrossThreadCounts)
@@ -170,15 +206,15 @@ TEST(SurfaceCorrespondenceRealData, BaselinePairs)
   SYMAXIS_REQUIRE_DATA(pairs_file, "../baselines/pairs.tsv");
   const std::filesystem::path data = data_dir();
   // Pairs where the method does not reach the original program yet (issue 7 stays open), with
-  // the figures measured here; asserted as regression floors 0.02 below.
-  // The pairs with an intrinsic axis (000_005, 002_007, cat0_cat2, centaur0_centaur1,
-  // shrec07_human_1_5) depend on its quality: centaur1's axis is wrong, and the map with it.
+  // the figures measured here (with the Blended Intrinsic Maps fallback, which keeps the BIM map
+  // on all of these but dog0_dog1); asserted as regression floors 0.02 below. Without the
+  // fallback, the pairs with an intrinsic axis (000_005, 002_007, cat0_cat2, centaur0_centaur1,
+  // shrec07_human_1_5) depend on its quality: centaur1's axis is wrong (0.0025 within 0.05).
   const std::map<std::string, Pair_figures> below = {
-    {"scape_000_001", {0.95, 1.0}},         {"scape_000_005", {0.8925, 1.0}},
-    {"scape_002_007", {0.1425, 0.8375}},    {"tosca_cat0_cat2", {0.4825, 0.9625}},
-    {"tosca_dog0_dog1", {0.8475, 1.0}},     {"tosca_horse0_horse5", {0.92, 1.0}},
-    {"tosca_centaur0_centaur1", {0.0025, 0.055}}, {"shrec07_human_1_5", {0.3888, 0.8888}},
-    {"lion_cat", {0.6925, 0.965}}};
+    {"scape_000_001", {0.945, 1.0}},     {"scape_000_005", {0.915, 1.0}},
+    {"scape_002_007", {0.26, 0.99}},     {"tosca_dog0_dog1", {0.8475, 1.0}},
+    {"tosca_horse0_horse5", {0.97, 1.0}}, {"tosca_centaur0_centaur1", {0.93, 1.0}},
+    {"lion_cat", {0.725, 0.9775}}};
   const std::vector<Baseline_pair> pairs = read_baseline_pairs(pairs_file);
   std::size_t mapped = 0;
   for (const Baseline_pair& p : pairs) {
@@ -208,7 +244,9 @@ TEST(SurfaceCorrespondenceRealData, BaselinePairs)
       SAC::summarize_errors(SAC::correspondence_errors(r.map, gt, SAC::Edge_graph_dijkstra()).errors);
     expect_baseline_figures(p, s, below,
                             std::to_string(seconds) + " s, " + std::to_string(r.feature_pairs.size()) +
-                              " feature pairs");
+                              " feature pairs, confidence " + std::to_string(r.symmetry_axis_confidence) +
+                              " (BIM " + std::to_string(r.blended_intrinsic_map_confidence) + "): " +
+                              (r.method == SAC::Correspondence_method::symmetry_axes ? "symmetry-axis map" : "BIM map"));
   }
   std::cout << "  " << mapped << " of " << pairs.size() << " pairs mapped\n";
   EXPECT_EQ(mapped, pairs.size()); // every surface has an axis (extrinsic or intrinsic) and a work mesh

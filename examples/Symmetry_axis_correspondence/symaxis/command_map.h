@@ -234,7 +234,9 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
     }
   progress("aligning the axes and extrapolating");
   timer.reset();
-  const SAC::Surface_correspondence<Mesh> result = SAC::find_surface_correspondence(a, b);
+  const SAC::Surface_correspondence<Mesh> result =
+    SAC::find_surface_correspondence(a, b, SAC::parameters::blended_intrinsic_map_fallback(!args.has("no-fallback")));
+  const bool from_bim = result.method == SAC::Correspondence_method::blended_intrinsic_maps;
   timings.insert(timings.end(), result.timings.begin(), result.timings.end());
   timer.reset();
   progress("writing");
@@ -298,7 +300,13 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
          << ids_b[al.input_vertex_pairs[k].second] << "]";
     js << "],\n  \"number_of_triplets\": " << result.number_of_triplets
        << ",\n  \"number_of_blended_maps\": " << result.blended_triplets.size()
-       << ",\n  \"confidence\": " << json_number(result.confidence) << ",\n  \"timings_s\": {";
+       << ",\n  \"confidence\": " << json_number(result.confidence)
+       << ",\n  \"map_method\": " << json_string(from_bim ? "bim" : "symaxis")
+       << ",\n  \"symmetry_axis_confidence\": " << json_number(result.symmetry_axis_confidence)
+       << ",\n  \"bim_confidence\": "
+       << (result.blended_intrinsic_map_confidence < 0 ? std::string("null")
+                                                       : json_number(result.blended_intrinsic_map_confidence))
+       << ",\n  \"timings_s\": {";
     for (std::size_t k = 0; k < timings.size(); ++k)
       js << (k ? ", " : "") << json_string(timings[k].first) << ": " << json_number(timings[k].second);
     js << "}\n}\n";
@@ -314,7 +322,11 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
             << "  axis correspondences " << al.vertex_pairs.size() << ", features " << result.features_1.size()
             << " / " << result.features_2.size() << ", feature correspondences " << result.feature_pairs.size()
             << "\n  triplets " << result.number_of_triplets << ", blended " << result.blended_triplets.size()
-            << ", confidence " << result.confidence << "\n  time " << std::setprecision(3) << total << " s:";
+            << ", confidence " << result.symmetry_axis_confidence;
+  if (result.blended_intrinsic_map_confidence >= 0)
+    std::cout << "; Blended Intrinsic Maps confidence " << result.blended_intrinsic_map_confidence << ": "
+              << (from_bim ? "their map is kept" : "the symmetry-axis map is kept");
+  std::cout << "\n  time " << std::setprecision(3) << total << " s:";
   for (const auto& t : timings)
     std::cout << "  " << t.first << " " << t.second;
   std::cout << "\n  wrote " << (out_dir / "map.txt").string() << ", summary.json, " << stem_a << ".colored.ply, "
@@ -328,10 +340,12 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
 inline int run_map(const std::vector<std::string>& argv)
 {
   using namespace map_detail;
-  const Arguments args(argv, {"quiet", "png"}, {"out", "method", "vertices", "candidates", "wrap", "size", "view", "up"});
+  const Arguments args(argv, {"quiet", "png", "no-fallback"}, {"out", "method", "vertices", "candidates", "wrap", "size", "view", "up"});
   if (args.positional().size() != 2)
     throw Usage_error("usage: symaxis map A B [--method symaxis|bim] [--out DIR] [--vertices N] [--candidates N] "
-                      "[--wrap always|auto|never] [--quiet] [--png [--size WxH]]");
+                      "[--wrap always|auto|never] [--no-fallback] [--quiet] [--png [--size WxH]]");
+  if (args.has("no-fallback") && args.get("method", "symaxis") != "symaxis")
+    throw Usage_error("--no-fallback is an option of --method symaxis");
   Pictures pictures(args); // checks --size, --view and --up before the long steps
   const std::string method = args.get("method", "symaxis");
   if (method != "bim" && method != "symaxis")

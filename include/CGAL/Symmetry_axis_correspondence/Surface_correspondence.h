@@ -33,6 +33,13 @@ private:
 };
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief Which method made the map of a `Surface_correspondence`.
+enum class Correspondence_method {
+  symmetry_axes,         ///< the symmetry-axis method (`extrapolate_correspondences()`)
+  blended_intrinsic_maps ///< the fallback of `find_surface_correspondence()`: `blended_intrinsic_map()`
+};
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief A feature point of the extrapolation stage: a persistent maximum of the geodesic
 /// distance from the chosen symmetry axis (the tip of a limb, an ear, a wing).
 struct Axis_feature
@@ -79,6 +86,13 @@ struct Surface_correspondence
   std::vector<double> blended_confidences;
   /// the area-weighted mean confidence of the blended map on the first work mesh, in [0, 1]
   double confidence = 0;
+  /// the method that made `map`: the symmetry-axis method unless `find_surface_correspondence()`
+  /// found the Blended Intrinsic Maps more confident
+  Correspondence_method method = Correspondence_method::symmetry_axes;
+  /// the confidence of the symmetry-axis map (equal to `confidence` when it is the one kept)
+  double symmetry_axis_confidence = 0;
+  /// the confidence of the Blended Intrinsic Maps fallback, or -1 when it was not computed
+  double blended_intrinsic_map_confidence = -1;
   /// seconds of each step, prefixed by the surface ("A: ", "B: ") for the per-surface ones
   std::vector<std::pair<std::string, double>> timings;
 
