@@ -51,6 +51,15 @@ Point deformed(const Point& p)
   return Point(p.x(), p.y(), p.z() + 0.12 * p.x() * p.x() - stretch);
 }
 
+// The deformed copy of `m` (same vertices and faces: vertex i corresponds to vertex i).
+Mesh deformed_copy(const Mesh& m)
+{
+  Mesh b = m;
+  for (auto v : b.vertices())
+    b.point(v) = deformed(b.point(v));
+  return b;
+}
+
 struct Errors
 {
   double mean = 0, max = 0;
@@ -75,9 +84,7 @@ Errors euclidean_errors(const SAC::Surface_map<Mesh>& map, const Mesh& source, T
 TEST(SurfaceCorrespondence, DeformedAndRemeshedCopyWithKnownTruth)
 {
   const Mesh a = asymmetric_animal(4);
-  Mesh b = a;
-  for (auto v : b.vertices())
-    b.point(v) = deformed(b.point(v));
+  Mesh b = deformed_copy(a);
   PMP::isotropic_remeshing(faces(b), 0.8 * std::sqrt(4.0 * PMP::area(b) / (std::sqrt(3.0) * b.number_of_faces())), b);
   b.collect_garbage();
   const auto np = SAC::parameters::number_of_work_vertices(std::size_t(2600));
@@ -112,9 +119,7 @@ TEST(SurfaceCorrespondence, FallbackKeepsTheMoreConfidentMap)
   // the pair mapped with and without the fallback, and by the Blended Intrinsic Maps alone: the
   // map kept is the one of higher confidence, unchanged
   const Mesh a = asymmetric_animal(3);
-  Mesh b = a;
-  for (auto v : b.vertices())
-    b.point(v) = deformed(b.point(v));
+  const Mesh b = deformed_copy(a);
   const auto np = SAC::parameters::number_of_work_vertices(std::size_t(642));
   const Analysis sa(a, np), sb(b, np);
   const SAC::Surface_correspondence<Mesh> with = SAC::find_surface_correspondence(sa, sb);
@@ -142,9 +147,7 @@ TEST(SurfaceCorrespondence, FallbackKeepsTheMoreConfidentMap)
 TEST(SurfaceCorrespondence, DeterministicAcrossThreadCounts)
 {
   const Mesh a = asymmetric_animal(3);
-  Mesh b = a;
-  for (auto v : b.vertices())
-    b.point(v) = deformed(b.point(v));
+  const Mesh b = deformed_copy(a);
   auto run = [&](int threads) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     const SAC::Surface_correspondence<Mesh> r =
@@ -186,9 +189,7 @@ TEST(SurfaceCorrespondence, AnalysisIsReusedAcrossPairs)
 {
   // one analysis against two targets gives the same map as analysing the pair afresh
   const Mesh a = asymmetric_animal(3);
-  Mesh b = a;
-  for (auto v : b.vertices())
-    b.point(v) = deformed(b.point(v));
+  const Mesh b = deformed_copy(a);
   const auto np = SAC::parameters::number_of_work_vertices(std::size_t(642));
   const Analysis sa(a, np), sb(b, np);
   std::ostringstream first, second, fresh;
