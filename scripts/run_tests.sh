@@ -12,6 +12,7 @@ build=${SYMAXIS_BUILD_DIR:-build}
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build" -j"$jobs"
 ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 1200
+echo "run_tests.sh: Release build and tests done after ${SECONDS} s"
 
 if [ "${SYMAXIS_SANITIZER_TESTS:-1}" != 0 ]; then
   asan="$build-asan"
@@ -21,5 +22,6 @@ if [ "${SYMAXIS_SANITIZER_TESTS:-1}" != 0 ]; then
   cmake --build "$asan" -j"$jobs" --target symaxis_tests
   # the unit suites; the real-data ones and the repeated-run checks are covered in Release
   ctest --test-dir "$asan" --output-on-failure -j"$jobs" --timeout 1200 \
-        -E 'RealData|install_and_consume|symaxis_cli|NoSymmetryNoAxis|RotatedIrregularMirrorShape|DeterministicAcrossThreadCounts|InvariantUnderRigidMotion'
+        -E 'RealData|install_and_consume|symaxis_cli|DeterministicAcrossThreadCounts'
+  echo "run_tests.sh: sanitizer build and tests done after ${SECONDS} s"
 fi
