@@ -16,9 +16,6 @@
 #include <CGAL/Symmetry_axis_correspondence/internal/map_blending.h>
 #include <CGAL/Symmetry_axis_correspondence/parameters.h>
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/Real_timer.h>
@@ -112,7 +109,6 @@ void blend_to_input(const std::vector<Conformal_map<TriangleMesh>>& maps, const 
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   using Point = typename Work_mesh<TriangleMesh>::Point;
-  using K = typename CGAL::Kernel_traits<Point>::Kernel;
   const std::size_t smoothing = static_cast<std::size_t>(
     choose_parameter(get_parameter(np, internal_np::confidence_smoothing_iterations), std::size_t(10)));
 
@@ -133,12 +129,9 @@ void blend_to_input(const std::vector<Conformal_map<TriangleMesh>>& maps, const 
   out.timings.emplace_back("blend", timer.time());
   timer.reset();
 
-  // input vertices of a: interpolate the blended points in their work face, project onto b's input
-  using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriangleMesh>;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
-  Tree tree;
-  CGAL::Polygon_mesh_processing::build_AABB_tree(b.input_mesh(), tree);
-  tree.accelerate_distance_queries();
+  // input vertices of a: interpolate the blended points in their work face, project onto b's
+  // input (through the tree the work mesh of b already holds)
+  const auto& tree = b.input_tree();
   const TriangleMesh& wa = a.mesh();
   const auto vim = CGAL::get_initialized_vertex_index_map(wa);
   const std::size_t n_in = out.map.size();

@@ -504,6 +504,18 @@ OutputIterator extract_symmetry_axes(const Work_mesh<TriangleMesh>& work, const 
   return internal::symmetry_axes(work, &surface, out, np);
 }
 
+namespace internal {
+
+// Whether a surface whose work mesh (of genus `genus`) gave no axis is searched again on its
+// genus-zero wrap: a closed surface of higher genus has its planes searched as it is, and
+// intrinsic self-maps need genus zero.
+inline bool search_again_on_wrap(bool found, int genus, Wrap_mode wrap, Symmetry_kind_selection kind)
+{
+  return !found && genus > 0 && wrap == Wrap_mode::automatic && kind != Symmetry_kind_selection::extrinsic;
+}
+
+} // namespace internal
+
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief builds the work mesh of `tm` and finds its symmetry axes: see the overload
 /// taking a `Work_mesh`. `np` is passed to both (e.g. `number_of_work_vertices`, `wrap_mode`).
@@ -522,13 +534,13 @@ OutputIterator extract_symmetry_axes(const TriangleMesh& tm, OutputIterator out,
   const Symmetry_kind_selection kind =
     choose_parameter(get_parameter(np, internal_np::symmetry_kind_selection), Symmetry_kind_selection::automatic);
   std::vector<Symmetry_axis<Point>> axes;
-  std::size_t genus = 0;
+  int genus = 0;
   {
     const Work_mesh<TriangleMesh> work(tm, parameters::allow_higher_genus(true, np));
     extract_symmetry_axes(work, std::back_inserter(axes), np);
     genus = work.genus();
   }
-  if (axes.empty() && genus > 0 && wrap == Wrap_mode::automatic && kind != Symmetry_kind_selection::extrinsic) {
+  if (internal::search_again_on_wrap(!axes.empty(), genus, wrap, kind)) {
     const Work_mesh<TriangleMesh> wrapped(tm, parameters::wrap_mode(Wrap_mode::always, np));
     extract_symmetry_axes(wrapped, std::back_inserter(axes), np);
   }

@@ -86,11 +86,9 @@ inline int run_axes(const std::vector<std::string>& argv)
     }
   };
   extract();
-  // A closed surface of higher genus has its planes searched as it is; intrinsic self-maps
-  // need genus zero, so without a plane the search goes on on the genus-zero wrap.
-  const std::size_t input_genus = work_storage->genus();
-  if (axes.empty() && input_genus > 0 && wrap == SAC::Wrap_mode::automatic &&
-      kind != SAC::Symmetry_kind_selection::extrinsic) {
+  // as extract_symmetry_axes() on a mesh: no plane on a surface of higher genus, search on its wrap
+  const int input_genus = work_storage->genus();
+  if (SAC::internal::search_again_on_wrap(!axes.empty(), input_genus, wrap, kind)) {
     timer.reset();
     std::cout << file << ": no symmetry plane on the genus-" << input_genus
               << " surface; searching intrinsic symmetry on its genus-zero wrap\n";

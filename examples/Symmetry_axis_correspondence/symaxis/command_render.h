@@ -30,23 +30,24 @@ inline int run_render(const std::vector<std::string>& argv)
 
   Mesh mesh;
   SAC::read_input(in_file, mesh); // named errors for files that are not usable meshes
-  // f3d reads PLY (with its vertex colours), OBJ and STL; anything else goes through a PLY copy
-  std::filesystem::path drawn = in_file;
-  const bool copy = ext != ".ply" && ext != ".obj" && ext != ".stl";
-  if (copy) {
-    drawn = std::filesystem::temp_directory_path() /
-            ("symaxis_render_" + std::to_string(::getpid()) + ".ply");
-    write_coloured_ply(drawn.string(), mesh, std::vector<std::array<int, 3>>(num_vertices(mesh), {200, 200, 200}));
+  // f3d reads PLY (with its vertex colours), OBJ and STL; anything else goes through a PLY copy,
+  // removed on the way out
+  struct Temporary_file
+  {
+    std::filesystem::path path;
+    ~Temporary_file()
+    {
+      std::error_code ec;
+      if (!path.empty())
+        std::filesystem::remove(path, ec);
+    }
+  } copy;
+  if (ext != ".ply" && ext != ".obj" && ext != ".stl") {
+    copy.path = std::filesystem::temp_directory_path() / ("symaxis_render_" + std::to_string(::getpid()) + ".ply");
+    write_coloured_ply(copy.path.string(), mesh, std::vector<std::array<int, 3>>(num_vertices(mesh), {200, 200, 200}));
   }
-  try {
-    render_png(drawn.string(), CGAL::Polygon_mesh_processing::bbox(mesh), png_file, options);
-  } catch (...) {
-    if (copy)
-      std::filesystem::remove(drawn);
-    throw;
-  }
-  if (copy)
-    std::filesystem::remove(drawn);
+  render_png(copy.path.empty() ? in_file : copy.path.string(), CGAL::Polygon_mesh_processing::bbox(mesh), png_file,
+             options);
   std::cout << "wrote " << png_file << " (" << options.width << "x" << options.height << ")\n";
   return exit_ok;
 }

@@ -39,6 +39,7 @@
 #include <string>
 #include <unordered_map>
 #include <utility>
+#include <memory>
 #include <vector>
 
 namespace CGAL {
@@ -296,11 +297,11 @@ public:
     m_input_on_work.resize(n_in);
     m_work_on_input.resize(num_vertices(m_work));
     std::vector<char> located(num_vertices(m_work), 0);
-    Tree tree_in, tree_w;
-    PMP::build_AABB_tree(input, tree_in);
+    build_input_tree();
+    const Tree& tree_in = *m_input_tree;
+    Tree tree_w;
     PMP::build_AABB_tree(m_work, tree_w);
-    tree_in.accelerate_distance_queries(); // built now: parallel queries are then read-only
-    tree_w.accelerate_distance_queries();
+    tree_w.accelerate_distance_queries(); // built now: parallel queries are then read-only
     if (!m_remeshed) {
       std::unordered_map<vertex_descriptor, vertex_descriptor> work_of_closed(
         closed_to_work.begin(), closed_to_work.end());
@@ -539,10 +540,10 @@ private:
 
     auto vim_in = CGAL::get_initialized_vertex_index_map(m_input);
     auto vim_w = CGAL::get_initialized_vertex_index_map(m_work);
-    Tree tree_in, tree_w;
-    PMP::build_AABB_tree(m_input, tree_in);
+    build_input_tree();
+    const Tree& tree_in = *m_input_tree;
+    Tree tree_w;
     PMP::build_AABB_tree(m_work, tree_w);
-    tree_in.accelerate_distance_queries();
     tree_w.accelerate_distance_queries();
     const std::vector<vertex_descriptor> vin(vertices(m_input).begin(), vertices(m_input).end());
     const std::vector<vertex_descriptor> vw(vertices(m_work).begin(), vertices(m_work).end());
@@ -573,6 +574,26 @@ private:
   using GT = typename CGAL::Kernel_traits<Point>::Kernel;
   using Tree = CGAL::AABB_tree<
     CGAL::AABB_traits<GT, CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VPM>>>;
+
+public:
+  /// the type of `input_tree()`.
+  using Input_tree = Tree;
+  /// an AABB tree on the faces of the input mesh, its distance queries accelerated, built once
+  /// here (to locate the work vertices on the input) and shared with whatever locates points
+  /// on the input later (the map carried to the input).
+  const Input_tree& input_tree() const { return *m_input_tree; }
+
+private:
+  void build_input_tree()
+  {
+    auto tree = std::make_shared<Tree>();
+    CGAL::Polygon_mesh_processing::build_AABB_tree(m_input, *tree);
+    tree->accelerate_distance_queries(); // built now: parallel queries are then read-only
+    m_input_tree = std::move(tree);
+  }
+
+  std::shared_ptr<const Tree> m_input_tree; // shared: the work mesh stays copyable
+
 
   const TriangleMesh& m_input;
   TriangleMesh m_work;
