@@ -3,7 +3,9 @@
 set -euo pipefail
 packages=(cmake g++ make libcgal-dev libcgal-demo libeigen3-dev libtbb-dev libboost-graph-dev
           libgmp-dev libmpfr-dev libgtest-dev ccache
-          f3d xvfb xauth) # f3d under xvfb-run draws the pictures (symaxis render, --png)
+          f3d xvfb xauth # f3d under xvfb-run draws the pictures (symaxis render, --png)
+          doxygen     # the reference manual (target doc) and its warning test
+          gnuplot-nox) # the benchmark drivers' error-curve plots
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
