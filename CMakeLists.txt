@@ -52,11 +52,30 @@ if(SYMAXIS_BUILD_BENCHMARKS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/benchmark/Sy
   add_subdirectory(benchmark/Symmetry_axis_correspondence)
 endif()
 
-# Reference manual: `cmake --build build --target doc` (needs Debian's doxygen).
+# Reference manual and user manual: `cmake --build build --target doc` (needs Debian's doxygen;
+# HTML in build/doc/html). The test `doc_warnings` (label `doc`) runs doxygen on its own copy of
+# the Doxyfile and fails on any warning, e.g. an undocumented public entity; it needs no
+# compiled code.
 find_program(SYMAXIS_DOXYGEN doxygen)
 if(SYMAXIS_DOXYGEN)
+  set(SYMAXIS_DOC_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/doc/Symmetry_axis_correspondence")
   set(SYMAXIS_DOC_OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/doc")
-  configure_file(doc/Symmetry_axis_correspondence/Doxyfile.in "${CMAKE_CURRENT_BINARY_DIR}/Doxyfile" @ONLY)
-  add_custom_target(doc COMMAND ${SYMAXIS_DOXYGEN} "${CMAKE_CURRENT_BINARY_DIR}/Doxyfile"
-                    WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}" COMMENT "Building the reference manual")
+  configure_file("${SYMAXIS_DOC_SOURCE_DIR}/Doxyfile.in" "${CMAKE_CURRENT_BINARY_DIR}/Doxyfile" @ONLY)
+  add_custom_target(doc COMMAND ${CMAKE_COMMAND} -E make_directory "${SYMAXIS_DOC_OUTPUT}"
+                    COMMAND ${SYMAXIS_DOXYGEN} "${CMAKE_CURRENT_BINARY_DIR}/Doxyfile"
+                    COMMAND ${CMAKE_COMMAND} -E echo "doxygen warnings: ${SYMAXIS_DOC_OUTPUT}/doxygen_warnings.log"
+                    WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}" COMMENT "Building the manual (doc/html)"
+                    VERBATIM)
+  if(SYMAXIS_BUILD_TESTS)
+    set(SYMAXIS_DOC_OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/doc_test")
+    configure_file("${SYMAXIS_DOC_SOURCE_DIR}/Doxyfile.in" "${CMAKE_CURRENT_BINARY_DIR}/Doxyfile_test" @ONLY)
+    add_test(NAME doc_warnings
+             COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${SYMAXIS_DOXYGEN}
+                     -DDOXYFILE=${CMAKE_CURRENT_BINARY_DIR}/Doxyfile_test
+                     -DWARN_LOG=${SYMAXIS_DOC_OUTPUT}/doxygen_warnings.log
+                     -P ${SYMAXIS_DOC_SOURCE_DIR}/check_doc_warnings.cmake
+             WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
+    set_tests_properties(doc_warnings PROPERTIES LABELS doc TIMEOUT 300)
+    set(SYMAXIS_DOC_OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/doc")
+  endif()
 endif()

@@ -125,6 +125,7 @@ void carry_pairs_to_input(const Work_mesh<TriangleMesh>& w1, const Work_mesh<Tri
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 /// \pre both have at least one axis of at least one sample.
+/// \returns the best alignment, with its candidates and vertex pairs (`input_vertex_pairs` empty)
 template <class Point, class CGAL_NP_TEMPLATE_PARAMETERS>
 Axis_alignment align_symmetry_axes(const Axis_descriptors<Point>& d1, const Axis_descriptors<Point>& d2,
                                    const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
@@ -259,8 +260,8 @@ Axis_alignment align_symmetry_axes(const Axis_descriptors<Point>& d1, const Axis
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` (the work meshes the axes were extracted on).
 /// \tparam Point its point type.
-/// \param tm1, tm2 the meshes; the map goes from `tm1` to `tm2`.
-/// \param axes1, axes2 their axes, e.g. from `extract_symmetry_axes()`.
+/// \param tm1,tm2 the meshes; the map goes from `tm1` to `tm2`.
+/// \param axes1,axes2 their axes, e.g. from `extract_symmetry_axes()`.
 /// \param np optional named parameters among the following:
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{number_of_samples}
@@ -320,6 +321,12 @@ Axis_alignment align_symmetry_axes(const TriangleMesh& tm1, const std::vector<Sy
 /// input meshes too: see the overload taking the meshes. Each work vertex of a pair is carried
 /// to the nearest corner of the input face it lies on (`Work_mesh::work_vertex_location()`);
 /// pairs that become duplicates on the input are dropped from `input_vertex_pairs`.
+/// \param w1 the work mesh of the first surface (the map goes from it to the second)
+/// \param axes1 its axes, e.g. from `extract_symmetry_axes()`
+/// \param w2 the work mesh of the second surface
+/// \param axes2 its axes
+/// \param np the named parameters of the overload taking the meshes
+/// \returns the alignment, with `input_vertex_pairs` on the input meshes of `w1` and `w2`
 template <class TriangleMesh, class Point, class CGAL_NP_TEMPLATE_PARAMETERS>
 Axis_alignment align_symmetry_axes(const Work_mesh<TriangleMesh>& w1, const std::vector<Symmetry_axis<Point>>& axes1,
                                    const Work_mesh<TriangleMesh>& w2, const std::vector<Symmetry_axis<Point>>& axes2,

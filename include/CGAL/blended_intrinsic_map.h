@@ -37,23 +37,29 @@ namespace Symmetry_axis_correspondence {
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Largest number of candidate triplet maps evaluated by `blended_intrinsic_map()` (default 1000).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_number_of_candidate_maps)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Largest number of conformal maps blended into a dense map (default 25).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_number_of_blended_maps)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Distance, as a fraction of sqrt(target area), under which two maps agree (default 0.05).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(consistency_radius)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Distance, as a fraction of sqrt(target area), within which a map's image agrees with a set's
 /// when the set of blended maps grows (default 0.2).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(agreement_radius)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Largest fraction of the confidence a map shares with the blended set on which it may
 /// disagree with the set and still join it (default 0.05).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_disagreement)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Rounds of neighbour averaging of each map's confidence before blending (default 10).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(confidence_smoothing_iterations)
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
@@ -93,6 +99,8 @@ struct Blended_map
   std::vector<std::pair<std::string, double>> timings;
 
   /// an empty result for the two meshes
+  /// \param source the source mesh
+  /// \param target the target mesh
   Blended_map(const TriangleMesh& source, const TriangleMesh& target) : map(source, target) {}
 };
 
@@ -413,6 +421,7 @@ Blended_map<TriangleMesh> blended_intrinsic_map(const Work_mesh<TriangleMesh>& a
 /// \param np named parameters of `Work_mesh`, `Conformal_surface` and
 ///   `blended_intrinsic_map()`
 /// \throws Input_error when a surface is not genus zero, connected and manifold
+/// \returns the dense map from `tm1` to `tm2`, on their input vertices
 template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
 Blended_map<TriangleMesh> blended_intrinsic_map(const TriangleMesh& tm1, const TriangleMesh& tm2,
                                                 const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
@@ -439,6 +448,7 @@ Blended_map<TriangleMesh> blended_intrinsic_map(const TriangleMesh& tm1, const T
 /// \param np optional named parameters: `maximum_number_of_blended_maps` (default 25),
 ///   `confidence_smoothing_iterations` (default 10), see `blended_intrinsic_map()`
 /// \throws std::invalid_argument when no triplet defines a map
+/// \returns the dense map, with the triplets blended and their confidences
 template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
 Blended_map<TriangleMesh> blend_triplet_maps(const Work_mesh<TriangleMesh>& a,
                                              const Conformal_surface<TriangleMesh>& sa,
@@ -493,6 +503,12 @@ Blended_map<TriangleMesh> blend_triplet_maps(const Work_mesh<TriangleMesh>& a,
 ///
 /// \param pairs corresponding work-mesh vertex indices `(vertex of a, vertex of b)`, at least 3
 /// \throws std::invalid_argument with fewer than 3 pairs
+/// \param a the source work mesh
+/// \param sa the conformal analysis of `a.mesh()`
+/// \param b the target work mesh
+/// \param sb the conformal analysis of `b.mesh()`
+/// \param np optional named parameters of `blend_triplet_maps()`
+/// \returns the dense map
 template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
 Blended_map<TriangleMesh> interpolate_correspondences(const Work_mesh<TriangleMesh>& a,
                                                       const Conformal_surface<TriangleMesh>& sa,

@@ -41,29 +41,37 @@ namespace Symmetry_axis_correspondence {
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Acceptance threshold of a symmetry plane: the largest mean distance between reflected
 /// surface samples and the surface, over sqrt(area) (default 0.012).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(symmetry_threshold)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// A plane is accepted only if its delta is at most this times the best plane's (default 2).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(relative_symmetry_threshold)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Number of surface samples of the reflective ICP (default 1500; the final score uses 3x more).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_symmetry_samples)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// An output iterator receiving every candidate `Symmetry_plane`, accepted or not.
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(plane_candidates_output)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// An output iterator receiving `std::pair<std::string, double>` timings of each step.
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(timings_output)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Which kinds of symmetry `extract_symmetry_axes()` looks for: a `Symmetry_kind_selection`
 /// (default `Symmetry_kind_selection::automatic`).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(symmetry_kind_selection)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Largest number of self-triplet conformal maps evaluated for intrinsic symmetries (default 300).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_number_of_symmetry_maps)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Number of top eigenvectors of the consistency matrix, each giving one candidate intrinsic
 /// symmetry map (default 5).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_symmetry_eigenvectors)
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
@@ -497,6 +505,7 @@ OutputIterator extract_symmetry_axes(const Work_mesh<TriangleMesh>& work, Output
 /// \param out receives the axes (see the overload above)
 /// \param np the named parameters of the overload above
 /// \throws std::invalid_argument when `surface` is not that of `work.mesh()`
+/// \returns the output iterator past the last axis
 template <class TriangleMesh, class OutputIterator, class CGAL_NP_TEMPLATE_PARAMETERS>
 OutputIterator extract_symmetry_axes(const Work_mesh<TriangleMesh>& work, const Conformal_surface<TriangleMesh>& surface,
                                      OutputIterator out, const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
@@ -523,6 +532,10 @@ inline bool search_again_on_wrap(bool found, int genus, Wrap_mode wrap, Symmetry
 /// self-maps need genus zero, so when no plane is accepted there (and `wrap_mode` is
 /// `Wrap_mode::automatic`, `symmetry_kind_selection` not `extrinsic`) the search goes on on its
 /// genus-zero wrap. The axes' `input_map` refers to `tm`.
+/// \param tm the input triangle mesh
+/// \param out receives the axes, as in the overload taking a `Work_mesh`
+/// \param np the named parameters of `Work_mesh` and of the overload taking a `Work_mesh`
+/// \returns the output iterator past the last axis
 template <class TriangleMesh, class OutputIterator, class CGAL_NP_TEMPLATE_PARAMETERS>
 OutputIterator extract_symmetry_axes(const TriangleMesh& tm, OutputIterator out,
                                      const CGAL_NP_CLASS& np = CGAL::parameters::default_values())

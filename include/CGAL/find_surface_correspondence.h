@@ -35,32 +35,40 @@ namespace Symmetry_axis_correspondence {
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Smallest persistence, as a fraction of sqrt(area), of a maximum of the geodesic distance
 /// from the axis for it to be a feature point of the extrapolation (default 0.05).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(feature_persistence)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Largest number of feature points per surface in the extrapolation (default 16).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_number_of_axis_features)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Largest cost (mean difference of normalised geodesic distances to the axis correspondences)
 /// of a feature pair; a feature whose every partner costs more stays unmatched (default 0.15).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_feature_pair_cost)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Distance, as a fraction of sqrt(area), beyond which a conformal map that sends a matched
 /// feature away from its partner is not trusted around that feature (default 0.1).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(feature_break_radius)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Distance, as a fraction of sqrt(area), from a feature to its mirror image below which the
 /// feature lies on the symmetry plane and may pair with a feature on either side (default 0.05).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(on_plane_feature_distance)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Whether `find_surface_correspondence()` also computes the Blended Intrinsic Maps of the pair
 /// and keeps the more confident of the two maps (default `true`).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(blended_intrinsic_map_fallback)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Number M of evenly spaced axis correspondences the triplets are built on (default 50).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_triplet_axis_points)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Distance along the axis, as a fraction of its length, from the first to the second axis
 /// point of a triplet (default 0.1).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(triplet_axis_spacing)
 
 namespace internal {
@@ -431,6 +439,7 @@ find_surface_correspondence(const Surface_analysis<TriangleMesh>& a, const Surfa
 ///   (`blended_intrinsic_map_fallback` among them)
 /// \throws Input_error when a surface cannot have a genus-zero work mesh
 /// \throws No_symmetry_error when a surface has no symmetry axis
+/// \returns the map on the input vertices of `tm1`, with the alignment, the features and the timings
 template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
 Surface_correspondence<TriangleMesh> find_surface_correspondence(const TriangleMesh& tm1, const TriangleMesh& tm2,
                                                                  const CGAL_NP_CLASS& np = CGAL::parameters::default_values())

@@ -97,6 +97,10 @@ void geodesic_distances_from_vertex(const TriangleMesh& tm,
 /// \cgalNamedParamsEnd
 ///
 /// \pre `sources` is not empty
+/// \param tm the triangle mesh
+/// \param sources the source vertices
+/// \param distances receives the distance of every vertex to the nearest source
+/// \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below
 template <class TriangleMesh, class VertexRange, class VertexDistanceMap, class CGAL_NP_TEMPLATE_PARAMETERS>
 void geodesic_distances_from_vertices(const TriangleMesh& tm, const VertexRange& sources,
                                       VertexDistanceMap distances,
@@ -135,6 +139,9 @@ void geodesic_distances_from_vertices(const TriangleMesh& tm, const VertexRange&
 ///
 /// \returns the output iterator past the last sample
 /// \sa `compute_farthest_point_samples()`
+/// \param tm the triangle mesh
+/// \param out receives the sample vertices, in sampling order
+/// \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below
 template <class TriangleMesh, class OutputIterator, class CGAL_NP_TEMPLATE_PARAMETERS>
 OutputIterator farthest_point_samples(const TriangleMesh& tm, OutputIterator out,
                                       const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
@@ -174,6 +181,9 @@ OutputIterator farthest_point_samples(const TriangleMesh& tm, OutputIterator out
 /// \cgalNamedParamsEnd
 ///
 /// \returns the vertex of smallest AGD
+/// \param tm the triangle mesh
+/// \param agd_map receives the AGD of every vertex
+/// \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below
 template <class TriangleMesh, class VertexAgdMap, class CGAL_NP_TEMPLATE_PARAMETERS>
 typename boost::graph_traits<TriangleMesh>::vertex_descriptor
 average_geodesic_distance(const TriangleMesh& tm, VertexAgdMap agd_map,
@@ -224,6 +234,9 @@ average_geodesic_distance(const TriangleMesh& tm, VertexAgdMap agd_map,
 /// \cgalNamedParamsEnd
 ///
 /// \returns the output iterator past the last feature
+/// \param tm the triangle mesh
+/// \param out receives the feature vertices
+/// \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below
 template <class TriangleMesh, class OutputIterator, class CGAL_NP_TEMPLATE_PARAMETERS>
 OutputIterator agd_feature_points(const TriangleMesh& tm, OutputIterator out,
                                   const CGAL_NP_CLASS& np = CGAL::parameters::default_values())

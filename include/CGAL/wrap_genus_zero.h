@@ -48,6 +48,8 @@ enum class Wrap_mode {
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// A short name of `m` ("shrink_wrap", "alpha_wrap", "best").
+/// \param m the wrap method
+/// \returns the name, a string literal
 inline const char* to_string(Wrap_method m)
 {
   switch (m) {
@@ -60,6 +62,8 @@ inline const char* to_string(Wrap_method m)
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// A short name of `m` ("never", "auto", "always").
+/// \param m the wrap mode
+/// \returns the name, a string literal
 inline const char* to_string(Wrap_mode m)
 {
   switch (m) {
@@ -107,6 +111,7 @@ struct Wrap_report
   std::vector<Wrap_candidate> candidates; ///< every wrap built, in order
   std::vector<std::pair<std::string, double>> timings; ///< seconds of each step
   /// the fit as a fraction of the bounding-box diagonal.
+  /// \returns the fit as a fraction of the bounding-box diagonal
   double relative_distance() const
   {
     return bounding_box_diagonal > 0 ? distance / bounding_box_diagonal : 0;
@@ -115,12 +120,15 @@ struct Wrap_report
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// The `Wrap_mode` of `Work_mesh` (default `Wrap_mode::automatic`).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(wrap_mode)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// The `Wrap_method` of `wrap_genus_zero()` (default `Wrap_method::best`).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(wrap_method)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Voxels along the longest side of the bounding box in the shrink-wrap (default 96).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(wrap_resolution)
 
 namespace internal {
@@ -283,6 +291,9 @@ Wrap_report wrap_genus_zero_impl(Wrap_input<K>& in, TriangleMesh& wrap, const NP
 /// \cgalNamedParamsEnd
 /// \returns the report: method kept, size, genus, fit and times of every candidate.
 /// \throws Input_error when the input has no area or no valid wrap was found.
+/// \param points the points of the soup
+/// \param triangles the triangles of the soup, as indices into `points`
+/// \param wrap receives the wrap (cleared first)
 template <class PointRange, class TriangleRange, class TriangleMesh,
           class CGAL_NP_TEMPLATE_PARAMETERS>
 Wrap_report wrap_genus_zero(const PointRange& points, const TriangleRange& triangles,
@@ -307,6 +318,10 @@ Wrap_report wrap_genus_zero(const PointRange& points, const TriangleRange& trian
 /// \tparam InputMesh a model of `FaceListGraph` whose faces are triangles, with an internal
 ///   vertex point map.
 /// \tparam TriangleMesh a model of `MutableFaceGraph` with an internal vertex point map.
+/// \param input the triangle mesh to wrap
+/// \param wrap receives the wrap (cleared first)
+/// \param np the named parameters of the soup overload
+/// \returns the report
 template <class InputMesh, class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
 Wrap_report wrap_genus_zero(const InputMesh& input, TriangleMesh& wrap,
                             const CGAL_NP_CLASS& np = CGAL::parameters::default_values())

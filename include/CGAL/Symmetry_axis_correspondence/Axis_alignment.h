@@ -35,8 +35,10 @@ struct Axis_alignment
   double cost = 0;
   /// its score Q = QAxis_1 QAxis_2 / (D + epsilon), the largest over all candidates
   double score = 0;
+  ///@{
   /// the number of samples of the two axes
   std::size_t number_of_samples_1 = 0, number_of_samples_2 = 0;
+  ///@}
   /// one-to-one (sample of axis_1, sample of axis_2) pairs in the order of the first axis:
   /// one-to-many runs of the warping replaced by their middle sample
   std::vector<std::pair<std::size_t, std::size_t>> sample_pairs;
@@ -52,10 +54,18 @@ struct Axis_alignment
   /// cost, score)`, one entry per pair of axes and direction
   struct Candidate
   {
+    ///@{
+    /// the axis of mesh 1 and the axis of mesh 2 (positions in the axis lists)
     std::size_t axis_1, axis_2;
+    ///@}
+    /// whether the second axis is traversed against its sample order
     bool reversed;
+    /// the sample of the second axis where the alignment starts
     std::size_t start;
+    ///@{
+    /// the edit distance D of the candidate's best alignment and its score Q
     double cost, score;
+    ///@}
   };
   /// the best alignment of every pair of axes in each direction
   std::vector<Candidate> candidates;

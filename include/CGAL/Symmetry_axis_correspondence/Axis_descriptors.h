@@ -46,8 +46,12 @@ struct Sampled_axis
   /// QAxis of the axis
   double quality = 0;
   /// the number of samples
+  /// \returns the number of samples
   std::size_t size() const { return points.size(); }
   /// the descriptor of sample `k` (`dimension` values)
+  /// \param k the index of a sample
+  /// \param dimension the number of values of a descriptor
+  /// \returns a pointer to the `dimension` values
   const double* descriptor(std::size_t k, std::size_t dimension) const
   {
     return descriptors.data() + k * dimension;
@@ -121,6 +125,7 @@ struct Axis_descriptors
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 /// \pre every axis has a polyline of at least 3 points and `number_of_axis_samples >= 3`.
+/// \returns the resampled axes and their descriptors
 template <class TriangleMesh, class Point, class CGAL_NP_TEMPLATE_PARAMETERS>
 Axis_descriptors<Point> compute_axis_descriptors(const TriangleMesh& tm,
                                                  const std::vector<Symmetry_axis<Point>>& axes,

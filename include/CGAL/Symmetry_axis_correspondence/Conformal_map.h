@@ -47,6 +47,10 @@ public:
 
   /// the map `target.locate(mobius(z))` with `z` the source image (conjugated if `reflect`).
   /// Both flattenings must outlive the map.
+  /// \param source the flattening of the source mesh
+  /// \param target the flattening of the target mesh
+  /// \param mobius the transformation from the source plane to the target plane
+  /// \param reflect whether the source plane is conjugated first (an orientation-reversing map)
   Conformal_map(const Flattening& source, const Flattening& target, const Mobius_transformation& mobius,
                 bool reflect = false)
     : m_source(&source), m_target(&target), m_mobius(mobius), m_reflect(reflect)
@@ -54,6 +58,12 @@ public:
 
   /// \brief the map defined by the correspondences `source vertex a[k] -> target vertex b[k]`,
   /// given by vertex index, or no map when two of the points have the same image in a plane.
+  /// \param source the flattening of the source mesh
+  /// \param target the flattening of the target mesh
+  /// \param a three source vertex indices
+  /// \param b the three target vertex indices they correspond to
+  /// \param reflect whether the map conjugates the source plane first
+  /// \returns the map, or `std::nullopt` when two points of `a` or of `b` coincide in their plane
   static std::optional<Conformal_map> from_triplet(const Flattening& source, const Flattening& target,
                                                    const std::array<std::size_t, 3>& a,
                                                    const std::array<std::size_t, 3>& b, bool reflect = false)
@@ -73,25 +83,38 @@ public:
   }
 
   /// the source flattening
+  /// \returns the source flattening
   const Flattening& source() const { return *m_source; }
   /// the target flattening
+  /// \returns the target flattening
   const Flattening& target() const { return *m_target; }
   /// the Möbius transformation between the two planes
+  /// \returns the Möbius transformation between the two planes
   const Mobius_transformation& mobius() const { return m_mobius; }
   /// whether the source plane is conjugated before the Möbius transformation
+  /// \returns `true` if the source plane is conjugated before the Möbius transformation
   bool reflects() const { return m_reflect; }
 
   /// the image in the target plane of the source plane point `z`
+  /// \param z a point of the source plane
+  /// \returns its image in the target plane
   Complex plane_image(const Complex& z) const { return m_mobius(m_reflect ? Flattening::reflect(z) : z); }
 
   /// the image of source vertex `i` (by index) on the target mesh
+  /// \param i the index of a source vertex
+  /// \returns its image on the target mesh
   Face_location operator()(std::size_t i) const { return m_target->locate(plane_image(m_source->vertex_image(i))); }
   /// the image of a point of the source mesh on the target mesh
+  /// \param p a point of the source mesh
+  /// \returns its image on the target mesh
   Face_location operator()(const Face_location& p) const { return m_target->locate(plane_image(m_source->image(p))); }
 
   /// \brief the image of source vertex `i` and the map's confidence there; the confidence is 0
   /// where the image falls into the target's puncture (outside its flattened image), since the
   /// puncture face stands there for a whole region of the plane.
+  /// \param i the index of a source vertex
+  /// \param confidence receives the confidence, in [0, 1]
+  /// \returns the image of `i` on the target mesh
   Face_location image_and_confidence(std::size_t i, double& confidence) const
   {
     bool inside = false;
@@ -102,17 +125,25 @@ public:
 
   /// \brief the area ratio `r` (target over source, as fractions of the areas) at source vertex
   /// `i` whose image is `image`
+  /// \param i the index of a source vertex
+  /// \param image its image on the target mesh
+  /// \returns the area ratio `r`
   double area_ratio(std::size_t i, const Face_location& image) const
   {
     return area_ratio_at(m_source->vertex_image(i), m_source->log_conformal_factor(i), image);
   }
   /// the area ratio at a source point `p` whose image is `image`
+  /// \param p a point of the source mesh
+  /// \param image its image on the target mesh
+  /// \returns the area ratio `r`
   double area_ratio(const Face_location& p, const Face_location& image) const
   {
     return area_ratio_at(m_source->image(p), m_source->log_conformal_factor(p), image);
   }
 
   /// the confidence `1 - (1 - min(r, 1/r))^2` of an area ratio `r`
+  /// \param r an area ratio, target over source
+  /// \returns the confidence, in [0, 1] (1 for `r = 1`)
   static double confidence_of_ratio(double r)
   {
     if (!(r > 0.0) || !std::isfinite(r))
@@ -122,6 +153,9 @@ public:
   }
 
   /// the confidence at source vertex `i` whose image is `image`
+  /// \param i the index of a source vertex
+  /// \param image its image on the target mesh
+  /// \returns the confidence, in [0, 1]
   double confidence(std::size_t i, const Face_location& image) const
   {
     return confidence_of_ratio(area_ratio(i, image));

@@ -59,20 +59,28 @@ public:
   Conformal_surface& operator=(const Conformal_surface&) = delete;
 
   /// the mesh
+  /// \returns the mesh
   const TriangleMesh& mesh() const { return m_mesh; }
   /// the geodesic solver (factored)
+  /// \returns the geodesic solver (factored)
   const Solver& solver() const { return m_solver; }
   /// the samples, AGD and feature points
+  /// \returns the samples, AGD and feature points
   const Geodesic_features& features() const { return m_features; }
   /// the feature points (vertex indices), by decreasing AGD
+  /// \returns the feature points (vertex indices), by decreasing AGD
   const std::vector<std::size_t>& feature_points() const { return m_features.features; }
   /// `feature_distances()[k][i]`: geodesic distance from feature point `k` to vertex `i`
+  /// \returns the distances, one row per feature point and one value per vertex index
   const std::vector<std::vector<double>>& feature_distances() const { return m_feature_distances; }
   /// the mid-edge flattening
+  /// \returns the mid-edge flattening
   const Flattening& flattening() const { return m_flattening; }
   /// the surface area
+  /// \returns the surface area
   double area() const { return m_solver.total_area(); }
   /// the time of each step of the construction, in seconds
+  /// \returns the time of each step of the construction, in seconds
   const std::vector<std::pair<std::string, double>>& timings() const { return m_timings; }
 
 private:

@@ -176,13 +176,16 @@ public:
   }
 
   /// \brief builds the solver on `tm` with the vertex point map `get(CGAL::vertex_point, tm)`.
+  /// \param tm the triangle mesh, which must outlive the solver
   explicit Geodesic_distance_solver(const TriangleMesh& tm)
     : m_tm(tm), m_vpm(get(CGAL::vertex_point, tm)), m_vim(CGAL::get_initialized_vertex_index_map(tm))
   {
     initialize();
   }
 
+  /// not copyable: the solver owns its factorisations
   Geodesic_distance_solver(const Geodesic_distance_solver&) = delete;
+  /// not copyable: the solver owns its factorisations
   Geodesic_distance_solver& operator=(const Geodesic_distance_solver&) = delete;
 
   /// @}
@@ -205,29 +208,42 @@ public:
   /// @{
 
   /// returns the mesh the solver was built on.
+  /// \returns the mesh the solver was built on
   const TriangleMesh& triangle_mesh() const { return m_tm; }
   /// returns the vertex point map.
+  /// \returns the vertex point map
   const Vertex_point_map& vertex_point_map() const { return m_vpm; }
   /// returns the vertex index map the distance fields are indexed by.
+  /// \returns the vertex index map the distance fields are indexed by
   const Vertex_index_map& vertex_index_map() const { return m_vim; }
   /// returns the number of vertices, the size of every distance field.
+  /// \returns the number of vertices, the size of every distance field
   std::size_t number_of_vertices() const { return m_by_index.size(); }
   /// returns the index of `v` in the distance fields.
+  /// \param v a vertex of the mesh
+  /// \returns its index
   std::size_t index(vertex_descriptor v) const { return static_cast<std::size_t>(get(m_vim, v)); }
   /// returns the vertex of index `i`.
+  /// \param i a vertex index
+  /// \returns the vertex
   vertex_descriptor vertex(std::size_t i) const { return m_by_index[i]; }
   /// returns the point of the vertex of index `i`.
+  /// \param i a vertex index
+  /// \returns the point
   const Point_3& point(std::size_t i) const
   {
     return m_mesh.point(Internal_vertex(static_cast<typename Internal_mesh::size_type>(i)));
   }
   /// returns the barycentric vertex areas (a third of the area of each incident face), indexed
   /// by vertex index; they sum to `total_area()`.
+  /// \returns one area per vertex index
   const std::vector<double>& vertex_areas() const { return m_vertex_areas; }
   /// returns the total surface area.
+  /// \returns the total surface area
   double total_area() const { return m_total_area; }
   /// returns the number of factorisations made so far: 1 for `Factored_heat_operators`, one per
   /// thread that has run a query for `Per_thread_cgal_solvers`.
+  /// \returns the number of factorisations
   std::size_t number_of_factorisations() const { return m_engine->number_of_factorisations(); }
 
   /// @}
@@ -237,6 +253,8 @@ public:
   /// @{
 
   /// \brief fills `out` with the estimated geodesic distance from `source` to every vertex.
+  /// \param source the source vertex
+  /// \param out receives one distance per vertex index
   void distances_from(vertex_descriptor source, Distance_field& out) const
   {
     const std::size_t s = checked_index(source);
@@ -244,6 +262,8 @@ public:
   }
 
   /// \brief returns the estimated geodesic distance field from `source`.
+  /// \param source the source vertex
+  /// \returns one distance per vertex index
   Distance_field distances_from(vertex_descriptor source) const
   {
     Distance_field out;
@@ -252,6 +272,8 @@ public:
   }
 
   /// \brief returns the estimated geodesic distance field from the vertex of index `source`.
+  /// \param source the index of the source vertex
+  /// \returns one distance per vertex index
   Distance_field distances_from_index(std::size_t source) const
   {
     if (source >= number_of_vertices())
@@ -270,6 +292,8 @@ public:
   ///
   /// \tparam VertexRange a range of `vertex_descriptor`
   /// \pre `sources` is not empty
+  /// \param sources the source vertices
+  /// \returns one distance per vertex index: the distance to the nearest source
   template <class VertexRange>
   Distance_field distances_from_vertices(const VertexRange& sources) const
   {
@@ -296,6 +320,8 @@ public:
   /// corners and more accurate than the bound \f$ u \f$ alone (tested); with heat fields the heat
   /// error (about 1%) dominates either. A location whose barycentric coordinate is 1 at a corner
   /// returns that corner's field exactly. Cost: three queries, solved in parallel.
+  /// \param location a face and barycentric coordinates on the mesh
+  /// \returns one distance per vertex index
   Distance_field distances_from_location(const Face_location& location) const
   {
     const auto h = halfedge(location.first, m_tm);
@@ -341,6 +367,8 @@ public:
   /// threads (limit it with `tbb::global_control` or `tbb::task_arena`).
   ///
   /// \tparam VertexRange a range of `vertex_descriptor`
+  /// \param sources the source vertices
+  /// \returns one distance field per source, in the order of `sources`
   template <class VertexRange>
   std::vector<Distance_field> distances_from_many(const VertexRange& sources) const
   {
@@ -351,6 +379,8 @@ public:
   }
 
   /// \brief same as `distances_from_many()` with sources given by vertex index.
+  /// \param sources the indices of the source vertices
+  /// \returns one distance field per source, in the order of `sources`
   std::vector<Distance_field> distances_from_many_indices(const std::vector<std::size_t>& sources) const
   {
     for (std::size_t s : sources)
@@ -368,6 +398,8 @@ public:
   /// \brief copies a distance field into a vertex property map.
   /// \tparam VertexDistanceMap a model of `WritablePropertyMap` with `vertex_descriptor` as key
   ///         type and `double` as value type
+  /// \param field a distance field, one value per vertex index
+  /// \param vdm receives the value of each vertex
   template <class VertexDistanceMap>
   void copy_to(const Distance_field& field, VertexDistanceMap vdm) const
   {

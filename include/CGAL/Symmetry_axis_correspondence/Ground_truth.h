@@ -44,8 +44,10 @@ struct Ground_truth
   std::string description;              ///< where they come from, for reports
 
   /// the number of pairs
+  /// \returns the number of pairs
   std::size_t size() const { return pairs.size(); }
   /// true when at least one pair has a known mirror image (`mirror != no_vertex`)
+  /// \returns `true` when at least one pair has a known mirror image (`mirror != no_vertex`)
   bool has_symmetry() const
   {
     return std::any_of(pairs.begin(), pairs.end(),
@@ -122,6 +124,8 @@ inline std::vector<std::pair<std::size_t, std::size_t>> read_first_column(const 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief the dense identity ground truth: vertex `i` of the source corresponds to vertex `i`
 /// of the target, for `i` in `[0, number_of_vertices)` (SCAPE, TOSCA within a class, FAUST).
+/// \param number_of_vertices the number of vertices of either mesh
+/// \returns the ground truth
 inline Ground_truth identity_ground_truth(std::size_t number_of_vertices)
 {
   Ground_truth gt;
@@ -145,6 +149,7 @@ inline Ground_truth identity_ground_truth(std::size_t number_of_vertices)
 /// \param number_of_target_vertices the bound of target indices
 /// \throws Input_error naming the file and line of a malformed row or an index out of range,
 /// or when the two files have different numbers of rows
+/// \returns the pairs, without mirror
 inline Ground_truth read_row_ground_truth(const std::string& source_file, const std::string& target_file,
                                           std::size_t number_of_source_vertices,
                                           std::size_t number_of_target_vertices)
@@ -173,6 +178,10 @@ inline Ground_truth read_row_ground_truth(const std::string& source_file, const 
 /// belongs to source vertex `i`.
 /// \throws Input_error naming the line of a malformed row or an index out of range, or when
 /// there are more rows than source vertices
+/// \param file the file, one target vertex index per line
+/// \param number_of_source_vertices the bound of source indices
+/// \param number_of_target_vertices the bound of target indices
+/// \returns the pairs, without mirror
 inline Ground_truth read_vertex_map_ground_truth(const std::string& file,
                                                  std::size_t number_of_source_vertices,
                                                  std::size_t number_of_target_vertices)
@@ -233,6 +242,9 @@ inline void read_symmetry_ground_truth(const std::string& file, Ground_truth& gt
 /// sets the `mirror` of every pair of `gt` to the image of its target.
 /// \throws Input_error naming the line of a malformed line or an index out of range, or when
 /// the file does not have one line per target vertex
+/// \param file the file, one target vertex index per line
+/// \param gt the ground truth whose pairs get their mirror
+/// \param number_of_target_vertices the bound of the indices
 inline void read_symmetry_map(const std::string& file, Ground_truth& gt,
                               std::size_t number_of_target_vertices)
 {
@@ -260,6 +272,9 @@ inline void read_symmetry_map(const std::string& file, Ground_truth& gt,
 /// \brief the indices of the benchmark protocol's evenly chosen pairs among `n`:
 /// `round(linspace(0, n-1, m))` (rounding half to even, as NumPy does), duplicates removed, so
 /// that all `n` are kept when `n <= m`.
+/// \param n the number of pairs
+/// \param m the number of pairs wanted
+/// \returns increasing indices in `[0, n)`
 inline std::vector<std::size_t> evenly_chosen_indices(std::size_t n, std::size_t m = 400)
 {
   std::vector<std::size_t> out;
@@ -284,6 +299,9 @@ inline std::vector<std::size_t> evenly_chosen_indices(std::size_t n, std::size_t
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief the benchmark protocol's subset of `gt`: the pairs of `evenly_chosen_indices(gt.size(), m)`,
 /// in order (all pairs when there are at most `m`).
+/// \param gt the ground truth
+/// \param m the number of pairs wanted
+/// \returns the chosen pairs
 inline Ground_truth evenly_chosen_pairs(const Ground_truth& gt, std::size_t m = 400)
 {
   Ground_truth out;
@@ -297,12 +315,13 @@ inline Ground_truth evenly_chosen_pairs(const Ground_truth& gt, std::size_t m = 
 /// \brief carries a ground truth in file vertex indices to the meshes built by `read_input()`.
 ///
 /// \param gt pairs of file vertex indices
-/// \param source_input_to_mesh, target_input_to_mesh `Input_report::input_vertex_to_mesh_vertex`
+/// \param source_input_to_mesh,target_input_to_mesh `Input_report::input_vertex_to_mesh_vertex`
 ///        of the source and target files
 /// \param dropped if not null, receives the number of pairs dropped because their source or
 ///        target point is used by no face (`Input_report::no_vertex`); an unused mirror point
 ///        makes the mirror unknown
 /// \pre every index of `gt` is below the size of the corresponding vector
+/// \returns the pairs on the mesh vertices
 inline Ground_truth to_mesh_vertices(const Ground_truth& gt,
                                      const std::vector<std::size_t>& source_input_to_mesh,
                                      const std::vector<std::size_t>& target_input_to_mesh,

@@ -26,6 +26,8 @@ enum class Input_problem {
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// A short name of `p` (e.g. `"index_out_of_range"`), for reports and logs.
+/// \param p the kind of problem
+/// \returns the name, a string literal
 inline const char* to_string(Input_problem p)
 {
   switch (p) {
@@ -49,13 +51,18 @@ class Input_error : public std::runtime_error
 {
 public:
   /// builds the error for `file` with kind `problem` and the full message `message`.
+  /// \param file the input file (may be empty)
+  /// \param problem the kind of problem
+  /// \param message the explanation, naming the element at fault
   Input_error(const std::string& file, Input_problem problem, const std::string& message)
     : std::runtime_error(file.empty() ? message : file + ": " + message),
       m_file(file), m_problem(problem)
   {}
   /// the file the error is about (may be empty for in-memory input).
+  /// \returns the file the error is about (may be empty for in-memory input)
   const std::string& file() const { return m_file; }
   /// the kind of problem.
+  /// \returns the kind of problem
   Input_problem problem() const { return m_problem; }
 
 private:

@@ -42,15 +42,19 @@ struct Mesh_classification
   int genus = -1;                               ///< genus, or -1 when not connected and manifold
 
   /// no boundary edge.
+  /// \returns `true` if the surface has no boundary edge
   bool is_closed() const { return number_of_boundary_edges == 0; }
   /// one component.
+  /// \returns `true` if the surface has one component
   bool is_connected() const { return number_of_components == 1; }
   /// no non-manifold edge or vertex.
+  /// \returns `true` if the surface has no non-manifold edge or vertex
   bool is_manifold() const
   {
     return number_of_non_manifold_edges == 0 && number_of_non_manifold_vertices == 0;
   }
   /// closed, connected, manifold and of genus zero: usable as a work mesh without wrapping.
+  /// \returns `true` if the surface is closed, connected, manifold and of genus zero
   bool is_closed_genus_zero_manifold() const
   {
     return number_of_faces > 0 && is_closed() && is_connected() && is_manifold() && genus == 0;
@@ -95,6 +99,9 @@ inline std::uint64_t edge_key(std::size_t a, std::size_t b)
 /// \brief classifies the triangle soup `triangles` over `number_of_points` points.
 /// \tparam TriangleRange a range of triangles, each a random-access range of three indices.
 /// \pre every index is below `number_of_points`, and no triangle repeats an index.
+/// \param number_of_points the number of points the indices refer to
+/// \param triangles the triangles
+/// \returns the classification
 template <class TriangleRange>
 Mesh_classification classify_triangle_soup(std::size_t number_of_points,
                                            const TriangleRange& triangles)
@@ -186,6 +193,8 @@ Mesh_classification classify_triangle_soup(std::size_t number_of_points,
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief classifies the triangle mesh `tm`.
 /// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles.
+/// \param tm the triangle mesh
+/// \returns the classification
 template <class TriangleMesh>
 Mesh_classification classify_mesh(const TriangleMesh& tm)
 {

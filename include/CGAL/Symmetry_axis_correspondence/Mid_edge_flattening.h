@@ -74,12 +74,17 @@ public:
   /// flattens `tm` punctured at face `puncture`, with the point map `vpm`.
   /// \throws std::invalid_argument when the mesh has fewer than 4 faces or the puncture is not
   /// one of its faces, std::runtime_error when the sparse factorisation fails
+  /// \param tm a closed genus-zero triangle mesh, which must outlive the flattening
+  /// \param puncture the face removed before flattening
+  /// \param vpm the vertex point map of `tm`
   Mid_edge_flattening(const TriangleMesh& tm, face_descriptor puncture, VPM vpm) : m_tm(tm), m_vpm(vpm)
   {
     build(puncture);
   }
 
   /// flattens `tm` punctured at face `puncture`
+  /// \param tm a closed genus-zero triangle mesh, which must outlive the flattening
+  /// \param puncture the face removed before flattening
   Mid_edge_flattening(const TriangleMesh& tm, face_descriptor puncture)
     : m_tm(tm), m_vpm(get(CGAL::vertex_point, tm))
   {
@@ -87,6 +92,8 @@ public:
   }
 
   /// flattens `tm` punctured at a face incident to vertex `v` (the face of `halfedge(v)`)
+  /// \param tm a closed genus-zero triangle mesh, which must outlive the flattening
+  /// \param v a vertex next to the puncture
   Mid_edge_flattening(const TriangleMesh& tm, vertex_descriptor v)
     : m_tm(tm), m_vpm(get(CGAL::vertex_point, tm))
   {
@@ -100,21 +107,32 @@ public:
   Mid_edge_flattening& operator=(const Mid_edge_flattening&) = delete;
 
   /// the mesh
+  /// \returns the mesh
   const TriangleMesh& mesh() const { return m_tm; }
   /// the puncture face
+  /// \returns the puncture face
   face_descriptor puncture() const { return m_faces[m_puncture]; }
   /// the number of vertices
+  /// \returns the number of vertices
   std::size_t number_of_vertices() const { return m_vertex_image.size(); }
 
   /// the image of the vertex of index `i`: the mean over its faces of the affine extensions
   /// (the map is not conforming at vertices)
+  /// \param i a vertex index
+  /// \returns the image of the vertex in the plane
   Complex vertex_image(std::size_t i) const { return m_vertex_image[i]; }
   /// the image of the vertex `v`
+  /// \param v a vertex of the mesh
+  /// \returns its image in the plane
   Complex vertex_image(vertex_descriptor v) const { return m_vertex_image[get(m_vim, v)]; }
   /// the image of the midpoint of the edge of index `e`
+  /// \param e an edge index
+  /// \returns the image of its midpoint
   Complex edge_image(std::size_t e) const { return m_edge_image[e]; }
 
   /// the image of a point of the mesh (affine in its face)
+  /// \param loc a face and barycentric coordinates on the mesh
+  /// \returns its image in the plane
   Complex image(const Face_location& loc) const
   {
     const std::size_t f = get(m_fim, loc.first);
@@ -125,15 +143,19 @@ public:
 
   /// complex conjugation: the reflection of the plane that turns this flattening into an
   /// orientation-reversing one
+  /// \param z a point of the plane
+  /// \returns its complex conjugate
   static Complex reflect(const Complex& z) { return std::conj(z); }
 
   /// \brief the point of the mesh whose image is `w`: the face whose mid-edge triangle contains
   /// `w` when there is one among the faces near `w`, otherwise the face whose affine extension
   /// comes closest to containing it, with the coordinates clamped into the face.
   ///
-  /// \param inside set, when not null, to whether `w` is in the image of the punctured mesh
+  /// \param inside_image set, when not null, to whether `w` is in the image of the punctured mesh
   /// (in a face or its affine extension, up to a quarter of a face); a point outside is in the
   /// puncture, and the face returned is only the nearest one.
+  /// \param w a point of the plane
+  /// \returns the face and the barycentric coordinates of the point
   Face_location locate(const Complex& w, bool* inside_image = nullptr) const
   {
     double final_score = -std::numeric_limits<double>::infinity();
@@ -185,6 +207,8 @@ public:
   /// \brief the logarithm of the conformal factor at a point of the mesh: the ratio of the
   /// area element of the plane to that of the surface measured as a fraction of its total area,
   /// averaged per vertex over the incident faces and interpolated in the face.
+  /// \param loc a face and barycentric coordinates on the mesh
+  /// \returns the logarithm of the factor
   double log_conformal_factor(const Face_location& loc) const
   {
     const std::array<std::size_t, 3>& c = m_corners[get(m_fim, loc.first)];
@@ -192,16 +216,22 @@ public:
            loc.second[2] * m_vertex_log_factor[c[2]];
   }
   /// the logarithm of the conformal factor at the vertex of index `i`
+  /// \param i a vertex index
+  /// \returns the logarithm of the factor
   double log_conformal_factor(std::size_t i) const { return m_vertex_log_factor[i]; }
 
   /// the number of faces whose mid-edge triangle is flipped (should be 0 on a good mesh)
+  /// \returns the number of faces whose mid-edge triangle is flipped (should be 0 on a good mesh)
   std::size_t number_of_fold_overs() const { return m_fold_overs; }
   /// the number of edges with a negative cotangent weight (non-Delaunay edges)
+  /// \returns the number of edges with a negative cotangent weight (non-Delaunay edges)
   std::size_t number_of_non_delaunay_edges() const { return m_non_delaunay; }
   /// the largest disagreement of the harmonic conjugate between the two faces of an edge (a
   /// measure of how harmonic the solved `u` is; around 1e-12 relative)
+  /// \returns the largest disagreement, relative to the size of the image
   double conjugate_residual() const { return m_conjugate_residual; }
   /// the vertex index map used
+  /// \returns the vertex index map used
   const typename CGAL::GetInitializedVertexIndexMap<TriangleMesh>::const_type& vertex_index_map() const
   {
     return m_vim;

@@ -33,6 +33,10 @@ public:
 
   /// the transformation of matrix `[[a, b], [c, d]]`
   /// \throws std::invalid_argument when `a d - b c` is zero (not invertible)
+  /// \param a the coefficient of `z` in the numerator
+  /// \param b the constant of the numerator
+  /// \param c the coefficient of `z` in the denominator
+  /// \param d the constant of the denominator
   Mobius_transformation(Complex a, Complex b, Complex c, Complex d) : m_a(a), m_b(b), m_c(c), m_d(d)
   {
     normalise();
@@ -40,6 +44,9 @@ public:
 
   /// \brief the unique transformation sending `z[k]` to `w[k]` for `k = 0, 1, 2` (exact).
   /// \throws std::invalid_argument when two of the `z` or two of the `w` coincide
+  /// \param z three distinct points
+  /// \param w their three distinct images
+  /// \returns the transformation
   static Mobius_transformation from_three_pairs(const std::array<Complex, 3>& z,
                                                 const std::array<Complex, 3>& w)
   {
@@ -50,6 +57,9 @@ public:
   /// the linearised residual `|a z + b - w (c z + d)|`, over unit-norm `(a, b, c, d)`.
   /// With three pairs it is the exact transformation.
   /// \pre `z.size() == w.size() >= 3`
+  /// \param z the points
+  /// \param w their images
+  /// \returns the transformation, normalised to determinant 1
   static Mobius_transformation least_squares(const std::vector<Complex>& z, const std::vector<Complex>& w)
   {
     if (z.size() != w.size() || z.size() < 3)
@@ -71,6 +81,8 @@ public:
   }
 
   /// the image of `z` (infinity when `c z + d` vanishes)
+  /// \param z a point of the plane
+  /// \returns its image
   Complex operator()(const Complex& z) const
   {
     const Complex den = m_c * z + m_d;
@@ -81,6 +93,8 @@ public:
 
   /// the complex derivative at `z`: `1 / (c z + d)^2` for determinant 1; its squared modulus is
   /// the local area scaling of the transformation
+  /// \param z a point of the plane
+  /// \returns the derivative at `z`
   Complex derivative(const Complex& z) const
   {
     const Complex den = m_c * z + m_d;
@@ -88,6 +102,8 @@ public:
   }
 
   /// `*this` after `first`: `z -> (*this)(first(z))`
+  /// \param first the transformation applied first
+  /// \returns the composition
   Mobius_transformation compose(const Mobius_transformation& first) const
   {
     return Mobius_transformation(m_a * first.m_a + m_b * first.m_c, m_a * first.m_b + m_b * first.m_d,
@@ -95,9 +111,11 @@ public:
   }
 
   /// the inverse transformation
+  /// \returns the inverse transformation
   Mobius_transformation inverse() const { return Mobius_transformation(m_d, -m_b, -m_c, m_a); }
 
   /// the coefficients `a, b, c, d` (determinant 1)
+  /// \returns the coefficients `a, b, c, d` (determinant 1)
   std::array<Complex, 4> coefficients() const { return {{m_a, m_b, m_c, m_d}}; }
 
 private:

@@ -75,18 +75,25 @@ public:
   Surface_analysis& operator=(const Surface_analysis&) = delete;
 
   /// the input mesh
+  /// \returns the input mesh
   const TriangleMesh& input_mesh() const { return m_work->input_mesh(); }
   /// the work mesh (and the locations of the input vertices on it)
+  /// \returns the work mesh (and the locations of the input vertices on it)
   const Work_mesh<TriangleMesh>& work_mesh() const { return *m_work; }
   /// the conformal analysis of the work mesh
+  /// \returns the conformal analysis of the work mesh
   const Conformal_surface<TriangleMesh>& conformal_surface() const { return *m_surface; }
   /// the symmetry axes of the work mesh, best first
+  /// \returns the symmetry axes of the work mesh, best first
   const std::vector<Symmetry_axis<Point>>& axes() const { return m_axes; }
   /// the descriptors of the axes (empty when there is no axis)
+  /// \returns the descriptors of the axes (empty when there is no axis)
   const Axis_descriptors<Point>& axis_descriptors() const { return m_descriptors; }
   /// the neighbours of every work-mesh vertex, by vertex index
+  /// \returns the neighbours of every work-mesh vertex, by vertex index
   const std::vector<std::vector<std::size_t>>& vertex_neighbours() const { return m_neighbours; }
   /// the seconds of each step of the analysis
+  /// \returns the seconds of each step of the analysis
   const std::vector<std::pair<std::string, double>>& timings() const { return m_timings; }
 
 private:

@@ -24,8 +24,11 @@ class No_symmetry_error : public std::runtime_error
 {
 public:
   /// the error for surface `which` (0: the source, 1: the target)
+  /// \param which 0 for the source surface, 1 for the target
+  /// \param message the explanation
   No_symmetry_error(int which, const std::string& message) : std::runtime_error(message), m_which(which) {}
   /// 0 when the source surface has no axis, 1 when the target has none
+  /// \returns 0 when the source surface has no axis, 1 when the target has none
   int surface() const { return m_which; }
 
 private:
@@ -71,8 +74,10 @@ struct Surface_correspondence
   /// the alignment of the chosen pair of axes; its `vertex_pairs` are the axis
   /// correspondences cC
   Axis_alignment alignment;
+  ///@{
   /// the feature points of the first and of the second surface
   std::vector<Axis_feature> features_1, features_2;
+  ///@}
   /// the feature correspondences cF: (position in `features_1`, position in `features_2`)
   std::vector<std::pair<std::size_t, std::size_t>> feature_pairs;
   /// the cost of each pair of `feature_pairs`: the mean difference of the two features'
@@ -97,6 +102,8 @@ struct Surface_correspondence
   std::vector<std::pair<std::string, double>> timings;
 
   /// an empty result between the two input meshes
+  /// \param source the source input mesh
+  /// \param target the target input mesh
   Surface_correspondence(const TriangleMesh& source, const TriangleMesh& target) : map(source, target) {}
 };
 

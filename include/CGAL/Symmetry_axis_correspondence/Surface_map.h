@@ -71,6 +71,8 @@ public:
 
   /// builds a map from `source` to `target` with every image at the first corner of the first
   /// target face; fill it with `set_image()`. The meshes must outlive the map.
+  /// \param source the source mesh
+  /// \param target the target mesh
   Surface_map(const TriangleMesh& source, const TriangleMesh& target)
     : m_source(&source), m_target(&target)
   {
@@ -82,6 +84,9 @@ public:
 
   /// builds a map from `source` to `target` with `images[i]` the image of source vertex `i`.
   /// \pre `images.size()` is the number of vertices of `source`
+  /// \param source the source mesh
+  /// \param target the target mesh
+  /// \param images one location on `target` per source vertex index
   Surface_map(const TriangleMesh& source, const TriangleMesh& target, std::vector<Face_location> images)
     : m_source(&source), m_target(&target), m_images(std::move(images))
   {
@@ -91,29 +96,47 @@ public:
   }
 
   /// the source mesh
+  /// \returns the source mesh
   const TriangleMesh& source_mesh() const { return *m_source; }
   /// the target mesh
+  /// \returns the target mesh
   const TriangleMesh& target_mesh() const { return *m_target; }
   /// the number of source vertices
+  /// \returns the number of source vertices
   std::size_t size() const { return m_images.size(); }
 
   /// the image of source vertex `i`
+  /// \param i a source vertex index
+  /// \returns a face of the target and barycentric coordinates in it
   const Face_location& image(std::size_t i) const { return m_images[i]; }
   /// the images of all source vertices, by source vertex index
+  /// \returns the images of all source vertices, by source vertex index
   const std::vector<Face_location>& images() const { return m_images; }
   /// sets the image of source vertex `i`
+  /// \param i a source vertex index
+  /// \param location its image: a face of the target and barycentric coordinates
   void set_image(std::size_t i, const Face_location& location) { m_images[i] = location; }
 
   /// the source vertex of index `i`
+  /// \param i a source vertex index
+  /// \returns the vertex
   vertex_descriptor source_vertex(std::size_t i) const { return m_source_vertices[i]; }
   /// the target vertex of index `i`
+  /// \param i a target vertex index
+  /// \returns the vertex
   vertex_descriptor target_vertex(std::size_t i) const { return m_target_vertices[i]; }
   /// the index of target vertex `v`
+  /// \param v a target vertex
+  /// \returns its index
   std::size_t target_index(vertex_descriptor v) const { return get(m_target_vim, v); }
   /// the index of target face `f`
+  /// \param f a target face
+  /// \returns its index
   std::size_t target_face_index(face_descriptor f) const { return get(m_target_fim, f); }
 
   /// the image of source vertex `i` as a point of the target
+  /// \param i a source vertex index
+  /// \returns the point of the target mesh
   Point image_point(std::size_t i) const
   {
     return CGAL::Polygon_mesh_processing::construct_point(m_images[i], *m_target);
@@ -121,6 +144,8 @@ public:
 
   /// the index of the target vertex nearest (Euclidean) to the image of source vertex `i`,
   /// among the corners of its face
+  /// \param i a source vertex index
+  /// \returns the index of the target vertex
   std::size_t nearest_target_vertex(std::size_t i) const
   {
     const Face_location& loc = m_images[i];
@@ -145,6 +170,8 @@ public:
   /// \tparam T a type with `T + T` and `double * T` (a number, a `CGAL::Vector_3`, an `std::array`
   /// wrapper...); for labels use `pull_back_nearest()`.
   /// \pre `target_values.size()` is the number of target vertices
+  /// \param target_values one value per target vertex index
+  /// \returns one value per source vertex index
   template <class T>
   std::vector<T> pull_back(const std::vector<T>& target_values) const
   {
@@ -162,6 +189,8 @@ public:
 
   /// pulls per-vertex values of any type (labels, colours) back to the source: source vertex
   /// `i` gets the value of `nearest_target_vertex(i)`.
+  /// \param target_values one value per target vertex index
+  /// \returns one value per source vertex index
   template <class T>
   std::vector<T> pull_back_nearest(const std::vector<T>& target_values) const
   {
@@ -175,6 +204,8 @@ public:
   /// \brief pushes per-vertex values of the source forward to the target: target vertex `j`
   /// gets the value of the source vertex whose image is nearest to `j` (a kd-tree over the
   /// images; the map need not be onto, every target vertex gets a value).
+  /// \param source_values one value per source vertex index
+  /// \returns one value per target vertex index
   template <class T>
   std::vector<T> push_forward(const std::vector<T>& source_values) const
   {
@@ -192,6 +223,7 @@ public:
   }
 
   /// writes the map in the text format (one line per source vertex, see the class description)
+  /// \param out the stream written to
   void write(std::ostream& out) const
   {
     out << std::setprecision(9);
@@ -207,6 +239,10 @@ public:
   /// \param file the name reported in errors
   /// \throws Input_error naming the file and the line when a line is malformed, an index is out
   /// of range or the number of lines is not the number of source vertices
+  /// \param in the stream to read
+  /// \param source the source mesh
+  /// \param target the target mesh
+  /// \returns the map
   static Surface_map read(std::istream& in, const TriangleMesh& source, const TriangleMesh& target,
                           const std::string& file = std::string())
   {
@@ -222,9 +258,13 @@ public:
 
   /// the weights of a location's corners in the order of the text format (the order of
   /// `vertices_around_face(halfedge(f))`)
+  /// \param loc a face and barycentric coordinates
+  /// \returns the three weights
   static std::array<double, 3> weights_in_face_order(const Face_location& loc) { return to_face_order(loc.second); }
 
   /// the location of target vertex `j` (in one of its faces)
+  /// \param j a target vertex index
+  /// \returns a face of the target incident to `j` and barycentric coordinates
   Face_location vertex_location(std::size_t j) const
   {
     return CGAL::Polygon_mesh_processing::locate_vertex<double>(m_target_vertices[j], *m_target);
@@ -274,12 +314,13 @@ private:
 /// the first of them; points no face uses are skipped; the copies `read_input()` makes of a
 /// non-manifold point take the image of that point.
 /// \param in the map text
-/// \param source, target the meshes built by `read_input()`
-/// \param source_input_to_mesh, target_input_to_mesh `Input_report::input_vertex_to_mesh_vertex`
+/// \param source,target the meshes built by `read_input()`
+/// \param source_input_to_mesh,target_input_to_mesh `Input_report::input_vertex_to_mesh_vertex`
 ///        of the two files (identity vectors for meshes indexed as their files)
 /// \param file the name reported in errors
 /// \throws Input_error naming the file and the line of a malformed line or an id out of range,
 ///         or when the number of lines is not the number of source file points
+/// \returns the map
 template <class TriangleMesh>
 Surface_map<TriangleMesh> read_surface_map(std::istream& in, const TriangleMesh& source,
                                            const TriangleMesh& target,

@@ -35,6 +35,10 @@ struct Symmetry_plane
   bool accepted = false;
 
   /// the signed distance of `(x, y, z)` from the plane.
+  /// \param x the first coordinate of the point
+  /// \param y the second coordinate
+  /// \param z the third coordinate
+  /// \returns the distance, positive on the side the normal points to
   double signed_distance(double x, double y, double z) const
   {
     return normal[0] * x + normal[1] * y + normal[2] * z - offset;

@@ -341,43 +341,63 @@ public:
   }
 
   /// the work mesh.
+  /// \returns the work mesh
   const TriangleMesh& mesh() const { return m_work; }
   /// the input mesh it was built from (a reference: it must outlive this object).
+  /// \returns the input mesh it was built from (a reference: it must outlive this object)
   const TriangleMesh& input_mesh() const { return m_input; }
   /// true when the work mesh was remeshed (or is a wrap), false when it is an untouched copy
   /// of the input.
+  /// \returns `true` if the work mesh is not the input itself
   bool is_remeshed() const { return m_remeshed; }
   /// true when the work mesh is the genus-zero wrap of the input (`wrap_genus_zero()`).
+  /// \returns `true` when the work mesh is the genus-zero wrap of the input (`wrap_genus_zero()`)
   bool is_wrapped() const { return m_wrapped; }
   /// what `wrap_genus_zero()` reported (meaningful when `is_wrapped()`).
+  /// \returns what `wrap_genus_zero()` reported (meaningful when `is_wrapped()`)
   const Wrap_report& wrap_report() const { return m_wrap_report; }
   /// the requested number of vertices.
+  /// \returns the requested number of vertices
   std::size_t target_number_of_vertices() const { return m_target; }
   /// the edge length of the last remeshing pass (0 when not remeshed).
+  /// \returns the edge length of the last remeshing pass (0 when not remeshed)
   double target_edge_length() const { return m_edge_length; }
   /// the largest distance from an input vertex to the work mesh (0 when not remeshed): the
   /// remeshing tolerance of the locations.
+  /// \returns the largest distance, in the input's units
   double deviation() const { return m_deviation; }
   /// the genus of the work mesh (0 unless `allow_higher_genus` was set).
+  /// \returns the genus of the work mesh (0 unless `allow_higher_genus` was set)
   int genus() const { return m_genus; }
   /// the number of holes of the input that were filled (0 for a closed input).
+  /// \returns the number of holes of the input that were filled (0 for a closed input)
   std::size_t number_of_holes_filled() const { return m_holes_filled; }
   /// the area of the faces that fill the holes, in the input's units.
+  /// \returns the area of the faces that fill the holes, in the input's units
   double filled_area() const { return m_filled_area; }
   /// total area of the input.
+  /// \returns total area of the input
   double input_area() const { return m_area; }
 
   /// location on the work mesh of the input vertex of index `i` (in `vertices(input)` order).
+  /// \param i an input vertex index
+  /// \returns a face of the work mesh and barycentric coordinates in it
   const Face_location& input_vertex_location(std::size_t i) const { return m_input_on_work[i]; }
   /// location on the input mesh of the work vertex of index `i` (in `vertices(mesh())` order).
+  /// \param i a work vertex index
+  /// \returns a face of the input mesh and barycentric coordinates in it
   const Face_location& work_vertex_location(std::size_t i) const { return m_work_on_input[i]; }
 
   /// the point of the work mesh at `loc`.
+  /// \param loc a face of the work mesh and barycentric coordinates in it
+  /// \returns the point
   Point point_on_work_mesh(const Face_location& loc) const
   {
     return CGAL::Polygon_mesh_processing::construct_point(loc, m_work);
   }
   /// the point of the input mesh at `loc`.
+  /// \param loc a face of the input mesh and barycentric coordinates in it
+  /// \returns the point
   Point point_on_input_mesh(const Face_location& loc) const
   {
     return CGAL::Polygon_mesh_processing::construct_point(loc, m_input);
@@ -499,6 +519,8 @@ public:
 
   /// the number of input vertices farther than `distance` from the wrap (ambiguous locations:
   /// inner faces of a soup); 0 when the work mesh is no wrap.
+  /// \param distance a distance in the input's units
+  /// \returns the number of vertices
   std::size_t number_of_inner_input_vertices(double distance) const
   {
     std::size_t count = 0;
@@ -509,6 +531,7 @@ public:
   }
 
   /// seconds of each construction step (fill holes, copy, remesh, locate; or wrap, locate).
+  /// \returns seconds of each construction step (fill holes, copy, remesh, locate; or wrap, locate)
   const std::vector<std::pair<std::string, double>>& timings() const { return m_timings; }
 
 private:
@@ -581,6 +604,7 @@ public:
   /// an AABB tree on the faces of the input mesh, its distance queries accelerated, built once
   /// here (to locate the work vertices on the input) and shared with whatever locates points
   /// on the input later (the map carried to the input).
+  /// \returns the tree
   const Input_tree& input_tree() const { return *m_input_tree; }
 
 private:

@@ -78,6 +78,8 @@ struct Error_summary
   std::vector<double> sorted_errors; ///< the errors in increasing order
 
   /// the fraction of errors that are at most `threshold` (0 when there are none)
+  /// \param threshold an error bound, as a fraction of sqrt(area)
+  /// \returns the fraction, in [0, 1]
   double fraction_below(double threshold) const
   {
     if (sorted_errors.empty())
@@ -88,6 +90,9 @@ struct Error_summary
 
   /// the error curve: `(t, fraction_below(t))` for `t = 0, step, 2 step, ...` up to `max_threshold`
   /// \pre `step > 0`
+  /// \param max_threshold the last threshold
+  /// \param step the spacing of the thresholds
+  /// \returns the pairs `(threshold, fraction of errors at most threshold)`
   std::vector<std::pair<double, double>> curve(double max_threshold = 0.25, double step = 0.005) const
   {
     std::vector<std::pair<double, double>> out;
@@ -103,6 +108,8 @@ struct Error_summary
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief the mean, median and sorted list of `errors`.
+/// \param errors the errors, in any order
+/// \returns the summary
 inline Error_summary summarize_errors(const std::vector<double>& errors)
 {
   Error_summary s;
@@ -124,6 +131,10 @@ inline Error_summary summarize_errors(const std::vector<double>& errors)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief writes the error curve of `summary` as CSV: a header `threshold,fraction` and one
 /// line per threshold of `Error_summary::curve(max_threshold, step)`.
+/// \param out the stream written to
+/// \param summary the errors
+/// \param max_threshold the last threshold
+/// \param step the spacing of the thresholds
 inline void write_error_curve_csv(std::ostream& out, const Error_summary& summary,
                                   double max_threshold = 0.25, double step = 0.005)
 {
@@ -137,6 +148,10 @@ inline void write_error_curve_csv(std::ostream& out, const Error_summary& summar
 /// \brief reads a map file whose ids are the meshes' own vertex indices (`vertices()` order):
 /// `read_surface_map()` with identity id vectors.
 /// \throws Input_error when the file cannot be opened or a line is wrong (see above)
+/// \param file the map file
+/// \param source the source mesh
+/// \param target the target mesh
+/// \returns the map
 template <class TriangleMesh>
 Surface_map<TriangleMesh> read_surface_map(const std::string& file, const TriangleMesh& source,
                                            const TriangleMesh& target)
@@ -245,6 +260,7 @@ double target_area(const Surface_map<TriangleMesh>& map)
 ///        `to_mesh_vertices()` for files read by `read_input()`)
 /// \param solver a heat-method solver on `map.target_mesh()`
 /// \throws std::out_of_range when a pair refers to a vertex outside the meshes
+/// \returns one error per pair of `gt`, as a fraction of sqrt(target area)
 template <class TriangleMesh, class Mode, class VPM, class Implementation>
 Correspondence_errors
 correspondence_errors(const Surface_map<TriangleMesh>& map, const Ground_truth& gt,
@@ -284,6 +300,9 @@ correspondence_errors(const Surface_map<TriangleMesh>& map, const Ground_truth& 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief the errors of `map` on the pairs of `gt` with heat-method geodesics: builds a
 /// `Geodesic_distance_solver` on the target (one factorisation) and calls the overload above.
+/// \param map the map
+/// \param gt pairs of source and target vertex indices
+/// \returns one error per pair of `gt`, as a fraction of sqrt(target area)
 template <class TriangleMesh>
 Correspondence_errors correspondence_errors(const Surface_map<TriangleMesh>& map, const Ground_truth& gt,
                                             Heat_method_geodesics)
@@ -294,6 +313,9 @@ Correspondence_errors correspondence_errors(const Surface_map<TriangleMesh>& map
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief the errors of `map` on the pairs of `gt` with the default metric, heat-method geodesics.
+/// \param map the map
+/// \param gt pairs of source and target vertex indices
+/// \returns one error per pair of `gt`, as a fraction of sqrt(target area)
 template <class TriangleMesh>
 Correspondence_errors correspondence_errors(const Surface_map<TriangleMesh>& map, const Ground_truth& gt)
 {
@@ -308,6 +330,9 @@ Correspondence_errors correspondence_errors(const Surface_map<TriangleMesh>& map
 /// once the corners of the images it serves are settled, so a good map costs little more than
 /// reading it. The result does not depend on the number of threads.
 /// \throws std::out_of_range when a pair refers to a vertex outside the meshes
+/// \param map the map
+/// \param gt pairs of source and target vertex indices
+/// \returns one error per pair of `gt`, as a fraction of sqrt(target area)
 template <class TriangleMesh>
 Correspondence_errors correspondence_errors(const Surface_map<TriangleMesh>& map, const Ground_truth& gt,
                                             Edge_graph_dijkstra)

@@ -98,6 +98,7 @@ struct Geodesic_features
 /// \cgalNamedParamsEnd
 ///
 /// \pre `number_of_samples >= 1`
+/// \returns the samples, their distance fields and Voronoi areas
 template <class Solver, class CGAL_NP_TEMPLATE_PARAMETERS>
 Geodesic_samples compute_farthest_point_samples(const Solver& solver,
                                                 const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
@@ -168,6 +169,7 @@ Geodesic_samples compute_farthest_point_samples(const Solver& solver,
 /// the tips of protrusions and smallest near the "centre" of the surface.
 ///
 /// \returns one value per vertex index
+/// \param samples farthest-point samples with their distance fields and Voronoi areas
 template <class SamplesType = Geodesic_samples>
 std::vector<double> compute_average_geodesic_distance(const SamplesType& samples)
 {
@@ -193,6 +195,8 @@ std::vector<double> compute_average_geodesic_distance(const SamplesType& samples
 ///
 /// It is the natural puncture of the mesh for the conformal flattening (the point "most
 /// inside"), and the natural start of a sampling.
+/// \param agd one value per vertex index, e.g. from `compute_average_geodesic_distance()`
+/// \returns the index of the vertex of smallest AGD
 inline std::size_t agd_minimum(const std::vector<double>& agd)
 {
   if (agd.empty())
@@ -324,6 +328,9 @@ std::vector<std::size_t> compute_agd_feature_points(const Solver& solver, const 
 ///     \cgalParamDefault{10}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
+/// \param solver the distance solver of the mesh
+/// \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below
+/// \returns the samples, the AGD and the feature points
 template <class Solver, class CGAL_NP_TEMPLATE_PARAMETERS>
 Geodesic_features compute_geodesic_features(const Solver& solver,
                                             const CGAL_NP_CLASS& np = CGAL::parameters::default_values())

@@ -45,49 +45,63 @@ namespace Symmetry_axis_correspondence {
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Number of vertices the work mesh is remeshed to (default 10,000, the paper's M).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_work_vertices)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Relative tolerance around `number_of_work_vertices` within which an input is used as it is
 /// (default 0.3: an input of 7,000 to 13,000 vertices is not remeshed for the default target).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(work_mesh_tolerance)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Whether the work mesh of a genus-zero surface with holes fills them (default true).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(fill_holes)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Whether a work mesh may be a closed manifold of genus above zero (default false).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(allow_higher_genus)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Number of isotropic remeshing iterations per pass (default 3).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_remeshing_iterations)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Number of farthest-point samples (default 256).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_samples)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Vertex the farthest-point sampling starts from (default: the vertex of index 0).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(first_sample)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Maximum number of AGD feature points (default 10).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_number_of_features)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Geodesic radius, as a fraction of sqrt(area), within which an AGD maximum must dominate to be
 /// a feature point (default 0.1).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(feature_radius)
 
 // axis alignment (issue 6)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Number of uniformly spaced samples an axis curve is resampled to (default 200, the paper's N).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_axis_samples)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Weight of the 32-bin geodesic-distance histogram block of the axis descriptors (default 1).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(histogram_weight)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Weight of the 10 axis-curve curvatures of the axis descriptors (default 1).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(axis_curvature_weight)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Weight of the 10 across-the-axis surface curvatures of the axis descriptors (default 1).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(surface_curvature_weight)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Cost of leaving an axis sample unmatched in the axis alignment (default 0.5, the paper's).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(gap_cost)
 
 } // namespace Symmetry_axis_correspondence

@@ -64,6 +64,7 @@ struct Input_report
   std::vector<std::pair<std::string, double>> timings;
 
   /// true when the mesh can be used as a work mesh without shrink-wrapping.
+  /// \returns `true` when the mesh can be used as a work mesh without shrink-wrapping
   bool is_closed_genus_zero_manifold() const
   {
     return mesh_classification.is_closed_genus_zero_manifold();
