@@ -1,0 +1,30 @@
+# Runs one small example on its default inputs in WORK_DIR: it must exit with 0, print lines
+# matching EXPECT and write the non-empty files FILES (comma-separated); on a missing input file
+# it must fail with a message.
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+execute_process(COMMAND "${EXAMPLE}" WORKING_DIRECTORY "${WORK_DIR}"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}${err}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${EXAMPLE}: exit status ${rc}, expected 0")
+endif()
+string(REPLACE "\n" " " flat "${out}")
+if(NOT flat MATCHES "${EXPECT}")
+  message(FATAL_ERROR "${EXAMPLE}: the output does not match '${EXPECT}'")
+endif()
+string(REPLACE "," ";" files "${FILES}")
+foreach(f IN LISTS files)
+  if(NOT EXISTS "${WORK_DIR}/${f}")
+    message(FATAL_ERROR "${EXAMPLE}: ${f} was not written")
+  endif()
+  file(SIZE "${WORK_DIR}/${f}" size)
+  if(size EQUAL 0)
+    message(FATAL_ERROR "${EXAMPLE}: ${f} is empty")
+  endif()
+endforeach()
+execute_process(COMMAND "${EXAMPLE}" no_such_mesh.off no_such_mesh.off WORKING_DIRECTORY "${WORK_DIR}"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "no_such_mesh.off: no such file")
+  message(FATAL_ERROR "${EXAMPLE} on a missing file: exit status ${rc}, stderr '${err}'")
+endif()
