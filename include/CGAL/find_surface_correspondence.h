@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -42,7 +43,8 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(feature_persistence)
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_number_of_axis_features)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Largest cost (mean difference of normalised geodesic distances to the axis correspondences)
+/// Largest cost (mean difference of normalised geodesic distances to the axis correspondences,
+/// each less the feature's distance to the nearest one)
 /// of a feature pair; a feature whose every partner costs more stays unmatched (default 0.15).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_feature_pair_cost)
@@ -70,35 +72,332 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_triplet_axis_points)
 /// point of a triplet (default 0.1).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(triplet_axis_spacing)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Feature correspondences given in place of the ones `extrapolate_correspondences()` finds
+/// (cF): pairs of input vertex ids of the source and target surfaces (default: none, cF is
+/// computed).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(given_feature_pairs)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Correspondences of points on the symmetry axes, pairs of input vertex ids of the source and
+/// target surfaces, from which `find_surface_correspondence()` builds the alignment
+/// (`align_symmetry_axes_through_landmarks()`) in place of `align_symmetry_axes()` (default:
+/// none, the axes are aligned by their descriptors).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(axis_landmarks)
 
 namespace internal {
+
+// The geodesic distance from an axis loop and the side of the loop of every work vertex.
+struct Axis_distance_field
+{
+  std::vector<double> distance; // over sqrt(area)
+  std::vector<int> side;
+};
+
+template <class TriangleMesh>
+Axis_distance_field axis_distance_field(const Surface_analysis<TriangleMesh>& s, std::size_t axis_index)
+{
+  const std::vector<std::size_t>& loop = s.axes()[axis_index].loop;
+  const auto& solver = s.conformal_surface().solver();
+  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> sources;
+  for (std::size_t v : loop)
+    sources.push_back(solver.vertex(v));
+  Axis_distance_field out;
+  out.distance = solver.distances_from_vertices(sources);
+  const double scale = 1.0 / std::sqrt(s.conformal_surface().area());
+  for (double& x : out.distance)
+    x *= scale;
+  out.side = axis_loop_sides(s.work_mesh().mesh(), s.vertex_neighbours(), loop);
+  return out;
+}
 
 // The features of one surface: persistent maxima of the distance from the axis loop, off the loop.
 template <class TriangleMesh>
 std::vector<Axis_feature> axis_features(const Surface_analysis<TriangleMesh>& s, std::size_t axis_index,
                                         double persistence, std::size_t max_features)
 {
-  const auto& axis = s.axes()[axis_index];
-  const std::vector<std::size_t>& loop = axis.loop;
-  const auto& solver = s.conformal_surface().solver();
-  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> sources;
-  for (std::size_t v : loop)
-    sources.push_back(solver.vertex(v));
-  const std::vector<double> d = solver.distances_from_vertices(sources);
+  const Axis_distance_field f = axis_distance_field(s, axis_index);
+  const std::vector<double>& image = s.axes()[axis_index].image_distance;
   const double scale = 1.0 / std::sqrt(s.conformal_surface().area());
-  const std::vector<int> side = axis_loop_sides(s.work_mesh().mesh(), s.vertex_neighbours(), loop);
   std::vector<Axis_feature> out;
-  for (const auto& m : persistent_maxima(s.vertex_neighbours(), d, persistence / scale)) {
-    if (side[m.first] == 0)
+  for (const auto& m : persistent_maxima(s.vertex_neighbours(), f.distance, persistence)) {
+    if (f.side[m.first] == 0)
       continue;
-    out.push_back({m.first, d[m.first] * scale, m.second * scale, side[m.first], axis.image_distance[m.first] * scale});
+    out.push_back({m.first, f.distance[m.first], m.second, f.side[m.first], image[m.first] * scale});
     if (out.size() == max_features)
       break;
   }
   return out;
 }
 
+// The given work vertices as features of one surface (persistence 0).
+template <class TriangleMesh>
+std::vector<Axis_feature> given_axis_features(const Surface_analysis<TriangleMesh>& s, std::size_t axis_index,
+                                              const std::vector<std::size_t>& vertices)
+{
+  const Axis_distance_field f = axis_distance_field(s, axis_index);
+  const std::vector<double>& image = s.axes()[axis_index].image_distance;
+  const double scale = 1.0 / std::sqrt(s.conformal_surface().area());
+  std::vector<Axis_feature> out;
+  for (std::size_t v : vertices)
+    out.push_back({v, f.distance[v], 0.0, f.side[v], image[v] * scale});
+  return out;
+}
+
+// The work vertex nearest to input vertex `i` among the corners of the work face it lies on.
+template <class TriangleMesh>
+std::size_t work_vertex_of_input_vertex(const Work_mesh<TriangleMesh>& work, std::size_t i)
+{
+  const TriangleMesh& tm = work.mesh();
+  const auto& loc = work.input_vertex_location(i);
+  const int c = int(std::max_element(loc.second.begin(), loc.second.end()) - loc.second.begin());
+  const auto h = halfedge(loc.first, tm);
+  const auto v = c == 0 ? source(h, tm) : (c == 1 ? target(h, tm) : target(next(h, tm), tm));
+  return static_cast<std::size_t>(get(CGAL::get_initialized_vertex_index_map(tm), v));
+}
+
+template <class TriangleMesh>
+void check_input_vertex_ids(const Surface_analysis<TriangleMesh>& s,
+                            const std::vector<std::pair<std::size_t, std::size_t>>& pairs, bool first,
+                            const char* what)
+{
+  const std::size_t n = num_vertices(s.input_mesh());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const std::size_t i = first ? pairs[k].first : pairs[k].second;
+    if (i >= n)
+      throw std::invalid_argument(std::string(what) + ": pair " + std::to_string(k) + " refers to vertex " +
+                                  std::to_string(i) + " of the " + (first ? "source" : "target") + " surface, which has " +
+                                  std::to_string(n) + " vertices");
+  }
+}
+
 } // namespace internal
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+///
+/// \brief aligns the symmetry axes of two analysed surfaces (`align_symmetry_axes()` on their
+/// descriptors) and carries the vertex pairs to the input meshes.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+/// \param a the analysis of the source surface
+/// \param b the analysis of the target surface
+/// \param np the named parameters of the overload taking descriptors (`gap_cost` and the
+///   descriptor weights)
+/// \returns the alignment, with `vertex_pairs` on the work meshes and `input_vertex_pairs` on
+///   the input meshes
+/// \throws std::invalid_argument when a surface has no symmetry axis
+template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
+Axis_alignment align_symmetry_axes(const Surface_analysis<TriangleMesh>& a, const Surface_analysis<TriangleMesh>& b,
+                                   const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+{
+  Axis_alignment alignment = align_symmetry_axes(a.axis_descriptors(), b.axis_descriptors(), np);
+  internal::carry_pairs_to_input(a.work_mesh(), b.work_mesh(), alignment);
+  return alignment;
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+///
+/// \brief builds the alignment of a symmetry axis of each surface from a few given
+/// correspondences of points on the axes (landmarks), in place of `align_symmetry_axes()`.
+///
+/// For users who know some points of the symmetry axes (the tip of the nose, the navel, the
+/// root of the tail) on both surfaces, and for the stage ablation of the benchmark (Figure 7 of
+/// the paper: the extrapolation started from correct axis correspondences). The axis of each
+/// surface nearest its landmarks (least mean geodesic distance) is chosen, each landmark is
+/// moved to its nearest loop vertex, and the direction of the second axis is the one in which
+/// the landmarks come in the same cyclic order as on the first (landmarks that break that order
+/// are left out, fewest first). `number_of_axis_samples` points evenly spaced by arc length on
+/// the first axis are then paired with the points of the second whose arc-length position is
+/// interpolated linearly between the landmarks around them, and converted to one-to-one
+/// vertex pairs as the alignment of `align_symmetry_axes()` is.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+/// \param a the analysis of the source surface
+/// \param b the analysis of the target surface
+/// \param landmarks pairs (vertex of the input mesh of `a`, vertex of the input mesh of `b`)
+///   of corresponding points on the symmetry axes, as vertex indices; at least 3
+/// \param np optional named parameters among the ones listed below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{number_of_axis_samples}
+///     \cgalParamDescription{the number of evenly spaced points of the first axis that are paired}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{200}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \returns the alignment, with `vertex_pairs` on the work meshes and `input_vertex_pairs` on the
+///   input meshes; `sample_pairs` and `warping_pairs` index the evenly spaced points of the
+///   two axes, `cost` is the mean geodesic distance of the landmarks from the chosen axes over
+///   sqrt(area), `score` is 0 and `candidates` is empty
+/// \throws std::invalid_argument when a surface has no axis, a vertex index is out of range, or
+///   fewer than 3 landmarks are left in a consistent order
+template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
+Axis_alignment align_symmetry_axes_through_landmarks(const Surface_analysis<TriangleMesh>& a,
+                                                     const Surface_analysis<TriangleMesh>& b,
+                                                     const std::vector<std::pair<std::size_t, std::size_t>>& landmarks,
+                                                     const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const std::size_t N = static_cast<std::size_t>(
+    choose_parameter(get_parameter(np, internal_np::number_of_axis_samples), std::size_t(200)));
+  const char* what = "align_symmetry_axes_through_landmarks";
+  if (a.axes().empty() || b.axes().empty())
+    throw std::invalid_argument(std::string(what) + ": the " + (a.axes().empty() ? "source" : "target") +
+                                " surface has no symmetry axis");
+  internal::check_input_vertex_ids(a, landmarks, true, what);
+  internal::check_input_vertex_ids(b, landmarks, false, what);
+  if (landmarks.size() < 3 || N < 3)
+    throw std::invalid_argument(std::string(what) + ": fewer than 3 landmarks");
+
+  // per surface: the axis nearest the landmarks, each landmark's nearest loop vertex and its
+  // arc-length position in [0, 1) along the loop
+  struct Placed
+  {
+    std::size_t axis = 0;
+    double mean_distance = 0;
+    std::vector<std::size_t> position; // index in the loop of each landmark
+    std::vector<double> arc;           // arc length at each loop vertex, over the loop's length
+  };
+  auto place = [&](const Surface_analysis<TriangleMesh>& s, bool first) {
+    std::vector<std::size_t> ids;
+    for (const auto& p : landmarks)
+      ids.push_back(internal::work_vertex_of_input_vertex(s.work_mesh(), first ? p.first : p.second));
+    const auto d = s.conformal_surface().solver().distances_from_many_indices(ids);
+    Placed best;
+    best.mean_distance = std::numeric_limits<double>::infinity();
+    for (std::size_t x = 0; x < s.axes().size(); ++x) {
+      const std::vector<std::size_t>& loop = s.axes()[x].loop;
+      Placed p;
+      p.axis = x;
+      for (std::size_t k = 0; k < ids.size(); ++k) {
+        std::size_t arg = 0;
+        for (std::size_t j = 1; j < loop.size(); ++j)
+          if (d[k][loop[j]] < d[k][loop[arg]])
+            arg = j;
+        p.position.push_back(arg);
+        p.mean_distance += d[k][loop[arg]] / double(ids.size());
+      }
+      if (p.mean_distance < best.mean_distance)
+        best = std::move(p);
+    }
+    const std::vector<std::size_t>& loop = s.axes()[best.axis].loop;
+    const TriangleMesh& tm = s.work_mesh().mesh();
+    const auto& solver = s.conformal_surface().solver();
+    best.arc.assign(loop.size() + 1, 0.0);
+    for (std::size_t j = 0; j < loop.size(); ++j)
+      best.arc[j + 1] = best.arc[j] + std::sqrt(CGAL::to_double(CGAL::squared_distance(
+                                        get(CGAL::vertex_point, tm, solver.vertex(loop[j])),
+                                        get(CGAL::vertex_point, tm, solver.vertex(loop[(j + 1) % loop.size()])))));
+    for (double& t : best.arc)
+      t /= best.arc.back();
+    best.mean_distance /= std::sqrt(s.conformal_surface().area());
+    return best;
+  };
+  const Placed pa = place(a, true), pb = place(b, false);
+
+  // the landmarks in the order of the first loop; the direction of the second in which their
+  // positions wind once round it, after leaving out the fewest
+  auto frac = [](double x) { return x - std::floor(x); };
+  std::vector<std::size_t> order(landmarks.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t i, std::size_t j) { return pa.position[i] < pa.position[j]; });
+  auto u_of = [&](std::size_t k, bool reversed) {
+    const double t = pb.arc[pb.position[k]];
+    return reversed ? frac(1.0 - t) : t;
+  };
+  auto winding = [&](const std::vector<std::size_t>& o, bool reversed) {
+    double w = 0;
+    for (std::size_t i = 0; i < o.size(); ++i)
+      w += frac(u_of(o[(i + 1) % o.size()], reversed) - u_of(o[i], reversed));
+    return std::lround(w);
+  };
+  std::vector<std::size_t> kept;
+  bool reversed = false;
+  for (std::size_t dropped = 0; dropped + 3 <= order.size() && kept.empty(); ++dropped) {
+    // `dropped` landmarks left out, one at a time, each the one whose removal lowers the
+    // winding most
+    for (bool rev : {false, true}) {
+      std::vector<std::size_t> o = order;
+      for (std::size_t r = 0; r < dropped; ++r) {
+        std::size_t best_i = 0;
+        long best_w = std::numeric_limits<long>::max();
+        for (std::size_t i = 0; i < o.size(); ++i) {
+          std::vector<std::size_t> t = o;
+          t.erase(t.begin() + std::ptrdiff_t(i));
+          const long w = winding(t, rev);
+          if (w < best_w) {
+            best_w = w;
+            best_i = i;
+          }
+        }
+        o.erase(o.begin() + std::ptrdiff_t(best_i));
+      }
+      // coincident positions on the second loop cannot be ordered
+      bool distinct = true;
+      for (std::size_t i = 0; i < o.size(); ++i)
+        if (pb.position[o[i]] == pb.position[o[(i + 1) % o.size()]] ||
+            pa.position[o[i]] == pa.position[o[(i + 1) % o.size()]])
+          distinct = false;
+      if (distinct && winding(o, rev) == 1) {
+        kept = o;
+        reversed = rev;
+        break;
+      }
+    }
+  }
+  if (kept.size() < 3)
+    throw std::invalid_argument(std::string(what) + ": fewer than 3 landmarks in the same cyclic order on both axes");
+
+  // N evenly spaced points of the first loop, each paired with the interpolated position on the second
+  const std::vector<std::size_t>& loop_a = a.axes()[pa.axis].loop;
+  const std::vector<std::size_t>& loop_b = b.axes()[pb.axis].loop;
+  auto loop_index_at = [](const std::vector<double>& arc, double t) {
+    const std::size_t n = arc.size() - 1;
+    const std::size_t j = std::size_t(std::upper_bound(arc.begin(), arc.end(), t) - arc.begin());
+    const std::size_t lo = j == 0 ? 0 : j - 1;
+    const std::size_t hi = (std::min)(j, n);
+    return (t - arc[lo] <= arc[hi] - t ? lo : hi) % n;
+  };
+  Axis_alignment out;
+  out.axis_1 = pa.axis;
+  out.axis_2 = pb.axis;
+  out.reversed = reversed;
+  out.cost = 0.5 * (pa.mean_distance + pb.mean_distance);
+  out.number_of_samples_1 = out.number_of_samples_2 = N;
+  const std::size_t K = kept.size();
+  std::set<std::size_t> used1, used2;
+  for (std::size_t i = 0; i < N; ++i) {
+    const double s = double(i) / double(N);
+    // the landmarks k (at or before s) and k + 1 round the first loop
+    std::size_t k = K - 1;
+    for (std::size_t j = 0; j < K; ++j)
+      if (pa.arc[pa.position[kept[j]]] <= s)
+        k = j;
+    const std::size_t k1 = (k + 1) % K;
+    const double s0 = pa.arc[pa.position[kept[k]]], s1 = pa.arc[pa.position[kept[k1]]];
+    const double u0 = u_of(kept[k], reversed), u1 = u_of(kept[k1], reversed);
+    const double span = frac(s1 - s0);
+    const double u = frac(u0 + frac(u1 - u0) * (span > 0 ? frac(s - s0) / span : 0.0));
+    const double t = reversed ? frac(1.0 - u) : u;
+    const std::size_t j2 = std::size_t(std::lround(t * double(N))) % N;
+    out.warping_pairs.emplace_back(i, j2);
+    out.sample_pairs.emplace_back(i, j2);
+    if (i == 0)
+      out.start = j2;
+    const std::size_t v1 = loop_a[loop_index_at(pa.arc, s)], v2 = loop_b[loop_index_at(pb.arc, t)];
+    if (used1.count(v1) || used2.count(v2))
+      continue;
+    used1.insert(v1);
+    used2.insert(v2);
+    out.vertex_pairs.emplace_back(v1, v2);
+  }
+  internal::carry_pairs_to_input(a.work_mesh(), b.work_mesh(), out);
+  return out;
+}
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 ///
@@ -110,8 +409,11 @@ std::vector<Axis_feature> axis_features(const Surface_analysis<TriangleMesh>& s,
 /// tail), each on one side of the loop.
 ///
 /// <b>Feature correspondences cF.</b> Each feature is described by its geodesic distances to
-/// the axis correspondences cC (`alignment.vertex_pairs`), over sqrt(area); the cost of a pair
-/// is the mean absolute difference of the two descriptions. Points on a symmetry axis are
+/// the axis correspondences cC (`alignment.vertex_pairs`), over sqrt(area), less the smallest of
+/// them (its distance to the nearest axis correspondence): the profile of where along the axis
+/// the part is attached, the same for a limb longer on one surface than on the other (a
+/// camel's leg against a cow's). The cost of a pair is the mean absolute difference of the two
+/// descriptions. Points on a symmetry axis are
 /// equidistant from mirror-image features, so this cost cannot tell left from right: the
 /// alignment's direction does. The true map preserves orientation, so the left side of the
 /// source loop goes to the left side of the target loop walked in the aligned direction (the
@@ -181,10 +483,17 @@ std::vector<Axis_feature> axis_features(const Surface_analysis<TriangleMesh>& s,
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{0.1}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{given_feature_pairs}
+///     \cgalParamDescription{feature correspondences in place of cF (known landmarks off the
+///       axis, or the ground truth in the benchmark's stage ablation): pairs of input vertex
+///       indices of the source and target surfaces; they become the features, paired in order}
+///     \cgalParamType{`std::vector<std::pair<std::size_t, std::size_t>>`}
+///     \cgalParamDefault{empty: the features and cF are found}
+///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 /// \returns the map with the features, cF and the blended triplets; `alignment` is copied in.
 /// \throws std::invalid_argument when the alignment has fewer than 3 vertex pairs or does not
-///   refer to axes of `a` and `b`
+///   refer to axes of `a` and `b`, or when a given feature pair refers to a vertex out of range
 template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
 Surface_correspondence<TriangleMesh>
 extrapolate_correspondences(const Surface_analysis<TriangleMesh>& a, const Surface_analysis<TriangleMesh>& b,
@@ -216,8 +525,22 @@ extrapolate_correspondences(const Surface_analysis<TriangleMesh>& a, const Surfa
   timer.start();
 
   // features and their distance fields
-  out.features_1 = internal::axis_features(a, alignment.axis_1, persistence, max_features);
-  out.features_2 = internal::axis_features(b, alignment.axis_2, persistence, max_features);
+  const std::vector<std::pair<std::size_t, std::size_t>> given =
+    choose_parameter(get_parameter(np, internal_np::given_feature_pairs), std::vector<std::pair<std::size_t, std::size_t>>());
+  if (given.empty()) {
+    out.features_1 = internal::axis_features(a, alignment.axis_1, persistence, max_features);
+    out.features_2 = internal::axis_features(b, alignment.axis_2, persistence, max_features);
+  } else {
+    internal::check_input_vertex_ids(a, given, true, "extrapolate_correspondences: given_feature_pairs");
+    internal::check_input_vertex_ids(b, given, false, "extrapolate_correspondences: given_feature_pairs");
+    std::vector<std::size_t> v1, v2;
+    for (const auto& p : given) {
+      v1.push_back(internal::work_vertex_of_input_vertex(a.work_mesh(), p.first));
+      v2.push_back(internal::work_vertex_of_input_vertex(b.work_mesh(), p.second));
+    }
+    out.features_1 = internal::given_axis_features(a, alignment.axis_1, v1);
+    out.features_2 = internal::given_axis_features(b, alignment.axis_2, v2);
+  }
   auto fields = [](const Surface_analysis<TriangleMesh>& s, const std::vector<Axis_feature>& f) {
     std::vector<std::size_t> ids;
     for (const Axis_feature& x : f)
@@ -240,14 +563,29 @@ extrapolate_correspondences(const Surface_analysis<TriangleMesh>& a, const Surfa
       const int expected = alignment.reversed ? -f.side : f.side;
       if (g.side != expected && f.mirror_distance > on_plane && g.mirror_distance > on_plane)
         continue;
+      // each profile less its minimum (the distance from the feature to the nearest axis
+      // correspondence), so that a limb longer on one surface than on the other (a camel's
+      // against a cow's) does not raise the cost of the true pair
+      double o1 = std::numeric_limits<double>::infinity(), o2 = o1;
+      for (const auto& p : cc) {
+        o1 = (std::min)(o1, d1[i][p.first] * s1);
+        o2 = (std::min)(o2, d2[j][p.second] * s2);
+      }
       double sum = 0.0;
       for (const auto& p : cc)
-        sum += std::abs(d1[i][p.first] * s1 - d2[j][p.second] * s2);
+        sum += std::abs((d1[i][p.first] * s1 - o1) - (d2[j][p.second] * s2 - o2));
       cost[i * n2 + j] = sum / double(cc.size());
     }
-  for (const auto& p : internal::assignment_with_unmatched(cost, n1, n2, 0.5 * max_cost)) {
-    out.feature_pairs.push_back(p);
-    out.feature_pair_costs.push_back(cost[p.first * n2 + p.second]);
+  if (given.empty()) {
+    for (const auto& p : internal::assignment_with_unmatched(cost, n1, n2, 0.5 * max_cost)) {
+      out.feature_pairs.push_back(p);
+      out.feature_pair_costs.push_back(cost[p.first * n2 + p.second]);
+    }
+  } else {
+    for (std::size_t k = 0; k < n1; ++k) {
+      out.feature_pairs.emplace_back(k, k);
+      out.feature_pair_costs.push_back(cost[k * n2 + k]); // infinite across sides
+    }
   }
   out.timings.emplace_back("feature correspondences", timer.time());
   timer.reset();
@@ -384,6 +722,19 @@ extrapolate_correspondences(const Surface_analysis<TriangleMesh>& a, const Surfa
 ///     \cgalParamType{`bool`}
 ///     \cgalParamDefault{`true`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{axis_landmarks}
+///     \cgalParamDescription{known correspondences of points on the symmetry axes (pairs of
+///       input vertex indices, at least 3): the alignment is built through them by
+///       `align_symmetry_axes_through_landmarks()` instead of by `align_symmetry_axes()`}
+///     \cgalParamType{`std::vector<std::pair<std::size_t, std::size_t>>`}
+///     \cgalParamDefault{empty}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{given_feature_pairs}
+///     \cgalParamDescription{known feature correspondences in place of cF (see
+///       `extrapolate_correspondences()`)}
+///     \cgalParamType{`std::vector<std::pair<std::size_t, std::size_t>>`}
+///     \cgalParamDefault{empty}
+///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 /// \returns the map from the input vertices of `a` to the input mesh of `b` with the alignment
 ///   (its `input_vertex_pairs` on the input meshes), the features, cF, the blended triplets, the
@@ -402,10 +753,16 @@ find_surface_correspondence(const Surface_analysis<TriangleMesh>& a, const Surfa
     throw No_symmetry_error(0, "find_surface_correspondence: the source surface has no reflective symmetry axis");
   if (b.axes().empty())
     throw No_symmetry_error(1, "find_surface_correspondence: the target surface has no reflective symmetry axis");
+  const std::vector<std::pair<std::size_t, std::size_t>> landmarks =
+    choose_parameter(get_parameter(np, internal_np::axis_landmarks), std::vector<std::pair<std::size_t, std::size_t>>());
   CGAL::Real_timer timer;
   timer.start();
-  Axis_alignment alignment = align_symmetry_axes(a.axis_descriptors(), b.axis_descriptors(), np);
-  internal::carry_pairs_to_input(a.work_mesh(), b.work_mesh(), alignment);
+  Axis_alignment alignment;
+  if (landmarks.empty()) {
+    alignment = align_symmetry_axes(a, b, np);
+  } else {
+    alignment = align_symmetry_axes_through_landmarks(a, b, landmarks, np);
+  }
   const double t_align = timer.time();
   Surface_correspondence<TriangleMesh> out = extrapolate_correspondences(a, b, alignment, np);
   out.timings.insert(out.timings.begin(), {"axis alignment", t_align});

@@ -144,6 +144,89 @@ TEST(SurfaceCorrespondence, FallbackKeepsTheMoreConfidentMap)
             << bim.mean_confidence << "; the kept map's mean error " << e.mean << "\n";
 }
 
+TEST(SurfaceCorrespondence, GivenAxisLandmarksAndFeaturePairsReplaceTheirStages)
+{
+  // the stages started from the truth (the stage ablation): a few true pairs of points on the
+  // axis give the alignment, the true leg tips replace cF
+  const Mesh a = asymmetric_animal(3);
+  const Mesh b = deformed_copy(a); // vertex i <-> vertex i
+  const auto np = SAC::parameters::number_of_work_vertices(std::size_t(642));
+  const Analysis sa(a, np), sb(b, np);
+  ASSERT_EQ(sa.axes().size(), 1u);
+  ASSERT_EQ(sb.axes().size(), 1u);
+  const std::vector<std::size_t>& loop = sa.axes()[0].loop;
+  auto loop_input_vertex = [&](double t) {
+    return SAC::internal::input_vertex_of_work_vertex(sa.work_mesh(), loop[std::size_t(t * double(loop.size()))]);
+  };
+  std::vector<std::pair<std::size_t, std::size_t>> landmarks;
+  for (double t : {0.0, 0.3, 0.55, 0.8})
+    landmarks.emplace_back(loop_input_vertex(t), loop_input_vertex(t));
+  // a wrong pair that breaks the cyclic order: left out
+  landmarks.emplace_back(loop_input_vertex(0.12), loop_input_vertex(0.65));
+  const SAC::Axis_alignment al = SAC::align_symmetry_axes_through_landmarks(sa, sb, landmarks);
+  const SAC::Axis_alignment by_descriptors = SAC::align_symmetry_axes(sa.axis_descriptors(), sb.axis_descriptors());
+  EXPECT_EQ(al.reversed, by_descriptors.reversed);
+  ASSERT_GT(al.input_vertex_pairs.size(), loop.size() / 2);
+  const double scale = std::sqrt(PMP::area(b));
+  double mean = 0, max = 0;
+  for (const auto& p : al.input_vertex_pairs) {
+    const double d = std::sqrt(CGAL::squared_distance(b.point(Mesh::Vertex_index(Mesh::size_type(p.first))),
+                                                      b.point(Mesh::Vertex_index(Mesh::size_type(p.second))))) / scale;
+    mean += d / double(al.input_vertex_pairs.size());
+    max = std::max(max, d);
+  }
+  EXPECT_LT(mean, 0.02);
+  EXPECT_LT(max, 0.06);
+  EXPECT_LT(al.cost, 0.01); // the landmarks lie on the axes
+
+  // the four leg tips: the lowest vertex of each quadrant
+  std::vector<std::pair<std::size_t, std::size_t>> tips;
+  for (int qx : {-1, 1})
+    for (int qy : {-1, 1}) {
+      std::size_t best = 0;
+      double bz = std::numeric_limits<double>::infinity();
+      for (auto v : a.vertices()) {
+        const Point& p = a.point(v);
+        if (p.x() * qx > 0 && p.y() * qy > 0 && p.z() < bz) {
+          bz = p.z();
+          best = v.idx();
+        }
+      }
+      tips.emplace_back(best, best);
+    }
+  const SAC::Surface_correspondence<Mesh> r = SAC::find_surface_correspondence(
+    sa, sb,
+    SAC::parameters::blended_intrinsic_map_fallback(
+      false, SAC::parameters::axis_landmarks(landmarks, SAC::parameters::given_feature_pairs(tips))));
+  ASSERT_EQ(r.feature_pairs.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(r.feature_pairs[k], std::make_pair(k, k));
+    EXPECT_NE(r.features_1[k].side, 0);
+  }
+  EXPECT_EQ(r.alignment.vertex_pairs, al.vertex_pairs);
+  const Errors e = euclidean_errors(r.map, a, [&](Mesh::Vertex_index v) { return deformed(a.point(v)); });
+  const Errors flipped = euclidean_errors(r.map, a, [&](Mesh::Vertex_index v) {
+    const Point& p = a.point(v);
+    return deformed(Point(p.x(), -p.y(), p.z()));
+  });
+  std::cout << "  alignment through " << landmarks.size() << " landmarks: " << al.input_vertex_pairs.size()
+            << " pairs, error mean " << mean << " max " << max << "; map from them and the leg tips: error mean "
+            << e.mean << " (against the mirror image " << flipped.mean << ")\n";
+  EXPECT_LT(e.mean, 0.03);
+  EXPECT_GT(flipped.mean, 3.0 * e.mean);
+
+  // bad landmarks and feature pairs are reported
+  const std::vector<std::pair<std::size_t, std::size_t>> two(landmarks.begin(), landmarks.begin() + 2);
+  EXPECT_THROW(SAC::align_symmetry_axes_through_landmarks(sa, sb, two), std::invalid_argument);
+  auto out_of_range = landmarks;
+  out_of_range[1].second = b.number_of_vertices();
+  EXPECT_THROW(SAC::align_symmetry_axes_through_landmarks(sa, sb, out_of_range), std::invalid_argument);
+  auto bad_tips = tips;
+  bad_tips[0].first = a.number_of_vertices() + 7;
+  EXPECT_THROW(SAC::extrapolate_correspondences(sa, sb, al, SAC::parameters::given_feature_pairs(bad_tips)),
+               std::invalid_argument);
+}
+
 TEST(SurfaceCorrespondence, DeterministicAcrossThreadCounts)
 {
   const Mesh a = asymmetric_animal(3);

@@ -7,6 +7,7 @@
 #include "render.h"
 
 #include <CGAL/Symmetry_axis_correspondence/Conformal_surface.h>
+#include <CGAL/Symmetry_axis_correspondence/Ground_truth.h>
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
 #include <CGAL/blended_intrinsic_map.h>
@@ -18,6 +19,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <sstream>
 
 namespace symaxis {
 
@@ -66,6 +68,37 @@ inline std::size_t mesh_vertex_of_file_vertex(const SAC::Input_report& report, c
     }
   }
   return best;
+}
+
+// --axis-pairs / --feature-pairs: one pair "i j" of 0-based file vertex ids of A and B per
+// line, '#' starting a comment; returned as mesh vertex pairs
+inline std::vector<std::pair<std::size_t, std::size_t>>
+read_vertex_pairs(const std::string& file, const SAC::Input_report& report_a, const Mesh& mesh_a,
+                  const SAC::Input_report& report_b, const Mesh& mesh_b)
+{
+  std::ifstream in(file);
+  if (!in)
+    throw SAC::Input_error(file, SAC::Input_problem::missing_file, "cannot open the file for reading");
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  std::string text;
+  for (std::size_t line = 1; std::getline(in, text); ++line) {
+    text = text.substr(0, text.find('#'));
+    std::istringstream ls(text);
+    double i, j;
+    if (!(ls >> i)) {
+      if (text.find_first_not_of(" \t\r") != std::string::npos)
+        SAC::internal::ground_truth_fail(file, SAC::Input_problem::unreadable_file, line, "is not a pair of vertex ids");
+      continue;
+    }
+    std::string rest;
+    if (!(ls >> j) || (ls >> rest))
+      SAC::internal::ground_truth_fail(file, SAC::Input_problem::unreadable_file, line,
+                                       "is not a pair of vertex ids (two numbers)");
+    const std::size_t a = SAC::internal::ground_truth_index(i, report_a.input_points.size(), file, line, "vertex of A");
+    const std::size_t b = SAC::internal::ground_truth_index(j, report_b.input_points.size(), file, line, "vertex of B");
+    pairs.emplace_back(mesh_vertex_of_file_vertex(report_a, mesh_a, a), mesh_vertex_of_file_vertex(report_b, mesh_b, b));
+  }
+  return pairs;
 }
 
 // colour by position in the bounding box
@@ -232,10 +265,24 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
                 << ": the symmetry-axis method cannot map it (try --method bim)\n";
       return exit_no_symmetry;
     }
-  progress("aligning the axes and extrapolating");
+  // given correspondences in place of stages (landmarks, or the benchmark's stage ablation)
+  std::vector<std::pair<std::size_t, std::size_t>> axis_pairs, feature_pairs;
+  if (args.has("axis-pairs")) {
+    axis_pairs = read_vertex_pairs(args.get("axis-pairs", ""), report_a, mesh_a, report_b, mesh_b);
+    if (axis_pairs.size() < 3)
+      throw SAC::Input_error(args.get("axis-pairs", ""), SAC::Input_problem::unreadable_file,
+                             "has " + std::to_string(axis_pairs.size()) + " pairs; the axes need at least 3");
+  }
+  if (args.has("feature-pairs"))
+    feature_pairs = read_vertex_pairs(args.get("feature-pairs", ""), report_a, mesh_a, report_b, mesh_b);
+  progress(axis_pairs.empty() ? "aligning the axes and extrapolating"
+                              : "aligning the axes through the given pairs and extrapolating");
   timer.reset();
-  const SAC::Surface_correspondence<Mesh> result =
-    SAC::find_surface_correspondence(a, b, SAC::parameters::blended_intrinsic_map_fallback(!args.has("no-fallback")));
+  const SAC::Surface_correspondence<Mesh> result = SAC::find_surface_correspondence(
+    a, b,
+    SAC::parameters::blended_intrinsic_map_fallback(
+      !args.has("no-fallback"),
+      SAC::parameters::axis_landmarks(axis_pairs, SAC::parameters::given_feature_pairs(feature_pairs))));
   const bool from_bim = result.method == SAC::Correspondence_method::blended_intrinsic_maps;
   timings.insert(timings.end(), result.timings.begin(), result.timings.end());
   timer.reset();
@@ -286,6 +333,8 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
        << json_string(b.axes()[al.axis_2].kind == SAC::Symmetry_kind::extrinsic ? "extrinsic" : "intrinsic")
        << "],\n  \"direction\": " << json_string(al.reversed ? "backwards" : "forwards")
        << ",\n  \"alignment_cost\": " << json_number(al.cost)
+       << ",\n  \"given_axis_pairs\": " << axis_pairs.size()
+       << ",\n  \"given_feature_pairs\": " << feature_pairs.size()
        << ",\n  \"number_of_axis_correspondences\": " << al.vertex_pairs.size()
        << ",\n  \"number_of_features\": [" << result.features_1.size() << ", " << result.features_2.size()
        << "],\n  \"number_of_feature_correspondences\": " << result.feature_pairs.size()
@@ -340,12 +389,16 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
 inline int run_map(const std::vector<std::string>& argv)
 {
   using namespace map_detail;
-  const Arguments args(argv, {"quiet", "png", "no-fallback"}, {"out", "method", "vertices", "candidates", "wrap", "size", "view", "up"});
+  const Arguments args(argv, {"quiet", "png", "no-fallback"},
+                       {"out", "method", "vertices", "candidates", "wrap", "size", "view", "up", "axis-pairs",
+                        "feature-pairs"});
   if (args.positional().size() != 2)
     throw Usage_error("usage: symaxis map A B [--method symaxis|bim] [--out DIR] [--vertices N] [--candidates N] "
-                      "[--wrap always|auto|never] [--no-fallback] [--quiet] [--png [--size WxH]]");
-  if (args.has("no-fallback") && args.get("method", "symaxis") != "symaxis")
-    throw Usage_error("--no-fallback is an option of --method symaxis");
+                      "[--wrap always|auto|never] [--no-fallback] [--axis-pairs FILE] [--feature-pairs FILE] "
+                      "[--quiet] [--png [--size WxH]]");
+  for (const char* option : {"no-fallback", "axis-pairs", "feature-pairs"})
+    if (args.has(option) && args.get("method", "symaxis") != "symaxis")
+      throw Usage_error(std::string("--") + option + " is an option of --method symaxis");
   Pictures pictures(args); // checks --size, --view and --up before the long steps
   const std::string method = args.get("method", "symaxis");
   if (method != "bim" && method != "symaxis")

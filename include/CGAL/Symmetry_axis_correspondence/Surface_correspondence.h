@@ -43,6 +43,15 @@ enum class Correspondence_method {
 };
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// A short name of `m` ("symaxis", "bim"), as the `symaxis` program writes it.
+/// \param m the method
+/// \returns the name, a string literal
+inline const char* to_string(Correspondence_method m)
+{
+  return m == Correspondence_method::symmetry_axes ? "symaxis" : "bim";
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief A feature point of the extrapolation stage: a persistent maximum of the geodesic
 /// distance from the chosen symmetry axis (the tip of a limb, an ear, a wing).
 struct Axis_feature
@@ -81,7 +90,8 @@ struct Surface_correspondence
   /// the feature correspondences cF: (position in `features_1`, position in `features_2`)
   std::vector<std::pair<std::size_t, std::size_t>> feature_pairs;
   /// the cost of each pair of `feature_pairs`: the mean difference of the two features'
-  /// geodesic distances to the axis correspondences, over sqrt(area)
+  /// geodesic distances to the axis correspondences, each less the feature's distance to the
+  /// nearest one, over sqrt(area) (infinite for a given pair across the sides of the axes)
   std::vector<double> feature_pair_costs;
   /// the number of triplets the dense map was built from
   std::size_t number_of_triplets = 0;

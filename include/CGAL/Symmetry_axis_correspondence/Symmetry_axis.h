@@ -22,6 +22,15 @@ enum class Symmetry_kind {
 };
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// A short name of `k` ("extrinsic", "intrinsic"), as the `symaxis` program writes it.
+/// \param k the kind of symmetry
+/// \returns the name, a string literal
+inline const char* to_string(Symmetry_kind k)
+{
+  return k == Symmetry_kind::extrinsic ? "extrinsic" : "intrinsic";
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief A reflective symmetry plane: the points x with `normal · x = offset`, `normal` unit.
 struct Symmetry_plane
 {
