@@ -3,7 +3,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/Surface_analysis.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
-#include <CGAL/align_symmetry_axes.h>
+#include <CGAL/find_surface_correspondence.h> // align_symmetry_axes() on analyses
 
 #include <cstdlib>
 #include <iostream>
@@ -36,7 +36,7 @@ int main(int argc, char** argv)
     std::cout << (s == &analysis_1 ? file_1 : file_2) << ": " << s->axes().size()
               << (s->axes().size() == 1 ? " axis" : " axes");
     for (const auto& axis : s->axes())
-      std::cout << ", " << (axis.kind == SAC::Symmetry_kind::extrinsic ? "extrinsic" : "intrinsic")
+      std::cout << ", " << SAC::to_string(axis.kind)
                 << " of quality " << axis.quality;
     std::cout << std::endl;
     if (s->axes().empty()) {
@@ -46,8 +46,8 @@ int main(int argc, char** argv)
   }
 
   // every pair of axes, both directions, every start point; the best score wins
-  const SAC::Axis_alignment alignment = SAC::align_symmetry_axes(
-    analysis_1.axis_descriptors(), analysis_2.axis_descriptors(), SAC::parameters::gap_cost(0.5));
+  const SAC::Axis_alignment alignment =
+    SAC::align_symmetry_axes(analysis_1, analysis_2, SAC::parameters::gap_cost(0.5));
   std::cout << "aligned axis " << alignment.axis_1 << " of the first surface with axis " << alignment.axis_2
             << " of the second, " << (alignment.reversed ? "backwards" : "forwards") << " from sample "
             << alignment.start << std::endl;
@@ -55,13 +55,12 @@ int main(int argc, char** argv)
             << alignment.sample_pairs.size() << " sample pairs, " << alignment.vertex_pairs.size()
             << " vertex pairs" << std::endl;
 
-  // the pairs are work-mesh vertices; the work meshes locate them on the inputs
-  const auto& work_1 = analysis_1.work_mesh();
-  const auto& work_2 = analysis_2.work_mesh();
-  for (std::size_t k = 0; k < alignment.vertex_pairs.size(); k += alignment.vertex_pairs.size() / 4 + 1) {
-    const auto [v1, v2] = alignment.vertex_pairs[k];
-    std::cout << "  pair " << k << ": (" << work_1.point_on_input_mesh(work_1.work_vertex_location(v1))
-              << ") -> (" << work_2.point_on_input_mesh(work_2.work_vertex_location(v2)) << ")" << std::endl;
+  // the same pairs as vertices of the input meshes
+  const std::size_t n = alignment.input_vertex_pairs.size();
+  for (std::size_t k = 0; k < n; k += n / 4 + 1) {
+    const auto [v1, v2] = alignment.input_vertex_pairs[k];
+    std::cout << "  pair " << k << ": input vertex " << v1 << " (" << mesh_1.point(Mesh::Vertex_index(Mesh::size_type(v1)))
+              << ") -> " << v2 << " (" << mesh_2.point(Mesh::Vertex_index(Mesh::size_type(v2))) << ")" << std::endl;
   }
   return EXIT_SUCCESS;
 }

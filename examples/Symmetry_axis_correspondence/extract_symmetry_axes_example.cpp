@@ -42,7 +42,7 @@ int main(int argc, char** argv)
   }
   std::cout << axes.size() << (axes.size() == 1 ? " axis" : " axes") << " found (best first):" << std::endl;
   for (const SAC::Symmetry_axis<Point>& axis : axes) {
-    std::cout << "  " << (axis.kind == SAC::Symmetry_kind::extrinsic ? "extrinsic" : "intrinsic")
+    std::cout << "  " << SAC::to_string(axis.kind)
               << " axis: quality " << axis.quality << ", length " << axis.length << ", "
               << axis.loop.size() << " loop vertices";
     if (axis.plane) // extrinsic axes lie in their symmetry plane
