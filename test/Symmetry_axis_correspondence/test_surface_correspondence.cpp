@@ -149,8 +149,19 @@ TEST(SurfaceCorrespondence, GivenAxisLandmarksAndFeaturePairsReplaceTheirStages)
   // the stages started from the truth (the stage ablation): a few true pairs of points on the
   // axis give the alignment, the true leg tips replace cF
   const Mesh a = asymmetric_animal(3);
-  const Mesh b = deformed_copy(a); // vertex i <-> vertex i
-  const auto np = SAC::parameters::number_of_work_vertices(std::size_t(642));
+  Mesh b = deformed_copy(a);
+  PMP::isotropic_remeshing(faces(b), 0.8 * std::sqrt(4.0 * PMP::area(b) / (std::sqrt(3.0) * b.number_of_faces())), b);
+  b.collect_garbage();
+  // the true image of a vertex of `a`: the vertex of `b` nearest its deformed position
+  auto image = [&](std::size_t v) {
+    const Point p = deformed(a.point(Mesh::Vertex_index(Mesh::size_type(v))));
+    std::size_t best = 0;
+    for (auto u : b.vertices())
+      if (CGAL::squared_distance(b.point(u), p) < CGAL::squared_distance(b.point(Mesh::Vertex_index(Mesh::size_type(best))), p))
+        best = u.idx();
+    return best;
+  };
+  const auto np = SAC::parameters::number_of_work_vertices(std::size_t(1000));
   const Analysis sa(a, np), sb(b, np);
   ASSERT_EQ(sa.axes().size(), 1u);
   ASSERT_EQ(sb.axes().size(), 1u);
@@ -160,23 +171,27 @@ TEST(SurfaceCorrespondence, GivenAxisLandmarksAndFeaturePairsReplaceTheirStages)
   };
   std::vector<std::pair<std::size_t, std::size_t>> landmarks;
   for (double t : {0.0, 0.3, 0.55, 0.8})
-    landmarks.emplace_back(loop_input_vertex(t), loop_input_vertex(t));
+    landmarks.emplace_back(loop_input_vertex(t), image(loop_input_vertex(t)));
+  const SAC::Axis_alignment al_good = SAC::align_symmetry_axes_through_landmarks(sa, sb, landmarks);
   // a wrong pair that breaks the cyclic order: left out
-  landmarks.emplace_back(loop_input_vertex(0.12), loop_input_vertex(0.65));
+  landmarks.emplace_back(loop_input_vertex(0.12), image(loop_input_vertex(0.65)));
   const SAC::Axis_alignment al = SAC::align_symmetry_axes_through_landmarks(sa, sb, landmarks);
+  EXPECT_EQ(al.vertex_pairs, al_good.vertex_pairs);
   const SAC::Axis_alignment by_descriptors = SAC::align_symmetry_axes(sa.axis_descriptors(), sb.axis_descriptors());
   EXPECT_EQ(al.reversed, by_descriptors.reversed);
   ASSERT_GT(al.input_vertex_pairs.size(), loop.size() / 2);
   const double scale = std::sqrt(PMP::area(b));
   double mean = 0, max = 0;
   for (const auto& p : al.input_vertex_pairs) {
-    const double d = std::sqrt(CGAL::squared_distance(b.point(Mesh::Vertex_index(Mesh::size_type(p.first))),
+    const double d = std::sqrt(CGAL::squared_distance(deformed(a.point(Mesh::Vertex_index(Mesh::size_type(p.first)))),
                                                       b.point(Mesh::Vertex_index(Mesh::size_type(p.second))))) / scale;
     mean += d / double(al.input_vertex_pairs.size());
     max = std::max(max, d);
   }
-  EXPECT_LT(mean, 0.02);
-  EXPECT_LT(max, 0.06);
+  // between landmarks the positions are interpolated by arc length, which the bend of the body
+  // stretches unevenly
+  EXPECT_LT(mean, 0.05);
+  EXPECT_LT(max, 0.12);
   EXPECT_LT(al.cost, 0.01); // the landmarks lie on the axes
 
   // the four leg tips: the lowest vertex of each quadrant
@@ -192,7 +207,7 @@ TEST(SurfaceCorrespondence, GivenAxisLandmarksAndFeaturePairsReplaceTheirStages)
           best = v.idx();
         }
       }
-      tips.emplace_back(best, best);
+      tips.emplace_back(best, image(best));
     }
   const SAC::Surface_correspondence<Mesh> r = SAC::find_surface_correspondence(
     sa, sb,

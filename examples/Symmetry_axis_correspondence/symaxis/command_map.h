@@ -87,13 +87,12 @@ read_vertex_pairs(const std::string& file, const SAC::Input_report& report_a, co
     double i, j;
     if (!(ls >> i)) {
       if (text.find_first_not_of(" \t\r") != std::string::npos)
-        SAC::internal::ground_truth_fail(file, SAC::Input_problem::unreadable_file, line, "is not a pair of vertex ids");
+        SAC::internal::ground_truth_fail(file, SAC::Input_problem::unreadable_file, line, "expected two vertex ids");
       continue;
     }
     std::string rest;
     if (!(ls >> j) || (ls >> rest))
-      SAC::internal::ground_truth_fail(file, SAC::Input_problem::unreadable_file, line,
-                                       "is not a pair of vertex ids (two numbers)");
+      SAC::internal::ground_truth_fail(file, SAC::Input_problem::unreadable_file, line, "expected two vertex ids");
     const std::size_t a = SAC::internal::ground_truth_index(i, report_a.input_points.size(), file, line, "vertex of A");
     const std::size_t b = SAC::internal::ground_truth_index(j, report_b.input_points.size(), file, line, "vertex of B");
     pairs.emplace_back(mesh_vertex_of_file_vertex(report_a, mesh_a, a), mesh_vertex_of_file_vertex(report_b, mesh_b, b));
@@ -249,6 +248,16 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
 {
   const std::string stem_a = std::filesystem::path(file_a).stem().string();
   const std::string stem_b = std::filesystem::path(file_b).stem().string();
+  // given correspondences in place of stages (landmarks, or the benchmark's stage ablation)
+  std::vector<std::pair<std::size_t, std::size_t>> axis_pairs, feature_pairs;
+  if (args.has("axis-pairs")) {
+    axis_pairs = read_vertex_pairs(args.get("axis-pairs", ""), report_a, mesh_a, report_b, mesh_b);
+    if (axis_pairs.size() < 3)
+      throw SAC::Input_error(args.get("axis-pairs", ""), SAC::Input_problem::unreadable_file,
+                             "has " + std::to_string(axis_pairs.size()) + " pairs; the axes need at least 3");
+  }
+  if (args.has("feature-pairs"))
+    feature_pairs = read_vertex_pairs(args.get("feature-pairs", ""), report_a, mesh_a, report_b, mesh_b);
   CGAL::Real_timer timer;
   timer.start();
   const auto np = SAC::parameters::number_of_work_vertices(std::size_t(target), SAC::parameters::wrap_mode(wrap_mode(args)));
@@ -265,16 +274,6 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
                 << ": the symmetry-axis method cannot map it (try --method bim)\n";
       return exit_no_symmetry;
     }
-  // given correspondences in place of stages (landmarks, or the benchmark's stage ablation)
-  std::vector<std::pair<std::size_t, std::size_t>> axis_pairs, feature_pairs;
-  if (args.has("axis-pairs")) {
-    axis_pairs = read_vertex_pairs(args.get("axis-pairs", ""), report_a, mesh_a, report_b, mesh_b);
-    if (axis_pairs.size() < 3)
-      throw SAC::Input_error(args.get("axis-pairs", ""), SAC::Input_problem::unreadable_file,
-                             "has " + std::to_string(axis_pairs.size()) + " pairs; the axes need at least 3");
-  }
-  if (args.has("feature-pairs"))
-    feature_pairs = read_vertex_pairs(args.get("feature-pairs", ""), report_a, mesh_a, report_b, mesh_b);
   progress(axis_pairs.empty() ? "aligning the axes and extrapolating"
                               : "aligning the axes through the given pairs and extrapolating");
   timer.reset();
