@@ -153,8 +153,10 @@ int main(int argc, char** argv)
   else
     data = SYMAXIS_DEFAULT_DATA_DIR;
   int runs = 5, threads = 0;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i];
+  for (int i = 1; i < argc; i += 2) {
+    std::string a = argv[i];
+    if (i + 1 == argc) // an option without its value (or --help)
+      a = "";
     if (a == "--data")
       data = argv[i + 1];
     else if (a == "--runs")

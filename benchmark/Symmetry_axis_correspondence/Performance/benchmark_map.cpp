@@ -41,8 +41,10 @@ int main(int argc, char** argv)
 {
   std::string data = std::getenv("SYMAXIS_DATA_DIR") ? std::getenv("SYMAXIS_DATA_DIR") : SYMAXIS_DEFAULT_DATA_DIR;
   int runs = 5, threads = 0;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string o = argv[i];
+  for (int i = 1; i < argc; i += 2) {
+    std::string o = argv[i];
+    if (i + 1 == argc) // an option without its value (or --help)
+      o = "";
     if (o == "--data")
       data = argv[i + 1];
     else if (o == "--runs")

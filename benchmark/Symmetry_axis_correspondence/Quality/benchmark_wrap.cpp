@@ -109,7 +109,7 @@ int main(int argc, char** argv)
       std::printf("  %-32s %8.2f s\n", t.first.c_str(), t.second);
     return 0;
   }
-  if (argc < 2) {
+  if (argc < 2 || std::string(argv[1]).compare(0, 2, "--") == 0) {
     std::cerr << "usage: benchmark_wrap FILE... | benchmark_wrap --soup100k\n";
     return 1;
   }
@@ -117,7 +117,13 @@ int main(int argc, char** argv)
               "vertices", "chi", "genus", "valid", "fit %diag", "time s");
   for (int a = 1; a < argc; ++a) {
     Mesh input, wrap;
-    const SAC::Input_report r = SAC::read_input(argv[a], input);
+    SAC::Input_report r;
+    try {
+      r = SAC::read_input(argv[a], input);
+    } catch (const SAC::Input_error& e) {
+      std::cerr << "benchmark_wrap: " << e.what() << "\n";
+      return 2;
+    }
     const SAC::Wrap_report w = SAC::wrap_genus_zero(input, wrap);
     const std::string name = std::filesystem::path(argv[a]).stem().string();
     for (const auto& c : w.candidates)
