@@ -145,16 +145,23 @@ std::vector<Axis_feature> given_axis_features(const Surface_analysis<TriangleMes
   return out;
 }
 
+// The corner of largest barycentric weight of a face location (corners in the order of CGAL's
+// Face_location: source, target and next target of the face's halfedge).
+template <class TriangleMesh, class Location>
+typename boost::graph_traits<TriangleMesh>::vertex_descriptor nearest_corner(const Location& loc, const TriangleMesh& tm)
+{
+  const int c = int(std::max_element(loc.second.begin(), loc.second.end()) - loc.second.begin());
+  const auto h = halfedge(loc.first, tm);
+  return c == 0 ? source(h, tm) : (c == 1 ? target(h, tm) : target(next(h, tm), tm));
+}
+
 // The work vertex nearest to input vertex `i` among the corners of the work face it lies on.
 template <class TriangleMesh>
 std::size_t work_vertex_of_input_vertex(const Work_mesh<TriangleMesh>& work, std::size_t i)
 {
   const TriangleMesh& tm = work.mesh();
-  const auto& loc = work.input_vertex_location(i);
-  const int c = int(std::max_element(loc.second.begin(), loc.second.end()) - loc.second.begin());
-  const auto h = halfedge(loc.first, tm);
-  const auto v = c == 0 ? source(h, tm) : (c == 1 ? target(h, tm) : target(next(h, tm), tm));
-  return static_cast<std::size_t>(get(CGAL::get_initialized_vertex_index_map(tm), v));
+  return static_cast<std::size_t>(
+    get(CGAL::get_initialized_vertex_index_map(tm), nearest_corner(work.input_vertex_location(i), tm)));
 }
 
 template <class TriangleMesh>
@@ -633,10 +640,7 @@ extrapolate_correspondences(const Surface_analysis<TriangleMesh>& a, const Surfa
   tbb::parallel_for(std::size_t(0), maps.size(), [&](std::size_t m) {
     for (std::size_t q = 0; q < out.feature_pairs.size(); ++q) {
       const auto& f = out.feature_pairs[q];
-      const auto loc = maps[m](out.features_1[f.first].vertex);
-      const auto h = halfedge(loc.first, tb);
-      const int c = int(std::max_element(loc.second.begin(), loc.second.end()) - loc.second.begin());
-      const auto v = c == 0 ? source(h, tb) : (c == 1 ? target(h, tb) : target(next(h, tb), tb));
+      const auto v = internal::nearest_corner(maps[m](out.features_1[f.first].vertex), tb);
       if (d2[f.second][get(vim_b, v)] * s2 > break_radius)
         broken[m].push_back(f.first);
     }
