@@ -14,8 +14,12 @@
 #include <CGAL/Symmetry_axis_correspondence/Surface_map.h>
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/map_blending.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/map_refinement.h>
 #include <CGAL/Symmetry_axis_correspondence/parameters.h>
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/Real_timer.h>
@@ -61,6 +65,22 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_disagreement)
 /// Rounds of neighbour averaging of each map's confidence before blending (default 10).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(confidence_smoothing_iterations)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Rounds of refinement of a blended map by geodesic landmarks (default 2; 0 leaves the blend as
+/// it is): each source vertex moves to the target point whose geodesic distances to the images
+/// of the landmarks best match its own distances to them.
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_refinement_iterations)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Number of landmarks of the refinement: the first farthest-point samples of the source
+/// (default 256, all the samples of its conformal analysis).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_refinement_landmarks)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Geodesic radius, as a fraction of sqrt(source area), of the Gaussian weight of a landmark in
+/// the refinement (default 0.07).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(refinement_radius)
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// A correspondence of three source points with three target points (work-mesh vertex indices).
@@ -108,12 +128,84 @@ namespace internal {
 
 // The dense map on the input vertices of `a` from blended conformal maps between the work meshes
 // (`masks`: see `blend_maps_at_vertices()`).
+// Refines the blended points of the source's work vertices (on or near the target's work
+// mesh) by geodesic landmarks (internal/map_refinement.h). The landmarks are the first
+// farthest-point samples of the source, whose distance fields the conformal analysis holds;
+// their images are those of the map being refined, so each round moves them too.
+template <class TriangleMesh, class NamedParameters>
+void refine_blended_points(const Conformal_surface<TriangleMesh>& sa, const Work_mesh<TriangleMesh>& b,
+                           const Conformal_surface<TriangleMesh>& sb, const NamedParameters& np,
+                           std::vector<Point3>& blended)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using Point = typename Work_mesh<TriangleMesh>::Point;
+  using K = typename CGAL::Kernel_traits<Point>::Kernel;
+  const std::size_t iterations = static_cast<std::size_t>(
+    choose_parameter(get_parameter(np, internal_np::number_of_refinement_iterations), std::size_t(2)));
+  const double radius = choose_parameter(get_parameter(np, internal_np::refinement_radius), 0.07);
+  const Geodesic_samples& samples = sa.features().samples;
+  const std::size_t nk = (std::min)(
+    static_cast<std::size_t>(
+      choose_parameter(get_parameter(np, internal_np::number_of_refinement_landmarks), std::size_t(256))),
+    samples.samples.size());
+  if (iterations == 0 || nk < 3)
+    return;
+  if (!(radius > 0.0))
+    throw std::invalid_argument("refinement_radius must be positive");
+  const TriangleMesh& wb = b.mesh();
+  const Indexed_triangle_mesh connectivity(wb);
+  const auto vim = CGAL::get_initialized_vertex_index_map(wb);
+  std::vector<Point> points(connectivity.neighbours.size());
+  for (auto v : vertices(wb))
+    points[get(vim, v)] = get(CGAL::vertex_point, wb, v);
+  // each descent starts at the corner nearest to the blended point's projection onto the
+  // target: the nearest vertex of a point averaged off the surface may be across a thin part
+  std::vector<std::size_t> images(blended.size());
+  {
+    using VPM = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type;
+    CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VPM>>> tree;
+    CGAL::Polygon_mesh_processing::build_AABB_tree(wb, tree);
+    tree.accelerate_distance_queries(); // built now: the parallel queries only read it
+    tbb::parallel_for(std::size_t(0), blended.size(), [&](std::size_t v) {
+      const auto loc = CGAL::Polygon_mesh_processing::locate_with_AABB_tree(
+        Point(blended[v][0], blended[v][1], blended[v][2]), tree, wb);
+      const auto h = halfedge(loc.first, wb);
+      const int c = int(std::max_element(loc.second.begin(), loc.second.end()) - loc.second.begin());
+      images[v] = get(vim, c == 0 ? source(h, wb) : (c == 1 ? target(h, wb) : target(next(h, wb), wb)));
+    });
+  }
+  const std::vector<double> weights(nk, 1.0);
+  const double source_scale = 1.0 / std::sqrt(sa.area()), target_scale = 1.0 / std::sqrt(sb.area());
+  std::vector<Refined_image> refined;
+  for (std::size_t it = 0; it < iterations; ++it) {
+    std::vector<std::size_t> landmark_images(nk);
+    for (std::size_t k = 0; k < nk; ++k)
+      landmark_images[k] = images[samples.samples[k]];
+    const std::vector<std::vector<double>> fields = sb.solver().distances_from_many_indices(landmark_images);
+    refined = refine_by_landmarks(samples.distances, source_scale, fields, target_scale, weights, connectivity, radius,
+                                  images);
+  }
+  for (std::size_t v = 0; v < blended.size(); ++v) {
+    Point3 p{{0.0, 0.0, 0.0}};
+    const std::array<std::size_t, 3>& f = connectivity.face_corners[refined[v].face];
+    for (int c = 0; c < 3; ++c) {
+      const Point& q = points[f[c]];
+      p[0] += refined[v].weights[c] * CGAL::to_double(q.x());
+      p[1] += refined[v].weights[c] * CGAL::to_double(q.y());
+      p[2] += refined[v].weights[c] * CGAL::to_double(q.z());
+    }
+    blended[v] = p;
+  }
+}
+
 template <class TriangleMesh, class NamedParameters>
 void blend_to_input(const std::vector<Conformal_map<TriangleMesh>>& maps, const Work_mesh<TriangleMesh>& a,
                     const Conformal_surface<TriangleMesh>& sa, const Work_mesh<TriangleMesh>& b,
-                    double target_area, const NamedParameters& np, Blended_map<TriangleMesh>& out,
-                    const std::vector<std::vector<float>>* masks = nullptr)
+                    const Conformal_surface<TriangleMesh>& sb, const NamedParameters& np,
+                    Blended_map<TriangleMesh>& out, const std::vector<std::vector<float>>* masks = nullptr)
 {
+  const double target_area = sb.area();
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   using Point = typename Work_mesh<TriangleMesh>::Point;
@@ -135,6 +227,9 @@ void blend_to_input(const std::vector<Conformal_map<TriangleMesh>>& maps, const 
   }
   out.mean_confidence = asum > 0.0 ? csum / asum : 0.0;
   out.timings.emplace_back("blend", timer.time());
+  timer.reset();
+  refine_blended_points(sa, b, sb, np, blended);
+  out.timings.emplace_back("refinement", timer.time());
   timer.reset();
 
   // input vertices of a: interpolate the blended points in their work face, project onto b's
@@ -268,7 +363,12 @@ std::vector<std::size_t> best_covering_set(const std::vector<Evaluated_map>& eva
 /// agree with the set where both are confident; the set of best coverage less isometric
 /// distortion (the mean change of geodesic distances between samples, over sqrt(area)) is
 /// blended with
-/// per-point confidence weights around the weighted mode of the images. The result is carried to the input vertices of the first
+/// per-point confidence weights around the weighted mode of the images. The blend is then
+/// refined by geodesic landmarks (`number_of_refinement_iterations` rounds): each vertex moves,
+/// by a descent from its image, to the target point whose geodesic distances to the images of
+/// the source's farthest-point samples best match its own distances to them, nearby samples
+/// weighted most (a Gaussian of radius `refinement_radius`); this sharpens a map that is right at
+/// the scale of limbs, and assumes the surfaces nearly isometric. The result is carried to the input vertices of the first
 /// surface, each mapped to a point of the second input surface.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph`
@@ -312,6 +412,22 @@ std::vector<std::size_t> best_covering_set(const std::vector<Evaluated_map>& eva
 ///     \cgalParamDescription{rounds of neighbour averaging of each map's confidence before blending}
 ///     \cgalParamType{`std::size_t`}
 ///     \cgalParamDefault{10}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_refinement_iterations}
+///     \cgalParamDescription{rounds of refinement of the blend by geodesic landmarks (0: none)}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{2}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_refinement_landmarks}
+///     \cgalParamDescription{the number of farthest-point samples of the source used as landmarks}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{256}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{refinement_radius}
+///     \cgalParamDescription{geodesic radius (fraction of sqrt(area) of the source) of a landmark's
+///       Gaussian weight in the refinement}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.07}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
@@ -407,7 +523,7 @@ Blended_map<TriangleMesh> blended_intrinsic_map(const Work_mesh<TriangleMesh>& a
     out.blended_triplets.push_back(triplets[k]);
     out.blended_confidences.push_back(mean[k]);
   }
-  internal::blend_to_input(chosen, a, sa, b, sb.area(), np, out);
+  internal::blend_to_input(chosen, a, sa, b, sb, np, out);
   return out;
 }
 
@@ -446,7 +562,9 @@ Blended_map<TriangleMesh> blended_intrinsic_map(const TriangleMesh& tm1, const T
 /// \param sb the conformal analysis of `b.mesh()`
 /// \param triplets the triplets of corresponding work-mesh vertices
 /// \param np optional named parameters: `maximum_number_of_blended_maps` (default 25),
-///   `confidence_smoothing_iterations` (default 10), see `blended_intrinsic_map()`
+///   `confidence_smoothing_iterations` (default 10), the refinement's
+///   `number_of_refinement_iterations` (default 2), `number_of_refinement_landmarks` (default 256)
+///   and `refinement_radius` (default 0.07), see `blended_intrinsic_map()`
 /// \throws std::invalid_argument when no triplet defines a map
 /// \returns the dense map, with the triplets blended and their confidences
 template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
@@ -491,7 +609,7 @@ Blended_map<TriangleMesh> blend_triplet_maps(const Work_mesh<TriangleMesh>& a,
     out.blended_confidences.push_back(mean[k]);
   }
   out.timings.emplace_back("confidence", timer.time());
-  internal::blend_to_input(chosen, a, sa, b, sb.area(), np, out);
+  internal::blend_to_input(chosen, a, sa, b, sb, np, out);
   return out;
 }
 

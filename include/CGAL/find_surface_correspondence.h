@@ -449,7 +449,9 @@ Axis_alignment align_symmetry_axes_through_landmarks(const Surface_analysis<Tria
 /// \param alignment the alignment of an axis of `a` with an axis of `b`
 ///   (`align_symmetry_axes()` on their descriptors)
 /// \param np optional named parameters among the ones listed below, and those of
-///   `blend_triplet_maps()` (`maximum_number_of_blended_maps`, `confidence_smoothing_iterations`)
+///   `blend_triplet_maps()` (`maximum_number_of_blended_maps`, `confidence_smoothing_iterations`,
+///   and the refinement: `number_of_refinement_iterations`, `number_of_refinement_landmarks`,
+///   `refinement_radius`)
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{feature_persistence}
 ///     \cgalParamDescription{smallest persistence of a feature point, as a fraction of sqrt(area)}
@@ -689,8 +691,8 @@ extrapolate_correspondences(const Surface_analysis<TriangleMesh>& a, const Surfa
   }
   out.timings.emplace_back("covering set", timer.time());
   Blended_map<TriangleMesh> blended(a.input_mesh(), b.input_mesh());
-  internal::blend_to_input(chosen, a.work_mesh(), a.conformal_surface(), b.work_mesh(), b.conformal_surface().area(),
-                           np, blended, &masks);
+  internal::blend_to_input(chosen, a.work_mesh(), a.conformal_surface(), b.work_mesh(), b.conformal_surface(), np,
+                           blended, &masks);
   out.map = blended.map;
   out.confidence = blended.mean_confidence;
   out.symmetry_axis_confidence = blended.mean_confidence;

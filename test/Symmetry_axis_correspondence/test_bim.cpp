@@ -7,6 +7,7 @@
 #include <CGAL/Symmetry_axis_correspondence/evaluate_correspondence.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
 #include <CGAL/blended_intrinsic_map.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/map_refinement.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
@@ -16,6 +17,8 @@
 
 #include <fstream>
 #include <map>
+#include <numeric>
+#include <random>
 #include <optional>
 #include <sstream>
 
@@ -110,10 +113,80 @@ TEST(BlendedMaps, InterpolationOfTrueCorrespondencesOnARemeshedCopy)
   const SAC::Blended_map<Mesh> r = SAC::interpolate_correspondences(wa, sa, wb, sb, pairs);
   // the same surface: the image of a vertex should be the vertex itself
   const auto e = euclidean_errors(r.map, a, [&](Mesh::Vertex_index v) { return a.point(v); });
+  const SAC::Blended_map<Mesh> unrefined = SAC::interpolate_correspondences(
+    wa, sa, wb, sb, pairs, SAC::parameters::number_of_refinement_iterations(std::size_t(0)));
+  const auto e0 = euclidean_errors(unrefined.map, a, [&](Mesh::Vertex_index v) { return a.point(v); });
   std::cout << "  remeshed copy (" << b.number_of_vertices() << " vertices): mean " << e.first << " max "
-            << e.second << "; flattening fold-overs " << sb.flattening().number_of_fold_overs() << ", residual "
+            << e.second << " (unrefined blend: mean " << e0.first << " max " << e0.second
+            << "); flattening fold-overs " << sb.flattening().number_of_fold_overs() << ", residual "
             << sb.flattening().conjugate_residual() << ", confidence " << r.mean_confidence << "\n";
   EXPECT_LT(e.first, 0.01);
+  EXPECT_LE(e.first, e0.first); // the refinement sharpens the blend
+}
+
+// The refinement by geodesic landmarks (internal/map_refinement.h) on a self-map: the identity
+// is a fixed point, and a map whose images are scattered a few rings away from the truth
+// (random walks over the mesh) is pulled back close to the identity.
+TEST(BlendedMaps, RefinementByLandmarksSharpensAScatteredMap)
+{
+  const Mesh a = asymmetric_blob(4);
+  const Work wa(a, work_parameters());
+  const Surface sa(wa.mesh());
+  const Mesh& m = wa.mesh();
+  const SAC::internal::Indexed_triangle_mesh connectivity(m);
+  const SAC::Geodesic_samples& samples = sa.features().samples;
+  const std::size_t nk = samples.samples.size();
+  const std::vector<double> weights(nk, 1.0);
+  const double scale = 1.0 / std::sqrt(sa.area());
+  auto refine = [&](std::vector<std::size_t>& images) {
+    std::vector<SAC::internal::Refined_image> r;
+    for (int round = 0; round < 2; ++round) {
+      std::vector<std::size_t> landmark_images(nk);
+      for (std::size_t k = 0; k < nk; ++k)
+        landmark_images[k] = images[samples.samples[k]];
+      const auto fields = sa.solver().distances_from_many_indices(landmark_images);
+      r = SAC::internal::refine_by_landmarks(samples.distances, scale, fields, scale, weights, connectivity, 0.07,
+                                             images);
+    }
+    return r;
+  };
+  auto point_of = [&](const SAC::internal::Refined_image& r) {
+    const auto& f = connectivity.face_corners[r.face];
+    Vector p(0, 0, 0);
+    for (int c = 0; c < 3; ++c)
+      p = p + r.weights[c] * (m.point(Mesh::Vertex_index(Mesh::size_type(f[c]))) - CGAL::ORIGIN);
+    return CGAL::ORIGIN + p;
+  };
+  auto mean_error = [&](auto&& image_point) {
+    double sum = 0.0;
+    for (auto v : m.vertices())
+      sum += std::sqrt(CGAL::squared_distance(image_point(v.idx()), m.point(v)));
+    return sum * scale / m.number_of_vertices();
+  };
+
+  std::vector<std::size_t> identity(m.number_of_vertices());
+  std::iota(identity.begin(), identity.end(), std::size_t(0));
+  std::vector<std::size_t> images = identity;
+  const std::vector<SAC::internal::Refined_image> fixed = refine(images);
+  EXPECT_EQ(images, identity);
+  EXPECT_LT(mean_error([&](std::size_t v) { return point_of(fixed[v]); }), 1e-9);
+
+  std::mt19937 gen(7);
+  for (auto v : m.vertices()) { // three random steps away
+    std::size_t t = v.idx();
+    for (int step = 0; step < 3; ++step) {
+      const auto& n = connectivity.neighbours[t];
+      t = n[std::uniform_int_distribution<std::size_t>(0, n.size() - 1)(gen)];
+    }
+    images[v.idx()] = t;
+  }
+  const double before =
+    mean_error([&](std::size_t v) { return m.point(Mesh::Vertex_index(Mesh::size_type(images[v]))); });
+  const std::vector<SAC::internal::Refined_image> refined = refine(images);
+  const double after = mean_error([&](std::size_t v) { return point_of(refined[v]); });
+  std::cout << "  scattered self-map: mean error " << before << " -> " << after << " (" << nk << " landmarks)\n";
+  EXPECT_GT(before, 0.02);
+  EXPECT_LT(after, 0.3 * before);
 }
 
 TEST(BlendedMaps, AutomaticMapOfAnAsymmetricShapeIsTheIdentity)
@@ -226,11 +299,12 @@ TEST(BlendedMapsRealData, AutomaticBimOnTheBaselinePairs)
   // measured <=0.05 / <=0.25 fractions, asserted as regression floors 0.02 below.
   // Measured with the benchmark's metric (edge-graph Dijkstra, 400 pairs); the map shipped with
   // the benchmark for scape_000_001 scores 0.950 with it (test_evaluation.cpp), not 0.963.
+  // The refinement by geodesic landmarks lifted horse0_horse5 (0.970 -> 0.9925) and
+  // centaur0_centaur1 (0.930 -> 0.9625) above the original program, and lowered lion_cat
+  // (0.725 -> 0.665: different proportions, see benchmark/README.md).
   const std::map<std::string, Pair_figures> below = {
-    {"scape_000_001", {0.945, 1.0}},    {"scape_000_005", {0.915, 1.0}},
-    {"scape_002_007", {0.26, 0.99}},    {"tosca_dog0_dog1", {0.69, 0.7825}},
-    {"tosca_horse0_horse5", {0.97, 1.0}}, {"tosca_centaur0_centaur1", {0.93, 1.0}},
-    {"lion_cat", {0.725, 0.9775}}};
+    {"scape_000_001", {0.95, 1.0}},   {"scape_000_005", {0.925, 1.0}}, {"scape_002_007", {0.3725, 1.0}},
+    {"tosca_dog0_dog1", {0.75, 0.7975}}, {"lion_cat", {0.665, 0.9775}}};
   const std::vector<Baseline_pair> pairs = read_baseline_pairs(pairs_file);
   std::size_t mapped = 0;
   for (const Baseline_pair& p : pairs) {

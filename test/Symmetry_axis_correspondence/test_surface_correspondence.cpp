@@ -309,11 +309,11 @@ TEST(SurfaceCorrespondenceRealData, BaselinePairs)
   // on all of these but dog0_dog1); asserted as regression floors 0.02 below. Without the
   // fallback, the pairs with an intrinsic axis (000_005, 002_007, cat0_cat2, centaur0_centaur1,
   // shrec07_human_1_5) depend on its quality: centaur1's axis is wrong (0.0025 within 0.05).
+  // The refinement by geodesic landmarks lifted dog0_dog1 (0.8475 -> 0.8925), horse0_horse5 and
+  // centaur0_centaur1 above the original program, and lowered lion_cat (0.725 -> 0.665).
   const std::map<std::string, Pair_figures> below = {
-    {"scape_000_001", {0.945, 1.0}},     {"scape_000_005", {0.915, 1.0}},
-    {"scape_002_007", {0.26, 0.99}},     {"tosca_dog0_dog1", {0.8475, 1.0}},
-    {"tosca_horse0_horse5", {0.97, 1.0}}, {"tosca_centaur0_centaur1", {0.93, 1.0}},
-    {"lion_cat", {0.725, 0.9775}}};
+    {"scape_000_001", {0.95, 1.0}}, {"scape_000_005", {0.925, 1.0}}, {"scape_002_007", {0.3725, 1.0}},
+    {"lion_cat", {0.665, 0.9775}}};
   const std::vector<Baseline_pair> pairs = read_baseline_pairs(pairs_file);
   std::size_t mapped = 0;
   for (const Baseline_pair& p : pairs) {

@@ -164,6 +164,15 @@ struct Progress
   }
 };
 
+// --refinement N: rounds of refinement of the blended map by geodesic landmarks (0: none)
+inline std::size_t refinement_iterations(const Arguments& args)
+{
+  const long n = args.get_integer("refinement", 2);
+  if (n < 0)
+    throw Usage_error("--refinement must be 0 or more");
+  return std::size_t(n);
+}
+
 inline int run_map_bim(const std::string& file_a, const std::string& file_b, const Mesh& mesh_a,
                        const SAC::Input_report& report_a, const Mesh& mesh_b, const SAC::Input_report& report_b,
                        const Arguments& args, const std::filesystem::path& out_dir, long target,
@@ -190,7 +199,8 @@ inline int run_map_bim(const std::string& file_a, const std::string& file_b, con
   progress("blended intrinsic maps");
   const SAC::Blended_map<Mesh> result = SAC::blended_intrinsic_map(
     work_a, surface_a, work_b, surface_b,
-    SAC::parameters::maximum_number_of_candidate_maps(std::size_t(candidates)));
+    SAC::parameters::maximum_number_of_candidate_maps(
+      std::size_t(candidates), SAC::parameters::number_of_refinement_iterations(refinement_iterations(args))));
   for (const auto& t : result.timings)
     timings.push_back(t);
   timer.reset();
@@ -281,7 +291,9 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
     a, b,
     SAC::parameters::blended_intrinsic_map_fallback(
       !args.has("no-fallback"),
-      SAC::parameters::axis_landmarks(axis_pairs, SAC::parameters::given_feature_pairs(feature_pairs))));
+      SAC::parameters::axis_landmarks(
+        axis_pairs, SAC::parameters::given_feature_pairs(
+                      feature_pairs, SAC::parameters::number_of_refinement_iterations(refinement_iterations(args))))));
   const bool from_bim = result.method == SAC::Correspondence_method::blended_intrinsic_maps;
   timings.insert(timings.end(), result.timings.begin(), result.timings.end());
   timer.reset();
@@ -390,11 +402,11 @@ inline int run_map(const std::vector<std::string>& argv)
   using namespace map_detail;
   const Arguments args(argv, {"quiet", "png", "no-fallback"},
                        {"out", "method", "vertices", "candidates", "wrap", "size", "view", "up", "axis-pairs",
-                        "feature-pairs"});
+                        "feature-pairs", "refinement"});
   if (args.positional().size() != 2)
     throw Usage_error("usage: symaxis map A B [--method symaxis|bim] [--out DIR] [--vertices N] [--candidates N] "
                       "[--wrap always|auto|never] [--no-fallback] [--axis-pairs FILE] [--feature-pairs FILE] "
-                      "[--quiet] [--png [--size WxH]]");
+                      "[--refinement N] [--quiet] [--png [--size WxH]]");
   for (const char* option : {"no-fallback", "axis-pairs", "feature-pairs"})
     if (args.has(option) && args.get("method", "symaxis") != "symaxis")
       throw Usage_error(std::string("--") + option + " is an option of --method symaxis");
@@ -409,6 +421,7 @@ inline int run_map(const std::vector<std::string>& argv)
   if (target < 4)
     throw Usage_error("--vertices must be at least 4");
   wrap_mode(args); // validates --wrap before the long steps
+  refinement_iterations(args);
   const std::string stem_a = std::filesystem::path(file_a).stem().string();
   const std::string stem_b = std::filesystem::path(file_b).stem().string();
   const std::filesystem::path out_dir = args.get("out", stem_a + "_to_" + stem_b);

@@ -1,0 +1,255 @@
+// Copyright (c) 2026 The Symmetry_axis_correspondence authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_MAP_REFINEMENT_H
+#define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_MAP_REFINEMENT_H
+
+// Refinement of a dense map by geodesic landmarks. A blend of conformal maps is right at the
+// scale of limbs but a few percent of sqrt(area) off where the blended maps disagree and where
+// the conformal factor is large. Each source vertex moves, from its image, to the target point
+// whose geodesic distances to the images of landmarks (farthest-point samples of the source)
+// best match its own distances to the landmarks, nearby landmarks weighted most. The search is
+// a descent over the target's vertices from the current image, then the best point of the faces
+// around the vertex reached: a limb mapped onto the wrong limb stays there, a smeared map is
+// sharpened.
+
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Symmetry_axis_correspondence {
+namespace internal {
+
+// The target's connectivity by index, as the refinement walks it.
+struct Indexed_triangle_mesh
+{
+  std::vector<std::array<std::size_t, 3>> face_corners;  // corners of each face
+  std::vector<std::vector<std::size_t>> neighbours;      // vertices adjacent to each vertex
+  std::vector<std::vector<std::size_t>> incident_faces;  // faces around each vertex
+
+  template <class TriangleMesh>
+  explicit Indexed_triangle_mesh(const TriangleMesh& tm)
+  {
+    const auto vim = CGAL::get_initialized_vertex_index_map(tm);
+    const std::size_t nv = static_cast<std::size_t>(std::distance(vertices(tm).begin(), vertices(tm).end()));
+    neighbours.resize(nv);
+    incident_faces.resize(nv);
+    for (auto h : halfedges(tm))
+      neighbours[get(vim, source(h, tm))].push_back(get(vim, target(h, tm)));
+    for (auto& n : neighbours) {
+      std::sort(n.begin(), n.end());
+      n.erase(std::unique(n.begin(), n.end()), n.end());
+    }
+    for (auto f : faces(tm)) {
+      const auto h = halfedge(f, tm);
+      const std::array<std::size_t, 3> c{{get(vim, source(h, tm)), get(vim, target(h, tm)),
+                                          get(vim, target(next(h, tm), tm))}};
+      for (std::size_t v : c)
+        incident_faces[v].push_back(face_corners.size());
+      face_corners.push_back(c);
+    }
+  }
+};
+
+// A refined image: the target vertex the descent reached and the best point of a face around
+// it (barycentric weights of the corners `face_corners[face]`).
+struct Refined_image
+{
+  std::size_t vertex = 0;
+  std::size_t face = 0;
+  std::array<double, 3> weights{{1.0, 0.0, 0.0}};
+};
+
+// The landmarks seen from one source vertex: its normalised distances and weights, landmarks of
+// negligible weight left out.
+class Landmark_cost
+{
+public:
+  // `fields[k][t]` times `scale`: normalised distance from landmark k's image to target vertex t
+  Landmark_cost(const std::vector<std::vector<double>>& fields, double scale) : m_fields(fields), m_scale(scale) {}
+
+  void set_source(const std::vector<std::size_t>& landmarks, const std::vector<double>& distances,
+                  const std::vector<double>& weights)
+  {
+    m_k = landmarks;
+    m_x = distances;
+    m_w = weights;
+  }
+
+  double at_vertex(std::size_t t) const
+  {
+    double c = 0.0;
+    for (std::size_t i = 0; i < m_k.size(); ++i) {
+      const double r = m_x[i] - m_scale * m_fields[m_k[i]][t];
+      c += m_w[i] * r * r;
+    }
+    return c;
+  }
+
+  // The best point of triangle t with distances interpolated linearly over it: weighted least
+  // squares over the barycentric coordinates, on the triangle's edges when the free optimum is
+  // outside it. Returns the cost; `b` receives the weights of t[0], t[1], t[2].
+  double in_triangle(const std::array<std::size_t, 3>& t, std::array<double, 3>& b) const
+  {
+    // residual r_i(b1, b2) = (x_i - D0) - b1 (D1 - D0) - b2 (D2 - D0)
+    double a11 = 0.0, a12 = 0.0, a22 = 0.0, r1 = 0.0, r2 = 0.0;
+    for (std::size_t i = 0; i < m_k.size(); ++i) {
+      const std::vector<double>& f = m_fields[m_k[i]];
+      const double d0 = m_scale * f[t[0]];
+      const double e1 = m_scale * f[t[1]] - d0, e2 = m_scale * f[t[2]] - d0, r = m_x[i] - d0;
+      a11 += m_w[i] * e1 * e1;
+      a12 += m_w[i] * e1 * e2;
+      a22 += m_w[i] * e2 * e2;
+      r1 += m_w[i] * e1 * r;
+      r2 += m_w[i] * e2 * r;
+    }
+    const double det = a11 * a22 - a12 * a12;
+    if (det > 1e-12 * a11 * a22) {
+      const double b1 = (a22 * r1 - a12 * r2) / det, b2 = (a11 * r2 - a12 * r1) / det;
+      if (b1 >= 0.0 && b2 >= 0.0 && b1 + b2 <= 1.0) {
+        b = {{1.0 - b1 - b2, b1, b2}};
+        return cost_at(t, b);
+      }
+    }
+    double best = std::numeric_limits<double>::infinity();
+    auto clamp01 = [](double s) { return (std::min)(1.0, (std::max)(0.0, s)); };
+    auto try_weights = [&](const std::array<double, 3>& w) {
+      const double c = cost_at(t, w);
+      if (c < best) {
+        best = c;
+        b = w;
+      }
+    };
+    try_weights({{1.0, 0.0, 0.0}});
+    if (a11 > 0.0) { // edge t0-t1
+      const double s = clamp01(r1 / a11);
+      try_weights({{1.0 - s, s, 0.0}});
+    }
+    if (a22 > 0.0) { // edge t0-t2
+      const double s = clamp01(r2 / a22);
+      try_weights({{1.0 - s, 0.0, s}});
+    }
+    // edge t1-t2: b1 = s, b2 = 1 - s, r = (x - D2) - s (D1 - D2)
+    double num = 0.0, den = 0.0;
+    for (std::size_t i = 0; i < m_k.size(); ++i) {
+      const std::vector<double>& f = m_fields[m_k[i]];
+      const double e = m_scale * (f[t[1]] - f[t[2]]);
+      num += m_w[i] * e * (m_x[i] - m_scale * f[t[2]]);
+      den += m_w[i] * e * e;
+    }
+    if (den > 0.0) {
+      const double s = clamp01(num / den);
+      try_weights({{0.0, s, 1.0 - s}});
+    }
+    return best;
+  }
+
+private:
+  double cost_at(const std::array<std::size_t, 3>& t, const std::array<double, 3>& b) const
+  {
+    double c = 0.0;
+    for (std::size_t i = 0; i < m_k.size(); ++i) {
+      const std::vector<double>& f = m_fields[m_k[i]];
+      const double d = m_scale * (b[0] * f[t[0]] + b[1] * f[t[1]] + b[2] * f[t[2]]);
+      c += m_w[i] * (m_x[i] - d) * (m_x[i] - d);
+    }
+    return c;
+  }
+
+  const std::vector<std::vector<double>>& m_fields;
+  double m_scale;
+  std::vector<std::size_t> m_k;
+  std::vector<double> m_x, m_w;
+};
+
+// One round of refinement, with the first `landmark_weights.size()` fields of each set as the
+// landmarks. `source_fields[k]` is the distance field of source landmark k over the source's
+// vertices, `target_fields[k]` that of its image over the target's; `source_scale`
+// and `target_scale` normalise them (1 / sqrt(area)). Landmark k weighs
+// `landmark_weights[k]` exp(-x^2 / (2 radius^2)) at a source vertex at normalised distance x
+// from it (weights below 1e-4 of that vertex's largest are left out). `images` holds one target
+// vertex per source vertex, the start of each descent, and receives the vertex reached. Each
+// vertex is refined independently: the result does not depend on the number of threads.
+inline std::vector<Refined_image>
+refine_by_landmarks(const std::vector<std::vector<double>>& source_fields, double source_scale,
+                    const std::vector<std::vector<double>>& target_fields, double target_scale,
+                    const std::vector<double>& landmark_weights, const Indexed_triangle_mesh& target,
+                    double radius, std::vector<std::size_t>& images)
+{
+  const std::size_t nk = landmark_weights.size();
+  const std::size_t nv = images.size();
+  std::vector<Refined_image> out(nv);
+  tbb::parallel_for(std::size_t(0), nv, [&](std::size_t v) {
+    Landmark_cost cost(target_fields, target_scale);
+    std::vector<std::size_t> ks;
+    std::vector<double> xs, ws;
+    double top = 0.0;
+    for (std::size_t k = 0; k < nk; ++k) {
+      const double x = source_scale * source_fields[k][v];
+      top = (std::max)(top, landmark_weights[k] * std::exp(-x * x / (2.0 * radius * radius)));
+    }
+    for (std::size_t k = 0; k < nk; ++k) {
+      const double x = source_scale * source_fields[k][v];
+      const double w = landmark_weights[k] * std::exp(-x * x / (2.0 * radius * radius));
+      if (w > 1e-4 * top) {
+        ks.push_back(k);
+        xs.push_back(x);
+        ws.push_back(w);
+      }
+    }
+    Refined_image r;
+    r.vertex = images[v];
+    if (ks.size() < 3) { // too few landmarks to place the point: keep the image
+      r.face = target.incident_faces[r.vertex].front();
+      const auto& f = target.face_corners[r.face];
+      for (int c = 0; c < 3; ++c)
+        r.weights[c] = f[c] == r.vertex ? 1.0 : 0.0;
+      out[v] = r;
+      return;
+    }
+    cost.set_source(ks, xs, ws);
+    std::size_t t = images[v];
+    double c = cost.at_vertex(t);
+    for (;;) { // the cost strictly decreases: the descent ends
+      std::size_t best = t;
+      for (std::size_t u : target.neighbours[t]) {
+        const double cu = cost.at_vertex(u);
+        if (cu < c) {
+          c = cu;
+          best = u;
+        }
+      }
+      if (best == t)
+        break;
+      t = best;
+    }
+    images[v] = t;
+    r.vertex = t;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t f : target.incident_faces[t]) {
+      std::array<double, 3> b;
+      const double cf = cost.in_triangle(target.face_corners[f], b);
+      if (cf < best) {
+        best = cf;
+        r.face = f;
+        r.weights = b;
+      }
+    }
+    out[v] = r;
+  });
+  return out;
+}
+
+} // namespace internal
+} // namespace Symmetry_axis_correspondence
+} // namespace CGAL
+
+#endif // CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_MAP_REFINEMENT_H
