@@ -155,15 +155,27 @@ Wrap_report wrap_genus_zero_impl(Wrap_input<K>& in, TriangleMesh& wrap, const NP
   if (in.triangles.empty() || !(in.area > 0))
     throw Input_error("", Input_problem::zero_area, "the surface to wrap has no area");
   report.bounding_box_diagonal = in.diagonal;
-  const std::vector<typename K::Point_3> samples = surface_samples(in, 20000);
+  const Surface_samples<K> samples = surface_samples(in, 20000);
   report.timings.emplace_back("input tree and samples", timer.time());
   timer.reset();
 
   Mesh best;
   double best_distance = -1;
-  std::vector<double> best_distances;
   Reachability reach;
+  // samples the outside reaches (all when the shrink-wrap's grid was not built)
+  std::vector<char> visible;
+  auto flag_visible = [&]() {
+    if (!visible.empty())
+      return;
+    visible.assign(samples.points.size(), 1);
+    if (!reach.reached.empty())
+      tbb::parallel_for(std::size_t(0), samples.points.size(), [&](std::size_t i) {
+        visible[i] = reach.near_outside(samples.points[i]) ? 1 : 0;
+      });
+  };
   auto consider = [&](Mesh& m, Wrap_method how, double parameter, double seconds) {
+    CGAL::Real_timer mt;
+    mt.start();
     Wrap_candidate c;
     c.method = how;
     c.parameter = parameter;
@@ -173,18 +185,18 @@ Wrap_report wrap_genus_zero_impl(Wrap_input<K>& in, TriangleMesh& wrap, const NP
     c.euler_characteristic = mc.euler_characteristic;
     c.genus = mc.genus;
     c.valid = mc.is_closed_genus_zero_manifold() &&
-              !PMP::does_self_intersect<CGAL::Parallel_if_available_tag>(m);
-    std::vector<double> d = distances_to_mesh<K>(samples, m);
-    c.distance = 0;
-    for (double x : d)
-      c.distance = (std::max)(c.distance, x);
+              !PMP::does_self_intersect<CGAL::Sequential_tag>(m);
+    flag_visible();
+    const std::pair<double, double> fit = sample_fit(in, samples, visible, m);
+    c.distance = fit.first;
     report.candidates.push_back(c);
     if (c.valid && (best_distance < 0 || c.distance < best_distance)) {
       best_distance = c.distance;
-      best_distances.swap(d);
+      report.visible_distance = fit.second;
       best = std::move(m);
       report.method = how;
     }
+    report.timings.emplace_back(std::string("measuring the ") + to_string(how), mt.time());
   };
   if (method != Wrap_method::alpha_wrap) {
     CGAL::Real_timer t;
@@ -231,15 +243,11 @@ Wrap_report wrap_genus_zero_impl(Wrap_input<K>& in, TriangleMesh& wrap, const NP
   report.self_intersecting = false;
   report.distance = best_distance;
   {
-    const std::vector<double>& d = best_distances;
     std::size_t enclosed = 0;
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-      if (!reach.reached.empty() && !reach.near_outside(samples[i]))
-        ++enclosed;
-      else
-        report.visible_distance = (std::max)(report.visible_distance, d[i]);
-    }
-    report.enclosed_fraction = samples.empty() ? 0 : double(enclosed) / double(samples.size());
+    for (char v : visible)
+      enclosed += v ? 0 : 1;
+    report.enclosed_fraction =
+      visible.empty() ? 0 : double(enclosed) / double(visible.size());
   }
   clear(wrap);
   CGAL::copy_face_graph(best, wrap);
@@ -262,8 +270,9 @@ Wrap_report wrap_genus_zero_impl(Wrap_input<K>& in, TriangleMesh& wrap, const NP
 ///   across the input's own handles. Its boundary is smoothed, remeshed
 ///   (`CGAL::Polygon_mesh_processing::isotropic_remeshing()`) to about `number_of_work_vertices`
 ///   vertices, and flowed toward the closest points of the input (each step moves a vertex by at
-///   most half its mean edge length, and a step creating a self-intersection is undone and ends
-///   the flow); topology never changes.
+///   most half its mean edge length; where a step makes the surface intersect itself, the
+///   vertices around the faces involved are put back, and if a few such passes do not clear it
+///   the whole step is undone and ends the flow); topology never changes.
 /// - CGAL's `alpha_wrap_3()` with alpha = 1/5, 1/10, 1/20, 1/40 of the bounding-box
 ///   diagonal (offset alpha/30), in that order until a result is not a connected genus-zero
 ///   manifold (V - E + F = 2); the last one that was is kept, remeshed likewise.

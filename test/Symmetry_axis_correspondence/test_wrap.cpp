@@ -7,12 +7,19 @@
 #include <CGAL/extract_symmetry_axes.h>
 #include <CGAL/wrap_genus_zero.h>
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Random.h>
 #include <CGAL/Real_timer.h>
 
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <limits>
+#include <set>
 
 namespace {
 
@@ -175,6 +182,110 @@ TEST(Wrap, RejectsInputWithoutArea)
   std::vector<Triangle> t = {{0, 1, 2}};
   Mesh wrap;
   EXPECT_THROW(SAC::wrap_genus_zero(p, t, wrap), SAC::Input_error);
+}
+
+// The internals the wrap's speed rests on give what the slower, plainer computations give.
+TEST(WrapInternals, BvhFindsTheClosestTriangle)
+{
+  std::vector<Point> p;
+  std::vector<Triangle> t;
+  torus_soup(24, 12, 2.0, 0.5, p, t);
+  icosphere_soup(2, 0.7, Vector(1.5, 0.0, 0.3), p, t); // overlapping the torus
+  std::vector<double> coords;
+  std::vector<Kernel::Triangle_3> tris;
+  for (const Triangle& f : t) {
+    tris.emplace_back(p[f[0]], p[f[1]], p[f[2]]);
+    for (std::size_t i : f)
+      coords.insert(coords.end(), {p[i].x(), p[i].y(), p[i].z()});
+  }
+  SAC::internal::Triangle_bvh bvh;
+  bvh.build(coords);
+  CGAL::Random rng(7);
+  for (int k = 0; k < 2000; ++k) {
+    const double x[3] = {rng.get_double(-3.5, 3.5), rng.get_double(-3.5, 3.5), rng.get_double(-1.5, 1.5)};
+    const Point px(x[0], x[1], x[2]);
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& tr : tris)
+      best = std::min(best, CGAL::squared_distance(px, tr));
+    // with and without a start triangle
+    const std::size_t hint = k % 2 == 0 ? SAC::internal::Triangle_bvh::none : std::size_t(k) % tris.size();
+    double sq, q[3];
+    const std::size_t found = bvh.closest(x, sq, q, hint);
+    ASSERT_LT(found, tris.size());
+    EXPECT_NEAR(sq, best, 1e-12 * (1.0 + best)) << "query " << k;
+    const Point pq(q[0], q[1], q[2]);
+    EXPECT_NEAR(CGAL::squared_distance(px, pq), sq, 1e-12 * (1.0 + sq)) << "query " << k;
+    EXPECT_LT(CGAL::squared_distance(pq, tris[found]), 1e-20) << "query " << k;
+  }
+}
+
+TEST(WrapInternals, FitEqualsTheDistanceOfEverySample)
+{
+  std::vector<Point> p;
+  std::vector<Triangle> t;
+  chair_soup(p, t);
+  SAC::internal::Wrap_input<Kernel> in;
+  in.points = p;
+  for (const Triangle& f : t)
+    in.faces.push_back({f[0], f[1], f[2]});
+  in.build();
+  const SAC::internal::Surface_samples<Kernel> samples = SAC::internal::surface_samples(in, 20000);
+  std::vector<char> visible(samples.points.size());
+  for (std::size_t i = 0; i < visible.size(); ++i)
+    visible[i] = (i % 3 != 0) ? 1 : 0;
+  // a sphere around the chair, and the chair's shrink-wrap
+  Mesh sphere = icosphere(3, 0.9);
+  for (auto v : sphere.vertices())
+    sphere.point(v) = sphere.point(v) + Vector(0.0, 0.0, 0.6);
+  Mesh wrap;
+  SAC::wrap_genus_zero(p, t, wrap,
+                       SAC::parameters::wrap_method(SAC::Wrap_method::shrink_wrap,
+                         SAC::parameters::wrap_resolution(48,
+                           SAC::parameters::number_of_work_vertices(std::size_t(2000)))));
+  for (const Mesh* m : {&sphere, &wrap}) {
+    using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_face_graph_triangle_primitive<Mesh>>>;
+    Tree tree(faces(*m).first, faces(*m).second, *m);
+    tree.accelerate_distance_queries();
+    double all = 0, vis = 0;
+    for (std::size_t i = 0; i < samples.points.size(); ++i) {
+      const double d = std::sqrt(tree.squared_distance(samples.points[i]));
+      all = std::max(all, d);
+      if (visible[i])
+        vis = std::max(vis, d);
+    }
+    const std::pair<double, double> fit = SAC::internal::sample_fit(in, samples, visible, *m);
+    EXPECT_NEAR(fit.first, all, 1e-12 * in.diagonal);
+    EXPECT_NEAR(fit.second, vis, 1e-12 * in.diagonal);
+    EXPECT_GT(fit.first, 0.0);
+  }
+}
+
+TEST(WrapInternals, SelfIntersectionsAroundMovedVertices)
+{
+  const Mesh clean = icosphere(3);
+  using Face_pair = std::pair<Mesh::Face_index, Mesh::Face_index>;
+  auto as_set = [](const std::vector<Face_pair>& pairs) {
+    std::set<Face_pair> s;
+    for (const auto& fp : pairs)
+      s.insert(std::minmax(fp.first, fp.second));
+    return s;
+  };
+  // a few vertices pushed through the sphere, then most of them
+  for (std::size_t stride : {97u, 3u}) {
+    Mesh m = clean;
+    std::vector<char> moved(num_vertices(m), 0);
+    for (auto v : m.vertices())
+      if (v.idx() % stride == 0) {
+        moved[v.idx()] = 1;
+        const Point& q = m.point(v);
+        m.point(v) = Point(-0.3 * q.x(), -0.3 * q.y(), -0.3 * q.z());
+      }
+    std::vector<Face_pair> all, around;
+    PMP::self_intersections(faces(m), m, std::back_inserter(all));
+    SAC::internal::self_intersections_around(m, moved, std::back_inserter(around));
+    ASSERT_FALSE(all.empty());
+    EXPECT_EQ(as_set(around), as_set(all)) << "stride " << stride;
+  }
 }
 
 TEST(WrapWorkMesh, Modes)

@@ -9,16 +9,13 @@
 
 #include <CGAL/Symmetry_axis_correspondence/Mesh_classification.h>
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/alpha_wrap_3.h>
+#include <CGAL/box_intersection_d.h>
 
 #include <tbb/parallel_for.h>
 
@@ -27,6 +24,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <queue>
 #include <utility>
 #include <vector>
@@ -38,18 +36,268 @@ namespace CGAL {
 namespace Symmetry_axis_correspondence {
 namespace internal {
 
+// Closest points on a set of triangles, in double precision: a bounding-volume hierarchy
+// (median splits along the longest side, leaves of at most four triangles) searched nearer
+// child first. Much cheaper than the AABB tree's kernel predicates for the many queries of the
+// flow; the traversal is fixed by the triangles alone, so that every query is deterministic.
+class Triangle_bvh
+{
+public:
+  static constexpr std::size_t none = std::size_t(-1);
+
+  // the triangles: `coords[9 t .. 9 t + 8]` are the corners of triangle t
+  void build(std::vector<double> coords)
+  {
+    m_coords = std::move(coords);
+    const std::size_t n = m_coords.size() / 9;
+    m_order.resize(n);
+    std::vector<double> centre(3 * n);
+    for (std::size_t t = 0; t < n; ++t) {
+      m_order[t] = std::uint32_t(t);
+      for (int a = 0; a < 3; ++a)
+        centre[3 * t + a] = (m_coords[9 * t + a] + m_coords[9 * t + 3 + a] + m_coords[9 * t + 6 + a]) / 3.0;
+    }
+    m_nodes.clear();
+    m_nodes.reserve(n / 2 + 2);
+    if (n > 0) {
+      m_nodes.emplace_back();
+      build_node(0, 0, n, centre);
+    }
+  }
+
+  std::size_t size() const { return m_coords.size() / 9; }
+
+  // the same for a kernel point `p`: the triangle, and its closest point in `q`
+  template <class Point>
+  std::size_t closest_point(const Point& p, Point& q, std::size_t hint = none) const
+  {
+    const double x[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    double sq, r[3];
+    const std::size_t t = closest(x, sq, r, hint);
+    q = Point(r[0], r[1], r[2]);
+    return t;
+  }
+
+  // the squared distance from a kernel point `p`
+  template <class Point>
+  double squared_distance(const Point& p, std::size_t hint = none) const
+  {
+    const double x[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    double sq, r[3];
+    closest(x, sq, r, hint);
+    return sq;
+  }
+
+  // the triangle closest to `p` (`none` when there is none), its squared distance `sq` and the
+  // closest point `q`; `hint`, when given, is a triangle to start from (a near one speeds up)
+  std::size_t closest(const double p[3], double& sq, double q[3], std::size_t hint = none) const
+  {
+    std::size_t best = none;
+    sq = std::numeric_limits<double>::infinity();
+    if (m_nodes.empty())
+      return best;
+    if (hint != none) {
+      sq = point_triangle(p, &m_coords[9 * hint], q);
+      best = hint;
+    }
+    std::uint32_t stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    double r[3];
+    while (top > 0) {
+      const Node& nd = m_nodes[stack[--top]];
+      if (box_distance(p, nd) >= sq && best != none)
+        continue;
+      if (nd.count > 0) {
+        for (std::uint32_t k = nd.first; k < nd.first + nd.count; ++k) {
+          const std::size_t t = m_order[k];
+          if (t == hint)
+            continue;
+          const double d = point_triangle(p, &m_coords[9 * t], r);
+          if (d < sq || best == none) {
+            sq = d;
+            best = t;
+            q[0] = r[0];
+            q[1] = r[1];
+            q[2] = r[2];
+          }
+        }
+        continue;
+      }
+      const std::uint32_t a = nd.first, b = nd.first + 1;
+      const double da = box_distance(p, m_nodes[a]), db = box_distance(p, m_nodes[b]);
+      // the nearer child is searched first
+      if (da <= db) {
+        if (db < sq || best == none) stack[top++] = b;
+        if (da < sq || best == none) stack[top++] = a;
+      } else {
+        if (da < sq || best == none) stack[top++] = a;
+        if (db < sq || best == none) stack[top++] = b;
+      }
+    }
+    return best;
+  }
+
+  // squared distance from p to triangle t (corners t[0..8]) and the closest point q
+  // (Ericson, Real-Time Collision Detection, 5.1.5)
+  static double point_triangle(const double p[3], const double* t, double q[3])
+  {
+    const double* a = t;
+    const double* b = t + 3;
+    const double* c = t + 6;
+    double ab[3], ac[3], ap[3];
+    for (int i = 0; i < 3; ++i) {
+      ab[i] = b[i] - a[i];
+      ac[i] = c[i] - a[i];
+      ap[i] = p[i] - a[i];
+    }
+    auto dot = [](const double* u, const double* v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
+    auto at = [&](const double* o, const double* d, double s) {
+      for (int i = 0; i < 3; ++i)
+        q[i] = o[i] + s * d[i];
+    };
+    const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+    if (d1 <= 0 && d2 <= 0) {
+      at(a, ab, 0);
+    } else {
+      double bp[3], cp[3];
+      for (int i = 0; i < 3; ++i) {
+        bp[i] = p[i] - b[i];
+        cp[i] = p[i] - c[i];
+      }
+      const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+      const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+      const double vc = d1 * d4 - d3 * d2;
+      const double vb = d5 * d2 - d1 * d6;
+      const double va = d3 * d6 - d5 * d4;
+      if (d3 >= 0 && d4 <= d3) {
+        at(b, ab, 0);
+      } else if (d6 >= 0 && d5 <= d6) {
+        at(c, ab, 0);
+      } else if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+        at(a, ab, d1 / (d1 - d3));
+      } else if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+        at(a, ac, d2 / (d2 - d6));
+      } else if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+        double bc[3];
+        for (int i = 0; i < 3; ++i)
+          bc[i] = c[i] - b[i];
+        at(b, bc, (d4 - d3) / ((d4 - d3) + (d5 - d6)));
+      } else {
+        const double sum = va + vb + vc;
+        if (sum > 0) {
+          const double v = vb / sum, w = vc / sum;
+          for (int i = 0; i < 3; ++i)
+            q[i] = a[i] + ab[i] * v + ac[i] * w;
+        } else { // degenerate: the nearest corner
+          const double da = dot(ap, ap), db = dot(bp, bp), dc = dot(cp, cp);
+          at(da <= db && da <= dc ? a : (db <= dc ? b : c), ab, 0);
+        }
+      }
+    }
+    double s = 0;
+    for (int i = 0; i < 3; ++i)
+      s += (p[i] - q[i]) * (p[i] - q[i]);
+    return s;
+  }
+
+private:
+  struct Node
+  {
+    double lo[3], hi[3];
+    std::uint32_t first; // leaf: first triangle in m_order; inner: left child (right is next)
+    std::uint32_t count; // leaf: number of triangles; inner: 0
+  };
+  std::vector<Node> m_nodes;
+  std::vector<std::uint32_t> m_order;
+  std::vector<double> m_coords;
+
+  static double box_distance(const double p[3], const Node& nd)
+  {
+    double s = 0;
+    for (int i = 0; i < 3; ++i) {
+      const double e = p[i] < nd.lo[i] ? nd.lo[i] - p[i] : (p[i] > nd.hi[i] ? p[i] - nd.hi[i] : 0.0);
+      s += e * e;
+    }
+    return s;
+  }
+
+  // fills node `slot` over m_order[begin, end)
+  void build_node(std::uint32_t slot, std::size_t begin, std::size_t end, const std::vector<double>& centre)
+  {
+    Node nd;
+    double clo[3], chi[3];
+    for (int i = 0; i < 3; ++i) {
+      nd.lo[i] = clo[i] = std::numeric_limits<double>::infinity();
+      nd.hi[i] = chi[i] = -std::numeric_limits<double>::infinity();
+    }
+    for (std::size_t k = begin; k < end; ++k) {
+      const std::size_t t = m_order[k];
+      for (int v = 0; v < 3; ++v)
+        for (int i = 0; i < 3; ++i) {
+          nd.lo[i] = (std::min)(nd.lo[i], m_coords[9 * t + 3 * v + i]);
+          nd.hi[i] = (std::max)(nd.hi[i], m_coords[9 * t + 3 * v + i]);
+        }
+      for (int i = 0; i < 3; ++i) {
+        clo[i] = (std::min)(clo[i], centre[3 * t + i]);
+        chi[i] = (std::max)(chi[i], centre[3 * t + i]);
+      }
+    }
+    if (end - begin <= 4) {
+      nd.first = std::uint32_t(begin);
+      nd.count = std::uint32_t(end - begin);
+      m_nodes[slot] = nd;
+      return;
+    }
+    int axis = 0;
+    for (int i = 1; i < 3; ++i)
+      if (chi[i] - clo[i] > chi[axis] - clo[axis])
+        axis = i;
+    const std::size_t mid = begin + (end - begin) / 2;
+    std::nth_element(m_order.begin() + std::ptrdiff_t(begin), m_order.begin() + std::ptrdiff_t(mid),
+                     m_order.begin() + std::ptrdiff_t(end), [&](std::uint32_t x, std::uint32_t y) {
+                       const double cx = centre[3 * x + axis], cy = centre[3 * y + axis];
+                       return cx < cy || (cx == cy && x < y);
+                     });
+    const std::uint32_t left = std::uint32_t(m_nodes.size()); // the children are consecutive
+    m_nodes.emplace_back();
+    m_nodes.emplace_back();
+    nd.first = left;
+    nd.count = 0;
+    m_nodes[slot] = nd;
+    build_node(left, begin, mid, centre);
+    build_node(left + 1, mid, end, centre);
+  }
+};
+
+// The triangles of the faces `fs` of `m`, in that order, in a `Triangle_bvh`.
+template <class Mesh>
+void build_bvh(const Mesh& m, const std::vector<typename Mesh::Face_index>& fs, Triangle_bvh& bvh)
+{
+  std::vector<double> coords(9 * fs.size());
+  for (std::size_t t = 0; t < fs.size(); ++t) {
+    std::size_t k = 9 * t;
+    for (auto v : vertices_around_face(m.halfedge(fs[t]), m)) {
+      const auto& p = m.point(v);
+      coords[k++] = CGAL::to_double(p.x());
+      coords[k++] = CGAL::to_double(p.y());
+      coords[k++] = CGAL::to_double(p.z());
+    }
+  }
+  bvh.build(std::move(coords));
+}
+
 template <class K>
 struct Wrap_input
 {
   using Point = typename K::Point_3;
   using Triangle = typename K::Triangle_3;
-  using Primitive = CGAL::AABB_triangle_primitive<K, typename std::vector<Triangle>::const_iterator>;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 
   std::vector<Point> points;
   std::vector<std::array<std::size_t, 3>> faces;
   std::vector<Triangle> triangles;
-  Tree tree;
+  std::vector<std::size_t> triangle_face; // the face of each triangle
+  Triangle_bvh tree;                       // of the triangles, in their order
   CGAL::Bbox_3 bbox;
   double diagonal = 0;
   double area = 0;
@@ -57,15 +305,24 @@ struct Wrap_input
   void build()
   {
     triangles.clear();
-    for (const auto& f : faces) {
+    triangle_face.clear();
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      const auto& f = faces[i];
       Triangle t(points[f[0]], points[f[1]], points[f[2]]);
-      if (!t.is_degenerate())
+      if (!t.is_degenerate()) {
         triangles.push_back(t);
+        triangle_face.push_back(i);
+      }
     }
-    tree.clear();
-    tree.insert(triangles.begin(), triangles.end());
-    tree.build();
-    tree.accelerate_distance_queries();
+    std::vector<double> coords;
+    coords.reserve(9 * triangles.size());
+    for (const Triangle& t : triangles)
+      for (int v = 0; v < 3; ++v) {
+        coords.push_back(CGAL::to_double(t[v].x()));
+        coords.push_back(CGAL::to_double(t[v].y()));
+        coords.push_back(CGAL::to_double(t[v].z()));
+      }
+    tree.build(std::move(coords));
     bbox = CGAL::Bbox_3();
     for (const Point& p : points)
       bbox += p.bbox();
@@ -81,20 +338,36 @@ struct Wrap_input
 // Deterministic samples of the input surface: every vertex used by a face, every triangle
 // centroid, and low-discrepancy points in each triangle in proportion to its area (about `n`).
 template <class K>
-std::vector<typename K::Point_3> surface_samples(const Wrap_input<K>& in, std::size_t n)
+struct Surface_samples
+{
+  std::vector<typename K::Point_3> points; // the vertices first, then triangle by triangle
+  std::size_t number_of_vertex_samples = 0;
+  std::vector<std::size_t> vertex_sample; // sample of each input point (if used by a face)
+  std::vector<std::size_t> triangle;      // triangle of each sample after the vertices
+};
+
+template <class K>
+Surface_samples<K> surface_samples(const Wrap_input<K>& in, std::size_t n)
 {
   using Point = typename K::Point_3;
-  std::vector<Point> s;
+  Surface_samples<K> out;
+  std::vector<Point>& s = out.points;
   std::vector<char> used(in.points.size(), 0);
   for (const auto& f : in.faces)
     for (std::size_t i : f)
       used[i] = 1;
+  out.vertex_sample.assign(in.points.size(), std::size_t(-1));
   for (std::size_t i = 0; i < in.points.size(); ++i)
-    if (used[i])
+    if (used[i]) {
+      out.vertex_sample[i] = s.size();
       s.push_back(in.points[i]);
+    }
+  out.number_of_vertex_samples = s.size();
   const double density = in.area > 0 ? double(n) / in.area : 0.0;
-  for (const auto& t : in.triangles) {
+  for (std::size_t ti = 0; ti < in.triangles.size(); ++ti) {
+    const auto& t = in.triangles[ti];
     s.push_back(CGAL::centroid(t[0], t[1], t[2]));
+    out.triangle.push_back(ti);
     const double a = std::sqrt(CGAL::to_double(t.squared_area()));
     const std::size_t m = std::size_t(a * density);
     for (std::size_t i = 1; i <= m; ++i) {
@@ -109,34 +382,64 @@ std::vector<typename K::Point_3> surface_samples(const Wrap_input<K>& in, std::s
       s.push_back(Point(w * t[0].x() + u * t[1].x() + v * t[2].x(),
                         w * t[0].y() + u * t[1].y() + v * t[2].y(),
                         w * t[0].z() + u * t[1].z() + v * t[2].z()));
+      out.triangle.push_back(ti);
     }
   }
-  return s;
+  return out;
 }
 
-// Distance of each of `samples` to the surface `wrap`.
+// One-sided Hausdorff distances from the samples to the surface `wrap`: over all of them
+// (first) and over those flagged in `visible` (second). The same maxima as the distances of
+// every sample, found with fewer queries: the distance is 1-Lipschitz, so a sample within
+// `|s - v|` of a vertex `v` of its triangle is no farther from `wrap` than `d(v) + |s - v|`;
+// after the vertices, only the samples whose bound exceeds the maximum so far (less a margin
+// far above rounding errors) are measured. The thresholds are fixed before the samples are
+// measured in parallel: the result does not depend on the thread count.
 template <class K, class Mesh>
-std::vector<double> distances_to_mesh(const std::vector<typename K::Point_3>& samples, const Mesh& wrap)
+std::pair<double, double> sample_fit(const Wrap_input<K>& in, const Surface_samples<K>& samples,
+                                     const std::vector<char>& visible, const Mesh& wrap)
 {
-  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
-  Tree tree(faces(wrap).first, faces(wrap).second, wrap);
-  tree.accelerate_distance_queries();
-  std::vector<double> d(samples.size());
-  tbb::parallel_for(std::size_t(0), samples.size(), [&](std::size_t i) {
-    d[i] = std::sqrt(CGAL::to_double(tree.squared_distance(samples[i])));
+  Triangle_bvh tree;
+  build_bvh(wrap, std::vector<typename Mesh::Face_index>(faces(wrap).first, faces(wrap).second), tree);
+  const std::vector<typename K::Point_3>& s = samples.points;
+  const std::size_t nv = samples.number_of_vertex_samples;
+  std::vector<double> d(s.size(), 0.0);
+  tbb::parallel_for(std::size_t(0), nv, [&](std::size_t i) {
+    d[i] = std::sqrt(tree.squared_distance(s[i]));
   });
-  return d;
-}
-
-// One-sided Hausdorff distance from `samples` to the surface `wrap`.
-template <class K, class Mesh>
-double distance_to_mesh(const std::vector<typename K::Point_3>& samples, const Mesh& wrap)
-{
-  double m = 0;
-  for (double x : distances_to_mesh<K>(samples, wrap))
-    m = (std::max)(m, x);
-  return m;
+  double all = 0, vis = 0;
+  for (std::size_t i = 0; i < nv; ++i) {
+    all = (std::max)(all, d[i]);
+    if (visible[i])
+      vis = (std::max)(vis, d[i]);
+  }
+  const double margin = 1e-9 * in.diagonal;
+  std::vector<std::size_t> todo;
+  for (std::size_t i = nv; i < s.size(); ++i) {
+    const auto& f = in.faces[in.triangle_face[samples.triangle[i - nv]]];
+    double bound = -1;
+    for (std::size_t k : f) {
+      const double b = d[samples.vertex_sample[k]] +
+                       std::sqrt(CGAL::to_double(CGAL::squared_distance(s[i], in.points[k])));
+      if (bound < 0 || b < bound)
+        bound = b;
+    }
+    if (bound > all - margin || (visible[i] && bound > vis - margin))
+      todo.push_back(i);
+  }
+  tbb::parallel_for(std::size_t(0), todo.size(), [&](std::size_t j) {
+    d[todo[j]] = std::sqrt(tree.squared_distance(s[todo[j]]));
+  });
+  for (std::size_t i : todo) {
+    all = (std::max)(all, d[i]);
+    if (visible[i])
+      vis = (std::max)(vis, d[i]);
+  }
+#ifdef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_VERBOSE
+  std::cerr << "fit: " << nv << " vertex samples, " << todo.size() << " of " << s.size() - nv
+            << " others measured\n";
+#endif
+  return {all, vis};
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -397,6 +700,49 @@ bool valid_genus_zero(const Mesh& m)
   return classify_mesh(m).is_closed_genus_zero_manifold();
 }
 
+// The pairs of faces of `m` that intersect (as `self_intersections()` reports them), when only
+// the vertices flagged in `moved` have moved since a check that found no pair, or only pairs
+// whose faces all have a flagged vertex. A pair of faces none of which has a flagged vertex was
+// then clear and has not changed; so only the faces around the flagged vertices, with the
+// faces their boxes meet, are checked: the same pairs as a check of the whole mesh.
+template <class Mesh, class OutputIterator>
+OutputIterator self_intersections_around(const Mesh& m, const std::vector<char>& moved,
+                                         OutputIterator out)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  using Face = typename Mesh::Face_index;
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, Face>;
+  std::vector<Box> changed, all;
+  all.reserve(m.number_of_faces());
+  std::vector<char> in_range(m.number_of_faces() + m.number_of_removed_faces(), 0);
+  for (Face f : m.faces()) {
+    CGAL::Bbox_3 b;
+    bool c = false;
+    for (auto v : vertices_around_face(m.halfedge(f), m)) {
+      b += m.point(v).bbox();
+      c = c || moved[v.idx()] != 0;
+    }
+    all.emplace_back(b, f);
+    if (c) {
+      changed.emplace_back(b, f);
+      in_range[f.idx()] = 1;
+    }
+  }
+  if (changed.empty())
+    return out;
+  if (2 * changed.size() > all.size()) // most faces: a check of all is cheaper
+    return PMP::self_intersections<CGAL::Sequential_tag>(faces(m), m, out);
+  CGAL::box_intersection_d(
+    changed.begin(), changed.end(), all.begin(), all.end(),
+    [&](const Box& a, const Box& b) { in_range[a.info().idx()] = in_range[b.info().idx()] = 1; },
+    CGAL::Box_intersection_d::Box_traits_d<Box>(), std::ptrdiff_t(2000));
+  std::vector<Face> range;
+  for (Face f : m.faces())
+    if (in_range[f.idx()])
+      range.push_back(f);
+  return PMP::self_intersections<CGAL::Sequential_tag>(range, m, out);
+}
+
 // Remeshes `m` isotropically to about `target` vertices, unless that breaks it (topology or
 // self-intersections): then `m` is left as it was.
 template <class Mesh>
@@ -421,14 +767,18 @@ void remesh_to(Mesh& m, std::size_t target, unsigned int iterations)
     if (!valid_genus_zero(trial))
       continue;
     // where thin parts crossed, smooth the faces involved and their neighbourhood apart
+    std::vector<char> mark;
     for (int attempt = 0; attempt < 4; ++attempt) {
       std::vector<std::pair<typename Mesh::Face_index, typename Mesh::Face_index>> pairs;
-      PMP::self_intersections<CGAL::Parallel_if_available_tag>(faces(trial), trial, std::back_inserter(pairs));
+      if (attempt == 0)
+        PMP::self_intersections<CGAL::Sequential_tag>(faces(trial), trial, std::back_inserter(pairs));
+      else // only the smoothed vertices moved
+        self_intersections_around(trial, mark, std::back_inserter(pairs));
       if (pairs.empty()) {
         m = std::move(trial);
         return;
       }
-      std::vector<char> mark(trial.number_of_vertices(), 0);
+      mark.assign(trial.number_of_vertices(), 0);
       for (const auto& fp : pairs)
         for (auto f : {fp.first, fp.second})
           for (auto v : vertices_around_face(trial.halfedge(f), trial))
@@ -488,25 +838,38 @@ int closest_point_flow(Mesh& m, const Wrap_input<K>& in, double capture, int ste
       if (used[i])
         corners.push_back(in.points[i]);
   }
-  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
-  using Wrap_tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+  // the triangle of the wrap each corner was closest to at the step before: a start for the next
+  // search (the faces stay, their vertices move by little)
+  std::vector<std::size_t> hint(corners.size(), Triangle_bvh::none);
+  // likewise the input triangle each wrap vertex was closest to
+  std::vector<std::size_t> on_input(m.number_of_vertices(), Triangle_bvh::none);
+  const std::vector<typename Mesh::Face_index> fs(m.faces().begin(), m.faces().end());
   int kept = 0;
+#ifdef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_VERBOSE
+  double tc = 0, tm = 0, ts = 0, ti = 0;
+  CGAL::Real_timer pt;
+  pt.start();
+#endif
   for (int s = 0; s < steps; ++s) {
     const std::vector<Point> before(m.points().begin(), m.points().end());
     // attraction: vertex -> (distance, corner), the farthest corner wins (ties: lower index)
     std::vector<std::pair<double, std::size_t>> pull(m.number_of_vertices(), {-1.0, 0});
     {
-      Wrap_tree wt(faces(m).first, faces(m).second, m);
-      wt.accelerate_distance_queries();
+      Triangle_bvh wt;
+      build_bvh(m, fs, wt);
       std::vector<std::pair<double, std::size_t>> nearest(corners.size(), {-1.0, 0});
       tbb::parallel_for(std::size_t(0), corners.size(), [&](std::size_t c) {
-        const auto pp = wt.closest_point_and_primitive(corners[c]);
-        const double d = std::sqrt(CGAL::to_double(CGAL::squared_distance(corners[c], pp.first)));
+        const double x[3] = {CGAL::to_double(corners[c].x()), CGAL::to_double(corners[c].y()),
+                             CGAL::to_double(corners[c].z())};
+        double sq, q[3];
+        const std::size_t t = wt.closest(x, sq, q, hint[c]);
+        hint[c] = t;
+        const double d = std::sqrt(sq);
         if (d > capture || d < 1e-3 * capture)
           return;
         double best = -1;
         std::size_t bv = 0;
-        for (auto v : vertices_around_face(m.halfedge(pp.second), m)) {
+        for (auto v : vertices_around_face(m.halfedge(fs[t]), m)) {
           const double dv = CGAL::to_double(CGAL::squared_distance(corners[c], m.point(v)));
           if (best < 0 || dv < best) {
             best = dv;
@@ -519,6 +882,9 @@ int closest_point_flow(Mesh& m, const Wrap_input<K>& in, double capture, int ste
         if (nearest[c].first > 0 && nearest[c].first > pull[nearest[c].second].first)
           pull[nearest[c].second] = {nearest[c].first, c};
     }
+#ifdef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_VERBOSE
+    tc += pt.time(); pt.reset();
+#endif
     // largest move: half the mean incident edge length (the curvature bound of a step)
     std::vector<Point> moved(before);
     tbb::parallel_for(std::size_t(0), vs.size(), [&](std::size_t k) {
@@ -531,7 +897,11 @@ int closest_point_flow(Mesh& m, const Wrap_input<K>& in, double capture, int ste
         ++deg;
       }
       len = deg > 0 ? len / deg : 0;
-      const Point q = pull[v.idx()].first > 0 ? corners[pull[v.idx()].second] : in.tree.closest_point(p);
+      Point q;
+      if (pull[v.idx()].first > 0)
+        q = corners[pull[v.idx()].second];
+      else
+        on_input[v.idx()] = in.tree.closest_point(p, q, on_input[v.idx()]);
       const double d = std::sqrt(CGAL::to_double(CGAL::squared_distance(p, q)));
       if (d > capture || d == 0)
         return;
@@ -540,19 +910,29 @@ int closest_point_flow(Mesh& m, const Wrap_input<K>& in, double capture, int ste
     });
     for (auto v : vs)
       m.point(v) = moved[v.idx()];
+#ifdef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_VERBOSE
+    tm += pt.time(); pt.reset();
+#endif
     if (s + 1 < steps) // the last step lands on the input
       laplacian_smooth(m, 1, 0.2);
+#ifdef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_VERBOSE
+    ts += pt.time(); pt.reset();
+#endif
     // where the step made the surface intersect itself, undo it (the faces involved and their
     // neighbours), a few times; if that is not enough, undo the whole step and stop
     bool clean = false;
+    std::vector<char> undo;
     for (int attempt = 0; attempt < 4 && !clean; ++attempt) {
       std::vector<std::pair<typename Mesh::Face_index, typename Mesh::Face_index>> pairs;
-      PMP::self_intersections<CGAL::Parallel_if_available_tag>(faces(m), m, std::back_inserter(pairs));
+      if (attempt == 0)
+        PMP::self_intersections<CGAL::Sequential_tag>(faces(m), m, std::back_inserter(pairs));
+      else // only the vertices put back moved
+        self_intersections_around(m, undo, std::back_inserter(pairs));
       if (pairs.empty()) {
         clean = true;
         break;
       }
-      std::vector<char> undo(m.number_of_vertices(), 0);
+      undo.assign(m.number_of_vertices(), 0);
       for (const auto& fp : pairs)
         for (auto f : {fp.first, fp.second})
           for (auto v : vertices_around_face(m.halfedge(f), m)) {
@@ -564,6 +944,9 @@ int closest_point_flow(Mesh& m, const Wrap_input<K>& in, double capture, int ste
         if (undo[v.idx()])
           m.point(v) = before[v.idx()];
     }
+#ifdef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_VERBOSE
+    ti += pt.time(); pt.reset();
+#endif
     if (!clean) {
       for (auto v : vs)
         m.point(v) = before[v.idx()];
@@ -571,6 +954,11 @@ int closest_point_flow(Mesh& m, const Wrap_input<K>& in, double capture, int ste
     }
     ++kept;
   }
+#ifdef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_VERBOSE
+  std::cerr << "flow: corners " << tc << " s, moves " << tm << " s, smoothing " << ts
+            << " s, self-intersections " << ti << " s (" << corners.size() << " corners, "
+            << vs.size() << " vertices)\n";
+#endif
   return kept;
 }
 
@@ -680,16 +1068,24 @@ bool shrink_wrap(const Wrap_input<K>& in, int resolution, std::size_t target, Me
     const int bi = b % nb[0], bj = (b / nb[0]) % nb[1], bk = b / (nb[0] * nb[1]);
     const Point cb(origin[0] + (bi + 0.5) * B * h, origin[1] + (bj + 0.5) * B * h,
                    origin[2] + (bk + 0.5) * B * h);
-    const Point qb = in.tree.closest_point(cb);
+    Point qb;
+    const std::size_t tb = in.tree.closest_point(cb, qb);
     const double db = std::sqrt(CGAL::to_double(CGAL::squared_distance(cb, qb)));
     const bool far = db > 0.5 * std::sqrt(3.0) * B * h + 2.0 * d0;
+    std::size_t hint = tb; // the triangle closest to the voxel before
     for (int k = bk * B; k < (std::min)(vc.n[2], (bk + 1) * B); ++k)
       for (int j = bj * B; j < (std::min)(vc.n[1], (bj + 1) * B); ++j)
         for (int i = bi * B; i < (std::min)(vc.n[0], (bi + 1) * B); ++i) {
           const Point c(origin[0] + (i + 0.5) * h, origin[1] + (j + 0.5) * h, origin[2] + (k + 0.5) * h);
-          distance[vc.index(i, j, k)] =
-            float(std::sqrt(CGAL::to_double(far ? CGAL::squared_distance(c, qb)
-                                                : in.tree.squared_distance(c))));
+          double sq;
+          if (far)
+            sq = CGAL::to_double(CGAL::squared_distance(c, qb));
+          else {
+            const double x[3] = {CGAL::to_double(c.x()), CGAL::to_double(c.y()), CGAL::to_double(c.z())};
+            double r[3];
+            hint = in.tree.closest(x, sq, r, hint);
+          }
+          distance[vc.index(i, j, k)] = float(std::sqrt(sq));
         }
   });
   if (reach != nullptr) {
@@ -764,7 +1160,7 @@ bool shrink_wrap(const Wrap_input<K>& in, int resolution, std::size_t target, Me
     return false;
   // smooth the staircase, then remesh to the target size and let it settle on the input
   taubin_smooth(m, 4);
-  if (PMP::does_self_intersect<CGAL::Parallel_if_available_tag>(m))
+  if (PMP::does_self_intersect<CGAL::Sequential_tag>(m))
     return false;
   remesh_to(m, target, 2);
   timings.emplace_back("shrink-wrap: smooth and remesh", timer.time());
@@ -786,7 +1182,15 @@ bool alpha_wrap_genus_zero(const Wrap_input<K>& in, Mesh& out, double& alpha)
   for (double d : {5.0, 10.0, 20.0, 40.0}) {
     Mesh w;
     const double a = in.diagonal / d;
+#ifdef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_VERBOSE
+    CGAL::Real_timer at;
+    at.start();
+#endif
     CGAL::alpha_wrap_3(in.points, in.faces, a, a / 30.0, w);
+#ifdef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_VERBOSE
+    std::cerr << "alpha wrap 1/" << d << ": " << num_vertices(w) << " vertices, genus zero "
+              << valid_genus_zero(w) << ", " << at.time() << " s\n";
+#endif
     if (valid_genus_zero(w)) {
       out = std::move(w);
       alpha = a;
