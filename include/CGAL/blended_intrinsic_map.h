@@ -126,8 +126,6 @@ struct Blended_map
 
 namespace internal {
 
-// The dense map on the input vertices of `a` from blended conformal maps between the work meshes
-// (`masks`: see `blend_maps_at_vertices()`).
 // Refines the blended points of the source's work vertices (on or near the target's work
 // mesh) by geodesic landmarks (internal/map_refinement.h). The landmarks are the first
 // farthest-point samples of the source, whose distance fields the conformal analysis holds;
@@ -168,14 +166,11 @@ void refine_blended_points(const Conformal_surface<TriangleMesh>& sa, const Work
     CGAL::Polygon_mesh_processing::build_AABB_tree(wb, tree);
     tree.accelerate_distance_queries(); // built now: the parallel queries only read it
     tbb::parallel_for(std::size_t(0), blended.size(), [&](std::size_t v) {
-      const auto loc = CGAL::Polygon_mesh_processing::locate_with_AABB_tree(
-        Point(blended[v][0], blended[v][1], blended[v][2]), tree, wb);
-      const auto h = halfedge(loc.first, wb);
-      const int c = int(std::max_element(loc.second.begin(), loc.second.end()) - loc.second.begin());
-      images[v] = get(vim, c == 0 ? source(h, wb) : (c == 1 ? target(h, wb) : target(next(h, wb), wb)));
+      images[v] = get(vim, nearest_corner(CGAL::Polygon_mesh_processing::locate_with_AABB_tree(
+                                            Point(blended[v][0], blended[v][1], blended[v][2]), tree, wb),
+                                          wb));
     });
   }
-  const std::vector<double> weights(nk, 1.0);
   const double source_scale = 1.0 / std::sqrt(sa.area()), target_scale = 1.0 / std::sqrt(sb.area());
   std::vector<Refined_image> refined;
   for (std::size_t it = 0; it < iterations; ++it) {
@@ -183,7 +178,7 @@ void refine_blended_points(const Conformal_surface<TriangleMesh>& sa, const Work
     for (std::size_t k = 0; k < nk; ++k)
       landmark_images[k] = images[samples.samples[k]];
     const std::vector<std::vector<double>> fields = sb.solver().distances_from_many_indices(landmark_images);
-    refined = refine_by_landmarks(samples.distances, source_scale, fields, target_scale, weights, connectivity, radius,
+    refined = refine_by_landmarks(nk, samples.distances, source_scale, fields, target_scale, connectivity, radius,
                                   images);
   }
   for (std::size_t v = 0; v < blended.size(); ++v) {
@@ -199,6 +194,8 @@ void refine_blended_points(const Conformal_surface<TriangleMesh>& sa, const Work
   }
 }
 
+// The dense map on the input vertices of `a` from blended conformal maps between the work meshes
+// (`masks`: see `blend_maps_at_vertices()`), refined by `refine_blended_points()`.
 template <class TriangleMesh, class NamedParameters>
 void blend_to_input(const std::vector<Conformal_map<TriangleMesh>>& maps, const Work_mesh<TriangleMesh>& a,
                     const Conformal_surface<TriangleMesh>& sa, const Work_mesh<TriangleMesh>& b,

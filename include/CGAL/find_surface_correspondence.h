@@ -145,16 +145,6 @@ std::vector<Axis_feature> given_axis_features(const Surface_analysis<TriangleMes
   return out;
 }
 
-// The corner of largest barycentric weight of a face location (corners in the order of CGAL's
-// Face_location: source, target and next target of the face's halfedge).
-template <class TriangleMesh, class Location>
-typename boost::graph_traits<TriangleMesh>::vertex_descriptor nearest_corner(const Location& loc, const TriangleMesh& tm)
-{
-  const int c = int(std::max_element(loc.second.begin(), loc.second.end()) - loc.second.begin());
-  const auto h = halfedge(loc.first, tm);
-  return c == 0 ? source(h, tm) : (c == 1 ? target(h, tm) : target(next(h, tm), tm));
-}
-
 // The work vertex nearest to input vertex `i` among the corners of the work face it lies on.
 template <class TriangleMesh>
 std::size_t work_vertex_of_input_vertex(const Work_mesh<TriangleMesh>& work, std::size_t i)

@@ -139,7 +139,6 @@ TEST(BlendedMaps, RefinementByLandmarksSharpensAScatteredMap)
   const SAC::internal::Indexed_triangle_mesh connectivity(m);
   const SAC::Geodesic_samples& samples = sa.features().samples;
   const std::size_t nk = samples.samples.size();
-  const std::vector<double> weights(nk, 1.0);
   const double scale = 1.0 / std::sqrt(sa.area());
   auto refine = [&](std::vector<std::size_t>& images) {
     std::vector<SAC::internal::Refined_image> r;
@@ -148,8 +147,7 @@ TEST(BlendedMaps, RefinementByLandmarksSharpensAScatteredMap)
       for (std::size_t k = 0; k < nk; ++k)
         landmark_images[k] = images[samples.samples[k]];
       const auto fields = sa.solver().distances_from_many_indices(landmark_images);
-      r = SAC::internal::refine_by_landmarks(samples.distances, scale, fields, scale, weights, connectivity, 0.07,
-                                             images);
+      r = SAC::internal::refine_by_landmarks(nk, samples.distances, scale, fields, scale, connectivity, 0.07, images);
     }
     return r;
   };

@@ -42,6 +42,16 @@ Point3 point_of(const Location& loc, const TriangleMesh& tm)
   return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
 }
 
+// The corner of largest barycentric weight of a face location (corners in the order of CGAL's
+// Face_location: source, target and next target of the face's halfedge).
+template <class TriangleMesh, class Location>
+typename boost::graph_traits<TriangleMesh>::vertex_descriptor nearest_corner(const Location& loc, const TriangleMesh& tm)
+{
+  const int c = int(std::max_element(loc.second.begin(), loc.second.end()) - loc.second.begin());
+  const auto h = halfedge(loc.first, tm);
+  return c == 0 ? source(h, tm) : (c == 1 ? target(h, tm) : target(next(h, tm), tm));
+}
+
 // One candidate map evaluated at the source samples: image points on the target and the
 // pointwise confidence.
 struct Evaluated_map
@@ -64,11 +74,7 @@ Evaluated_map evaluate_map(const Map& map, const std::vector<std::size_t>& sampl
   for (std::size_t s = 0; s < samples.size(); ++s) {
     const auto loc = map.image_and_confidence(samples[s], out.confidence[s]);
     out.images[s] = point_of(loc, map.target().mesh());
-    const auto& tm = map.target().mesh();
-    const auto h = halfedge(loc.first, tm);
-    const int k = int(std::max_element(loc.second.begin(), loc.second.end()) - loc.second.begin());
-    const auto v = k == 0 ? source(h, tm) : (k == 1 ? target(h, tm) : target(next(h, tm), tm));
-    out.image_vertices[s] = get(map.target().vertex_index_map(), v);
+    out.image_vertices[s] = get(map.target().vertex_index_map(), nearest_corner(loc, map.target().mesh()));
     sum += sample_weights[s] * out.confidence[s];
     wsum += sample_weights[s];
   }

@@ -13,6 +13,8 @@
 // around the vertex reached: a limb mapped onto the wrong limb stays there, a smeared map is
 // sharpened.
 
+#include <CGAL/Symmetry_axis_correspondence/internal/map_blending.h> // vertex_neighbours()
+
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <tbb/parallel_for.h>
@@ -22,6 +24,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -36,18 +39,10 @@ struct Indexed_triangle_mesh
   std::vector<std::vector<std::size_t>> incident_faces;  // faces around each vertex
 
   template <class TriangleMesh>
-  explicit Indexed_triangle_mesh(const TriangleMesh& tm)
+  explicit Indexed_triangle_mesh(const TriangleMesh& tm) : neighbours(vertex_neighbours(tm))
   {
     const auto vim = CGAL::get_initialized_vertex_index_map(tm);
-    const std::size_t nv = static_cast<std::size_t>(std::distance(vertices(tm).begin(), vertices(tm).end()));
-    neighbours.resize(nv);
-    incident_faces.resize(nv);
-    for (auto h : halfedges(tm))
-      neighbours[get(vim, source(h, tm))].push_back(get(vim, target(h, tm)));
-    for (auto& n : neighbours) {
-      std::sort(n.begin(), n.end());
-      n.erase(std::unique(n.begin(), n.end()), n.end());
-    }
+    incident_faces.resize(neighbours.size());
     for (auto f : faces(tm)) {
       const auto h = halfedge(f, tm);
       const std::array<std::size_t, 3> c{{get(vim, source(h, tm)), get(vim, target(h, tm)),
@@ -59,11 +54,10 @@ struct Indexed_triangle_mesh
   }
 };
 
-// A refined image: the target vertex the descent reached and the best point of a face around
-// it (barycentric weights of the corners `face_corners[face]`).
+// A refined image: the best point of a face around the target vertex the descent reached
+// (barycentric weights of the corners `face_corners[face]`).
 struct Refined_image
 {
-  std::size_t vertex = 0;
   std::size_t face = 0;
   std::array<double, 3> weights{{1.0, 0.0, 0.0}};
 };
@@ -76,12 +70,11 @@ public:
   // `fields[k][t]` times `scale`: normalised distance from landmark k's image to target vertex t
   Landmark_cost(const std::vector<std::vector<double>>& fields, double scale) : m_fields(fields), m_scale(scale) {}
 
-  void set_source(const std::vector<std::size_t>& landmarks, const std::vector<double>& distances,
-                  const std::vector<double>& weights)
+  void set_source(std::vector<std::size_t> landmarks, std::vector<double> distances, std::vector<double> weights)
   {
-    m_k = landmarks;
-    m_x = distances;
-    m_w = weights;
+    m_k = std::move(landmarks);
+    m_x = std::move(distances);
+    m_w = std::move(weights);
   }
 
   double at_vertex(std::size_t t) const
@@ -170,52 +163,49 @@ private:
   std::vector<double> m_x, m_w;
 };
 
-// One round of refinement, with the first `landmark_weights.size()` fields of each set as the
+// One round of refinement, with the first `number_of_landmarks` fields of each set as the
 // landmarks. `source_fields[k]` is the distance field of source landmark k over the source's
-// vertices, `target_fields[k]` that of its image over the target's; `source_scale`
-// and `target_scale` normalise them (1 / sqrt(area)). Landmark k weighs
-// `landmark_weights[k]` exp(-x^2 / (2 radius^2)) at a source vertex at normalised distance x
-// from it (weights below 1e-4 of that vertex's largest are left out). `images` holds one target
-// vertex per source vertex, the start of each descent, and receives the vertex reached. Each
-// vertex is refined independently: the result does not depend on the number of threads.
+// vertices, `target_fields[k]` that of its image over the target's; `source_scale` and
+// `target_scale` normalise them (1 / sqrt(area)). Landmark k weighs exp(-x^2 / (2 radius^2)) at
+// a source vertex at normalised distance x from it (weights below 1e-4 of that vertex's largest
+// are left out). `images` holds one target vertex per source vertex, the start of each descent,
+// and receives the vertex reached. Each vertex is refined independently: the result does not
+// depend on the number of threads.
 inline std::vector<Refined_image>
-refine_by_landmarks(const std::vector<std::vector<double>>& source_fields, double source_scale,
-                    const std::vector<std::vector<double>>& target_fields, double target_scale,
-                    const std::vector<double>& landmark_weights, const Indexed_triangle_mesh& target,
-                    double radius, std::vector<std::size_t>& images)
+refine_by_landmarks(std::size_t number_of_landmarks, const std::vector<std::vector<double>>& source_fields,
+                    double source_scale, const std::vector<std::vector<double>>& target_fields, double target_scale,
+                    const Indexed_triangle_mesh& target, double radius, std::vector<std::size_t>& images)
 {
-  const std::size_t nk = landmark_weights.size();
+  const std::size_t nk = number_of_landmarks;
   const std::size_t nv = images.size();
   std::vector<Refined_image> out(nv);
   tbb::parallel_for(std::size_t(0), nv, [&](std::size_t v) {
     Landmark_cost cost(target_fields, target_scale);
-    std::vector<std::size_t> ks;
-    std::vector<double> xs, ws;
+    std::vector<double> all_w(nk);
     double top = 0.0;
     for (std::size_t k = 0; k < nk; ++k) {
       const double x = source_scale * source_fields[k][v];
-      top = (std::max)(top, landmark_weights[k] * std::exp(-x * x / (2.0 * radius * radius)));
+      all_w[k] = std::exp(-x * x / (2.0 * radius * radius));
+      top = (std::max)(top, all_w[k]);
     }
-    for (std::size_t k = 0; k < nk; ++k) {
-      const double x = source_scale * source_fields[k][v];
-      const double w = landmark_weights[k] * std::exp(-x * x / (2.0 * radius * radius));
-      if (w > 1e-4 * top) {
+    std::vector<std::size_t> ks;
+    std::vector<double> xs, ws;
+    for (std::size_t k = 0; k < nk; ++k)
+      if (all_w[k] > 1e-4 * top) {
         ks.push_back(k);
-        xs.push_back(x);
-        ws.push_back(w);
+        xs.push_back(source_scale * source_fields[k][v]);
+        ws.push_back(all_w[k]);
       }
-    }
     Refined_image r;
-    r.vertex = images[v];
     if (ks.size() < 3) { // too few landmarks to place the point: keep the image
-      r.face = target.incident_faces[r.vertex].front();
+      r.face = target.incident_faces[images[v]].front();
       const auto& f = target.face_corners[r.face];
       for (int c = 0; c < 3; ++c)
-        r.weights[c] = f[c] == r.vertex ? 1.0 : 0.0;
+        r.weights[c] = f[c] == images[v] ? 1.0 : 0.0;
       out[v] = r;
       return;
     }
-    cost.set_source(ks, xs, ws);
+    cost.set_source(std::move(ks), std::move(xs), std::move(ws));
     std::size_t t = images[v];
     double c = cost.at_vertex(t);
     for (;;) { // the cost strictly decreases: the descent ends
@@ -232,7 +222,6 @@ refine_by_landmarks(const std::vector<std::vector<double>>& source_fields, doubl
       t = best;
     }
     images[v] = t;
-    r.vertex = t;
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t f : target.incident_faces[t]) {
       std::array<double, 3> b;
