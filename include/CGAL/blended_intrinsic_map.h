@@ -194,27 +194,26 @@ void refine_blended_points(const Conformal_surface<TriangleMesh>& sa, const Work
   }
 }
 
-// The dense map on the input vertices of `a` from blended conformal maps between the work meshes
-// (`masks`: see `blend_maps_at_vertices()`), refined by `refine_blended_points()`.
+// The blend of conformal maps between the work meshes at the source's work vertices (`masks`:
+// see `blend_maps_at_vertices()`), not yet refined: sets `out.mean_confidence` (the refinement
+// does not change it, so two blends can be compared before either is refined).
 template <class TriangleMesh, class NamedParameters>
-void blend_to_input(const std::vector<Conformal_map<TriangleMesh>>& maps, const Work_mesh<TriangleMesh>& a,
-                    const Conformal_surface<TriangleMesh>& sa, const Work_mesh<TriangleMesh>& b,
-                    const Conformal_surface<TriangleMesh>& sb, const NamedParameters& np,
-                    Blended_map<TriangleMesh>& out, const std::vector<std::vector<float>>* masks = nullptr)
+std::vector<Point3> blend_on_work_meshes(const std::vector<Conformal_map<TriangleMesh>>& maps,
+                                         const Conformal_surface<TriangleMesh>& sa,
+                                         const Conformal_surface<TriangleMesh>& sb, const NamedParameters& np,
+                                         Blended_map<TriangleMesh>& out,
+                                         const std::vector<std::vector<float>>* masks = nullptr)
 {
-  const double target_area = sb.area();
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  using Point = typename Work_mesh<TriangleMesh>::Point;
   const std::size_t smoothing = static_cast<std::size_t>(
     choose_parameter(get_parameter(np, internal_np::confidence_smoothing_iterations), std::size_t(10)));
-
   CGAL::Real_timer timer;
   timer.start();
   std::vector<Point3> blended;
   std::vector<double> confidence;
   const double mode_radius = 2.0 * choose_parameter(get_parameter(np, internal_np::consistency_radius), 0.05) *
-                             std::sqrt(target_area);
+                             std::sqrt(sb.area());
   blend_maps_at_vertices(maps, smoothing, 0.05, mode_radius, blended, confidence, masks);
   const std::vector<double>& vertex_area = sa.solver().vertex_areas();
   double csum = 0.0, asum = 0.0;
@@ -224,7 +223,20 @@ void blend_to_input(const std::vector<Conformal_map<TriangleMesh>>& maps, const 
   }
   out.mean_confidence = asum > 0.0 ? csum / asum : 0.0;
   out.timings.emplace_back("blend", timer.time());
-  timer.reset();
+  return blended;
+}
+
+// Refines a blend of `blend_on_work_meshes()` (`refine_blended_points()`) and carries it to the
+// input vertices of `a`, into `out.map`.
+template <class TriangleMesh, class NamedParameters>
+void refine_and_carry_to_input(std::vector<Point3>& blended, const Work_mesh<TriangleMesh>& a,
+                               const Conformal_surface<TriangleMesh>& sa, const Work_mesh<TriangleMesh>& b,
+                               const Conformal_surface<TriangleMesh>& sb, const NamedParameters& np,
+                               Blended_map<TriangleMesh>& out)
+{
+  using Point = typename Work_mesh<TriangleMesh>::Point;
+  CGAL::Real_timer timer;
+  timer.start();
   refine_blended_points(sa, b, sb, np, blended);
   out.timings.emplace_back("refinement", timer.time());
   timer.reset();
@@ -250,6 +262,18 @@ void blend_to_input(const std::vector<Conformal_map<TriangleMesh>>& maps, const 
   for (std::size_t i = 0; i < n_in; ++i)
     out.map.set_image(i, images[i]);
   out.timings.emplace_back("carry to input", timer.time());
+}
+
+// The dense map on the input vertices of `a` from blended conformal maps between the work meshes
+// (`masks`: see `blend_maps_at_vertices()`), refined by `refine_blended_points()`.
+template <class TriangleMesh, class NamedParameters>
+void blend_to_input(const std::vector<Conformal_map<TriangleMesh>>& maps, const Work_mesh<TriangleMesh>& a,
+                    const Conformal_surface<TriangleMesh>& sa, const Work_mesh<TriangleMesh>& b,
+                    const Conformal_surface<TriangleMesh>& sb, const NamedParameters& np,
+                    Blended_map<TriangleMesh>& out, const std::vector<std::vector<float>>* masks = nullptr)
+{
+  std::vector<Point3> blended = blend_on_work_meshes(maps, sa, sb, np, out, masks);
+  refine_and_carry_to_input(blended, a, sa, b, sb, np, out);
 }
 
 // Evaluates the candidate maps on the source samples, in parallel.
@@ -346,6 +370,101 @@ std::vector<std::size_t> best_covering_set(const std::vector<Evaluated_map>& eva
 }
 } // namespace internal
 
+namespace internal {
+
+// `blended_intrinsic_map()` up to the blend on the work meshes (not refined, not carried to the
+// input), so that `find_surface_correspondence()` refines only the map it keeps.
+template <class TriangleMesh, class NamedParameters>
+std::vector<Point3> blended_intrinsic_map_on_work_meshes(const Conformal_surface<TriangleMesh>& sa,
+                                                         const Conformal_surface<TriangleMesh>& sb,
+                                                         const NamedParameters& np, Blended_map<TriangleMesh>& out)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const std::size_t max_candidates = static_cast<std::size_t>(
+    choose_parameter(get_parameter(np, internal_np::maximum_number_of_candidate_maps), std::size_t(1000)));
+
+  CGAL::Real_timer timer;
+  timer.start();
+
+  // candidate triplets: every triplet of source features against every ordered triplet of
+  // target features, ranked by the disagreement of normalised geodesic distances and AGD
+  const std::vector<std::size_t>& fa = sa.feature_points();
+  const std::vector<std::size_t>& fb = sb.feature_points();
+  if (fa.size() < 3 || fb.size() < 3)
+    throw std::invalid_argument("blended_intrinsic_map: fewer than 3 feature points on a surface");
+  const double ra = 1.0 / std::sqrt(sa.area()), rb = 1.0 / std::sqrt(sb.area());
+  auto da = [&](std::size_t i, std::size_t j) { return sa.feature_distances()[i][fa[j]] * ra; };
+  auto db = [&](std::size_t i, std::size_t j) { return sb.feature_distances()[i][fb[j]] * rb; };
+  const std::vector<double>& agd_a = sa.features().agd;
+  const std::vector<double>& agd_b = sb.features().agd;
+  struct Candidate
+  {
+    double cost;
+    std::array<std::size_t, 3> i, j; // feature positions
+  };
+  std::vector<Candidate> candidates;
+  for (std::size_t i0 = 0; i0 < fa.size(); ++i0)
+    for (std::size_t i1 = i0 + 1; i1 < fa.size(); ++i1)
+      for (std::size_t i2 = i1 + 1; i2 < fa.size(); ++i2)
+        for (std::size_t j0 = 0; j0 < fb.size(); ++j0)
+          for (std::size_t j1 = 0; j1 < fb.size(); ++j1)
+            for (std::size_t j2 = 0; j2 < fb.size(); ++j2) {
+              if (j0 == j1 || j1 == j2 || j0 == j2)
+                continue;
+              const double dd = (std::max)({std::abs(da(i0, i1) - db(j0, j1)), std::abs(da(i1, i2) - db(j1, j2)),
+                                            std::abs(da(i0, i2) - db(j0, j2))});
+              const double dg = (std::max)({std::abs(agd_a[fa[i0]] - agd_b[fb[j0]]), std::abs(agd_a[fa[i1]] - agd_b[fb[j1]]),
+                                            std::abs(agd_a[fa[i2]] - agd_b[fb[j2]])});
+              candidates.push_back({dd + dg, {{i0, i1, i2}}, {{j0, j1, j2}}});
+            }
+  out.number_of_candidate_triplets = candidates.size();
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& x, const Candidate& y) { return x.cost < y.cost; });
+  if (candidates.size() > max_candidates)
+    candidates.resize(max_candidates);
+
+  std::vector<Conformal_map<TriangleMesh>> maps;
+  std::vector<Triplet_correspondence> triplets;
+  for (const Candidate& c : candidates) {
+    const Triplet_correspondence t{{{fa[c.i[0]], fa[c.i[1]], fa[c.i[2]]}}, {{fb[c.j[0]], fb[c.j[1]], fb[c.j[2]]}}};
+    std::optional<Conformal_map<TriangleMesh>> m =
+      Conformal_map<TriangleMesh>::from_triplet(sa.flattening(), sb.flattening(), t.source, t.target);
+    if (m) {
+      maps.push_back(*m);
+      triplets.push_back(t);
+    }
+  }
+  out.timings.emplace_back("candidates", timer.time());
+  timer.reset();
+
+  std::vector<internal::Evaluated_map> evaluated = internal::evaluate_maps(maps, sa);
+  out.number_of_evaluated_maps = evaluated.size();
+  out.timings.emplace_back("confidence", timer.time());
+  timer.reset();
+  if (evaluated.empty())
+    throw std::runtime_error("blended_intrinsic_map: no candidate map could be built");
+
+  std::vector<double> mean(evaluated.size());
+  for (std::size_t m = 0; m < evaluated.size(); ++m)
+    mean[m] = evaluated[m].mean_confidence;
+  double best_distortion = 0.0;
+  const std::vector<std::size_t> best_set = internal::best_covering_set(evaluated, sa, sb, np, &best_distortion);
+  out.isometric_distortion = best_distortion;
+  out.timings.emplace_back("consistent sets", timer.time());
+  timer.reset();
+
+  std::vector<Conformal_map<TriangleMesh>> chosen;
+  for (std::size_t k : best_set) {
+    chosen.push_back(maps[k]);
+    out.blended_triplets.push_back(triplets[k]);
+    out.blended_confidences.push_back(mean[k]);
+  }
+  return blend_on_work_meshes(chosen, sa, sb, np, out);
+}
+
+} // namespace internal
+
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 ///
 /// \brief computes the dense map between two genus-zero surfaces by the automatic Blended
@@ -438,89 +557,9 @@ Blended_map<TriangleMesh> blended_intrinsic_map(const Work_mesh<TriangleMesh>& a
                                                 const Conformal_surface<TriangleMesh>& sb,
                                                 const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  const std::size_t max_candidates = static_cast<std::size_t>(
-    choose_parameter(get_parameter(np, internal_np::maximum_number_of_candidate_maps), std::size_t(1000)));
-
   Blended_map<TriangleMesh> out(a.input_mesh(), b.input_mesh());
-  CGAL::Real_timer timer;
-  timer.start();
-
-  // candidate triplets: every triplet of source features against every ordered triplet of
-  // target features, ranked by the disagreement of normalised geodesic distances and AGD
-  const std::vector<std::size_t>& fa = sa.feature_points();
-  const std::vector<std::size_t>& fb = sb.feature_points();
-  if (fa.size() < 3 || fb.size() < 3)
-    throw std::invalid_argument("blended_intrinsic_map: fewer than 3 feature points on a surface");
-  const double ra = 1.0 / std::sqrt(sa.area()), rb = 1.0 / std::sqrt(sb.area());
-  auto da = [&](std::size_t i, std::size_t j) { return sa.feature_distances()[i][fa[j]] * ra; };
-  auto db = [&](std::size_t i, std::size_t j) { return sb.feature_distances()[i][fb[j]] * rb; };
-  const std::vector<double>& agd_a = sa.features().agd;
-  const std::vector<double>& agd_b = sb.features().agd;
-  struct Candidate
-  {
-    double cost;
-    std::array<std::size_t, 3> i, j; // feature positions
-  };
-  std::vector<Candidate> candidates;
-  for (std::size_t i0 = 0; i0 < fa.size(); ++i0)
-    for (std::size_t i1 = i0 + 1; i1 < fa.size(); ++i1)
-      for (std::size_t i2 = i1 + 1; i2 < fa.size(); ++i2)
-        for (std::size_t j0 = 0; j0 < fb.size(); ++j0)
-          for (std::size_t j1 = 0; j1 < fb.size(); ++j1)
-            for (std::size_t j2 = 0; j2 < fb.size(); ++j2) {
-              if (j0 == j1 || j1 == j2 || j0 == j2)
-                continue;
-              const double dd = (std::max)({std::abs(da(i0, i1) - db(j0, j1)), std::abs(da(i1, i2) - db(j1, j2)),
-                                            std::abs(da(i0, i2) - db(j0, j2))});
-              const double dg = (std::max)({std::abs(agd_a[fa[i0]] - agd_b[fb[j0]]), std::abs(agd_a[fa[i1]] - agd_b[fb[j1]]),
-                                            std::abs(agd_a[fa[i2]] - agd_b[fb[j2]])});
-              candidates.push_back({dd + dg, {{i0, i1, i2}}, {{j0, j1, j2}}});
-            }
-  out.number_of_candidate_triplets = candidates.size();
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const Candidate& x, const Candidate& y) { return x.cost < y.cost; });
-  if (candidates.size() > max_candidates)
-    candidates.resize(max_candidates);
-
-  std::vector<Conformal_map<TriangleMesh>> maps;
-  std::vector<Triplet_correspondence> triplets;
-  for (const Candidate& c : candidates) {
-    const Triplet_correspondence t{{{fa[c.i[0]], fa[c.i[1]], fa[c.i[2]]}}, {{fb[c.j[0]], fb[c.j[1]], fb[c.j[2]]}}};
-    std::optional<Conformal_map<TriangleMesh>> m =
-      Conformal_map<TriangleMesh>::from_triplet(sa.flattening(), sb.flattening(), t.source, t.target);
-    if (m) {
-      maps.push_back(*m);
-      triplets.push_back(t);
-    }
-  }
-  out.timings.emplace_back("candidates", timer.time());
-  timer.reset();
-
-  std::vector<internal::Evaluated_map> evaluated = internal::evaluate_maps(maps, sa);
-  out.number_of_evaluated_maps = evaluated.size();
-  out.timings.emplace_back("confidence", timer.time());
-  timer.reset();
-  if (evaluated.empty())
-    throw std::runtime_error("blended_intrinsic_map: no candidate map could be built");
-
-  std::vector<double> mean(evaluated.size());
-  for (std::size_t m = 0; m < evaluated.size(); ++m)
-    mean[m] = evaluated[m].mean_confidence;
-  double best_distortion = 0.0;
-  const std::vector<std::size_t> best_set = internal::best_covering_set(evaluated, sa, sb, np, &best_distortion);
-  out.isometric_distortion = best_distortion;
-  out.timings.emplace_back("consistent sets", timer.time());
-  timer.reset();
-
-  std::vector<Conformal_map<TriangleMesh>> chosen;
-  for (std::size_t k : best_set) {
-    chosen.push_back(maps[k]);
-    out.blended_triplets.push_back(triplets[k]);
-    out.blended_confidences.push_back(mean[k]);
-  }
-  internal::blend_to_input(chosen, a, sa, b, sb, np, out);
+  std::vector<internal::Point3> blended = internal::blended_intrinsic_map_on_work_meshes(sa, sb, np, out);
+  internal::refine_and_carry_to_input(blended, a, sa, b, sb, np, out);
   return out;
 }
 

@@ -396,108 +396,16 @@ Axis_alignment align_symmetry_axes_through_landmarks(const Surface_analysis<Tria
   return out;
 }
 
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-///
-/// \brief extrapolates the axis correspondences of an alignment to a dense map between two
-/// surfaces (section 4.3 of the paper).
-///
-/// <b>Features.</b> On each surface, the persistent maxima of the geodesic distance from the
-/// chosen axis loop (persistence at least `feature_persistence`; the tips of limbs, ears, a
-/// tail), each on one side of the loop.
-///
-/// <b>Feature correspondences cF.</b> Each feature is described by its geodesic distances to
-/// the axis correspondences cC (`alignment.vertex_pairs`), over sqrt(area), less the smallest of
-/// them (its distance to the nearest axis correspondence): the profile of where along the axis
-/// the part is attached, the same for a limb longer on one surface than on the other (a
-/// camel's leg against a cow's). The cost of a pair is the mean absolute difference of the two
-/// descriptions. Points on a symmetry axis are
-/// equidistant from mirror-image features, so this cost cannot tell left from right: the
-/// alignment's direction does. The true map preserves orientation, so the left side of the
-/// source loop goes to the left side of the target loop walked in the aligned direction (the
-/// right side of the target's own order when `alignment.reversed`); pairs across are
-/// forbidden, except for features closer than `on_plane_feature_distance` to their mirror
-/// image (a tail lies on the plane, on either side of the loop by chance). The assignment of least total cost (Hungarian method) in which a feature may stay
-/// unmatched at half `maximum_feature_pair_cost` gives cF (parts present on one surface only,
-/// as a centaur's arms against a horse, stay unmatched).
-///
-/// <b>Dense map.</b> `number_of_triplet_axis_points` evenly spaced axis correspondences, each
-/// with the one `triplet_axis_spacing` of the axis further on, combined with each feature pair
-/// (and, so that a surface without features still gets a map, with the axis correspondences a
-/// third and two thirds of the way round). Each triplet defines a conformal map with an
-/// area-distortion confidence (`Conformal_map`). A map is only right near its triplet: where it
-/// sends a matched feature farther than `feature_break_radius` from the feature's partner (often
-/// onto the mirror limb, where area distortion does not show), its confidence is zero within
-/// half the feature's axis distance of the feature. The maps are then chosen and blended as in
-/// `blended_intrinsic_map()` (covering sets grown from the most confident and most consistent
-/// maps, the set of best coverage less isometric distortion, per-point confidence-weighted
-/// mode), and the map is carried to the input vertices.
-///
-/// \tparam TriangleMesh a model of `FaceListGraph`
-/// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
-/// \param a the analysis of the source surface
-/// \param b the analysis of the target surface
-/// \param alignment the alignment of an axis of `a` with an axis of `b`
-///   (`align_symmetry_axes()` on their descriptors)
-/// \param np optional named parameters among the ones listed below, and those of
-///   `blend_triplet_maps()` (`maximum_number_of_blended_maps`, `confidence_smoothing_iterations`,
-///   and the refinement: `number_of_refinement_iterations`, `number_of_refinement_landmarks`,
-///   `refinement_radius`)
-/// \cgalNamedParamsBegin
-///   \cgalParamNBegin{feature_persistence}
-///     \cgalParamDescription{smallest persistence of a feature point, as a fraction of sqrt(area)}
-///     \cgalParamType{`double`}
-///     \cgalParamDefault{0.05}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{maximum_number_of_axis_features}
-///     \cgalParamDescription{largest number of feature points per surface (the most persistent)}
-///     \cgalParamType{`std::size_t`}
-///     \cgalParamDefault{16}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{maximum_feature_pair_cost}
-///     \cgalParamDescription{largest cost of a feature pair}
-///     \cgalParamType{`double`}
-///     \cgalParamDefault{0.15}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{feature_break_radius}
-///     \cgalParamDescription{distance (fraction of sqrt(area) of the target) beyond which a
-///       conformal map that sends a matched feature away from its partner loses its confidence
-///       around that feature}
-///     \cgalParamType{`double`}
-///     \cgalParamDefault{0.1}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{on_plane_feature_distance}
-///     \cgalParamDescription{distance (fraction of sqrt(area)) from a feature to its mirror image
-///       below which the feature lies on the symmetry plane (a tail) and may pair across sides}
-///     \cgalParamType{`double`}
-///     \cgalParamDefault{0.05}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{number_of_triplet_axis_points}
-///     \cgalParamDescription{the number M of axis points the triplets are built on}
-///     \cgalParamType{`std::size_t`}
-///     \cgalParamDefault{50}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{triplet_axis_spacing}
-///     \cgalParamDescription{distance along the axis between the two axis points of a triplet,
-///       as a fraction of the number of axis correspondences}
-///     \cgalParamType{`double`}
-///     \cgalParamDefault{0.1}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{given_feature_pairs}
-///     \cgalParamDescription{feature correspondences in place of cF (known landmarks off the
-///       axis, or the ground truth in the benchmark's stage ablation): pairs of input vertex
-///       indices of the source and target surfaces; they become the features, paired in order}
-///     \cgalParamType{`std::vector<std::pair<std::size_t, std::size_t>>`}
-///     \cgalParamDefault{empty: the features and cF are found}
-///   \cgalParamNEnd
-/// \cgalNamedParamsEnd
-/// \returns the map with the features, cF and the blended triplets; `alignment` is copied in.
-/// \throws std::invalid_argument when the alignment has fewer than 3 vertex pairs or does not
-///   refer to axes of `a` and `b`, or when a given feature pair refers to a vertex out of range
-template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
-Surface_correspondence<TriangleMesh>
-extrapolate_correspondences(const Surface_analysis<TriangleMesh>& a, const Surface_analysis<TriangleMesh>& b,
-                            const Axis_alignment& alignment,
-                            const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+namespace internal {
+
+// `extrapolate_correspondences()` up to the blend on the work meshes, into `out` (all but the
+// map) and `blended` (its confidence and timings), so that `find_surface_correspondence()`
+// refines only the map it keeps.
+template <class TriangleMesh, class NamedParameters>
+std::vector<Point3> extrapolate_on_work_meshes(const Surface_analysis<TriangleMesh>& a,
+                                               const Surface_analysis<TriangleMesh>& b, const Axis_alignment& alignment,
+                                               const NamedParameters& np, Surface_correspondence<TriangleMesh>& out,
+                                               Blended_map<TriangleMesh>& blended)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -518,7 +426,6 @@ extrapolate_correspondences(const Surface_analysis<TriangleMesh>& a, const Surfa
   if (cc.size() < 3)
     throw std::invalid_argument("extrapolate_correspondences: fewer than 3 axis correspondences");
 
-  Surface_correspondence<TriangleMesh> out(a.input_mesh(), b.input_mesh());
   out.alignment = alignment;
   CGAL::Real_timer timer;
   timer.start();
@@ -680,12 +587,124 @@ extrapolate_correspondences(const Surface_analysis<TriangleMesh>& a, const Surfa
     }
   }
   out.timings.emplace_back("covering set", timer.time());
-  Blended_map<TriangleMesh> blended(a.input_mesh(), b.input_mesh());
-  internal::blend_to_input(chosen, a.work_mesh(), a.conformal_surface(), b.work_mesh(), b.conformal_surface(), np,
-                           blended, &masks);
-  out.map = blended.map;
+  std::vector<Point3> points =
+    blend_on_work_meshes(chosen, a.conformal_surface(), b.conformal_surface(), np, blended, &masks);
   out.confidence = blended.mean_confidence;
   out.symmetry_axis_confidence = blended.mean_confidence;
+  return points;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+///
+/// \brief extrapolates the axis correspondences of an alignment to a dense map between two
+/// surfaces (section 4.3 of the paper).
+///
+/// <b>Features.</b> On each surface, the persistent maxima of the geodesic distance from the
+/// chosen axis loop (persistence at least `feature_persistence`; the tips of limbs, ears, a
+/// tail), each on one side of the loop.
+///
+/// <b>Feature correspondences cF.</b> Each feature is described by its geodesic distances to
+/// the axis correspondences cC (`alignment.vertex_pairs`), over sqrt(area), less the smallest of
+/// them (its distance to the nearest axis correspondence): the profile of where along the axis
+/// the part is attached, the same for a limb longer on one surface than on the other (a
+/// camel's leg against a cow's). The cost of a pair is the mean absolute difference of the two
+/// descriptions. Points on a symmetry axis are
+/// equidistant from mirror-image features, so this cost cannot tell left from right: the
+/// alignment's direction does. The true map preserves orientation, so the left side of the
+/// source loop goes to the left side of the target loop walked in the aligned direction (the
+/// right side of the target's own order when `alignment.reversed`); pairs across are
+/// forbidden, except for features closer than `on_plane_feature_distance` to their mirror
+/// image (a tail lies on the plane, on either side of the loop by chance). The assignment of least total cost (Hungarian method) in which a feature may stay
+/// unmatched at half `maximum_feature_pair_cost` gives cF (parts present on one surface only,
+/// as a centaur's arms against a horse, stay unmatched).
+///
+/// <b>Dense map.</b> `number_of_triplet_axis_points` evenly spaced axis correspondences, each
+/// with the one `triplet_axis_spacing` of the axis further on, combined with each feature pair
+/// (and, so that a surface without features still gets a map, with the axis correspondences a
+/// third and two thirds of the way round). Each triplet defines a conformal map with an
+/// area-distortion confidence (`Conformal_map`). A map is only right near its triplet: where it
+/// sends a matched feature farther than `feature_break_radius` from the feature's partner (often
+/// onto the mirror limb, where area distortion does not show), its confidence is zero within
+/// half the feature's axis distance of the feature. The maps are then chosen and blended as in
+/// `blended_intrinsic_map()` (covering sets grown from the most confident and most consistent
+/// maps, the set of best coverage less isometric distortion, per-point confidence-weighted
+/// mode), and the map is carried to the input vertices.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+/// \param a the analysis of the source surface
+/// \param b the analysis of the target surface
+/// \param alignment the alignment of an axis of `a` with an axis of `b`
+///   (`align_symmetry_axes()` on their descriptors)
+/// \param np optional named parameters among the ones listed below, and those of
+///   `blend_triplet_maps()` (`maximum_number_of_blended_maps`, `confidence_smoothing_iterations`,
+///   and the refinement: `number_of_refinement_iterations`, `number_of_refinement_landmarks`,
+///   `refinement_radius`)
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{feature_persistence}
+///     \cgalParamDescription{smallest persistence of a feature point, as a fraction of sqrt(area)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.05}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{maximum_number_of_axis_features}
+///     \cgalParamDescription{largest number of feature points per surface (the most persistent)}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{16}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{maximum_feature_pair_cost}
+///     \cgalParamDescription{largest cost of a feature pair}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.15}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{feature_break_radius}
+///     \cgalParamDescription{distance (fraction of sqrt(area) of the target) beyond which a
+///       conformal map that sends a matched feature away from its partner loses its confidence
+///       around that feature}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.1}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{on_plane_feature_distance}
+///     \cgalParamDescription{distance (fraction of sqrt(area)) from a feature to its mirror image
+///       below which the feature lies on the symmetry plane (a tail) and may pair across sides}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.05}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_triplet_axis_points}
+///     \cgalParamDescription{the number M of axis points the triplets are built on}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{50}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{triplet_axis_spacing}
+///     \cgalParamDescription{distance along the axis between the two axis points of a triplet,
+///       as a fraction of the number of axis correspondences}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.1}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{given_feature_pairs}
+///     \cgalParamDescription{feature correspondences in place of cF (known landmarks off the
+///       axis, or the ground truth in the benchmark's stage ablation): pairs of input vertex
+///       indices of the source and target surfaces; they become the features, paired in order}
+///     \cgalParamType{`std::vector<std::pair<std::size_t, std::size_t>>`}
+///     \cgalParamDefault{empty: the features and cF are found}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \returns the map with the features, cF and the blended triplets; `alignment` is copied in.
+/// \throws std::invalid_argument when the alignment has fewer than 3 vertex pairs or does not
+///   refer to axes of `a` and `b`, or when a given feature pair refers to a vertex out of range
+template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
+Surface_correspondence<TriangleMesh>
+extrapolate_correspondences(const Surface_analysis<TriangleMesh>& a, const Surface_analysis<TriangleMesh>& b,
+                            const Axis_alignment& alignment,
+                            const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+{
+  Surface_correspondence<TriangleMesh> out(a.input_mesh(), b.input_mesh());
+  Blended_map<TriangleMesh> blended(a.input_mesh(), b.input_mesh());
+  std::vector<internal::Point3> points = internal::extrapolate_on_work_meshes(a, b, alignment, np, out, blended);
+  internal::refine_and_carry_to_input(points, a.work_mesh(), a.conformal_surface(), b.work_mesh(),
+                                      b.conformal_surface(), np, blended);
+  out.map = blended.map;
   out.timings.insert(out.timings.end(), blended.timings.begin(), blended.timings.end());
   return out;
 }
@@ -760,20 +779,36 @@ find_surface_correspondence(const Surface_analysis<TriangleMesh>& a, const Surfa
     alignment = align_symmetry_axes_through_landmarks(a, b, landmarks, np);
   }
   const double t_align = timer.time();
-  Surface_correspondence<TriangleMesh> out = extrapolate_correspondences(a, b, alignment, np);
+  Surface_correspondence<TriangleMesh> out(a.input_mesh(), b.input_mesh());
+  Blended_map<TriangleMesh> kept(a.input_mesh(), b.input_mesh());
+  std::vector<internal::Point3> points = internal::extrapolate_on_work_meshes(a, b, alignment, np, out, kept);
   out.timings.insert(out.timings.begin(), {"axis alignment", t_align});
+  out.timings.insert(out.timings.end(), kept.timings.begin(), kept.timings.end());
+  kept.timings.clear();
+  std::string prefix;
   if (fallback) {
-    Blended_map<TriangleMesh> bim =
-      blended_intrinsic_map(a.work_mesh(), a.conformal_surface(), b.work_mesh(), b.conformal_surface(), np);
+    // the two blends are compared before refinement (which does not change their confidence),
+    // and only the one kept is refined and carried to the input
+    Blended_map<TriangleMesh> bim(a.input_mesh(), b.input_mesh());
+    std::vector<internal::Point3> bim_points =
+      internal::blended_intrinsic_map_on_work_meshes(a.conformal_surface(), b.conformal_surface(), np, bim);
     for (const auto& t : bim.timings)
       out.timings.emplace_back("fallback: " + t.first, t.second);
+    bim.timings.clear();
     out.blended_intrinsic_map_confidence = bim.mean_confidence;
     if (bim.mean_confidence > out.confidence) {
-      out.map = std::move(bim.map);
       out.confidence = bim.mean_confidence;
       out.method = Correspondence_method::blended_intrinsic_maps;
+      kept = std::move(bim);
+      points = std::move(bim_points);
+      prefix = "fallback: ";
     }
   }
+  internal::refine_and_carry_to_input(points, a.work_mesh(), a.conformal_surface(), b.work_mesh(),
+                                      b.conformal_surface(), np, kept);
+  out.map = std::move(kept.map);
+  for (const auto& t : kept.timings)
+    out.timings.emplace_back(prefix + t.first, t.second);
   return out;
 }
 
