@@ -4,11 +4,14 @@
 #include <CGAL/Symmetry_axis_correspondence/Conformal_map.h>
 #include <CGAL/Symmetry_axis_correspondence/Mid_edge_flattening.h>
 #include <CGAL/Symmetry_axis_correspondence/Mobius_transformation.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/planar_kd_tree.h>
 
 #include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
+#include <algorithm>
 #include <complex>
+#include <numeric>
 #include <random>
 
 namespace {
@@ -89,6 +92,51 @@ TEST(Conformal, MobiusLeastSquaresRecoversExactTransformation)
   EXPECT_THROW(SAC::Mobius_transformation::from_three_pairs({{Complex(0), Complex(0), Complex(1)}},
                                                             {{Complex(0), Complex(1), Complex(2)}}),
                std::invalid_argument);
+}
+
+// The point location's k-nearest search returns the k nearest points, nearest first, as a
+// brute-force sort does: on clustered points spread over many orders of magnitude (as the
+// images of a flattening are), with duplicates, and for k from 1 to more than the points.
+TEST(Conformal, PlanarKdTreeFindsTheNearestPoints)
+{
+  std::mt19937 rng(7);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  for (std::size_t n : {std::size_t(1), std::size_t(5), std::size_t(9), std::size_t(300), std::size_t(5000)}) {
+    std::vector<double> x(n), y(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double scale = std::exp(4.0 * normal(rng)); // scales from 1e-7 to 1e7
+      x[i] = scale * uniform(rng);
+      y[i] = scale * uniform(rng);
+      if (i % 17 == 3 && i > 0) { // exact duplicates
+        x[i] = x[i - 1];
+        y[i] = y[i - 1];
+      }
+    }
+    const SAC::internal::Planar_kd_tree tree(x, y);
+    ASSERT_EQ(tree.size(), n);
+    for (int q = 0; q < 200; ++q) {
+      const double s = std::exp(4.0 * normal(rng));
+      const double qx = s * uniform(rng), qy = s * uniform(rng);
+      std::vector<double> d(n);
+      for (std::size_t i = 0; i < n; ++i)
+        d[i] = (x[i] - qx) * (x[i] - qx) + (y[i] - qy) * (y[i] - qy);
+      std::vector<double> sorted = d;
+      std::sort(sorted.begin(), sorted.end());
+      for (std::size_t k : {std::size_t(1), std::size_t(8), std::size_t(32), std::size_t(64)}) {
+        std::array<std::size_t, 64> out;
+        const std::size_t found = tree.nearest(qx, qy, k, out.data());
+        ASSERT_EQ(found, (std::min)(k, n));
+        for (std::size_t j = 0; j < found; ++j) {
+          ASSERT_LT(out[j], n);
+          EXPECT_EQ(d[out[j]], sorted[j]) << "n " << n << " k " << k << " rank " << j;
+        }
+        std::vector<std::size_t> ids(out.begin(), out.begin() + found);
+        std::sort(ids.begin(), ids.end());
+        EXPECT_TRUE(std::adjacent_find(ids.begin(), ids.end()) == ids.end()) << "a point returned twice";
+      }
+    }
+  }
 }
 
 TEST(Conformal, FlatteningIsConsistentAndLocateInvertsImage)

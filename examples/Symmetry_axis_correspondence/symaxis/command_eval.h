@@ -114,8 +114,9 @@ inline int run_eval(const std::vector<std::string>& argv_in)
   CGAL::Real_timer timer;
   timer.start();
   Mesh source, target;
-  const SAC::Input_report sr = SAC::read_input(source_file, source);
-  const SAC::Input_report tr = SAC::read_input(target_file, target);
+  const auto reports = read_two_inputs(source_file, source, target_file, target);
+  const SAC::Input_report& sr = reports.first;
+  const SAC::Input_report& tr = reports.second;
   const std::size_t ns = sr.number_of_input_points, nt = tr.number_of_input_points;
   if (gt_kind.empty()) {
     if (ns != nt)

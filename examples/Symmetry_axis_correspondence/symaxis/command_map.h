@@ -432,8 +432,9 @@ inline int run_map(const std::vector<std::string>& argv)
   timer.start();
   progress("reading");
   Mesh mesh_a, mesh_b;
-  const SAC::Input_report report_a = SAC::read_input(file_a, mesh_a);
-  const SAC::Input_report report_b = SAC::read_input(file_b, mesh_b);
+  const auto reports = read_two_inputs(file_a, mesh_a, file_b, mesh_b);
+  const SAC::Input_report& report_a = reports.first;
+  const SAC::Input_report& report_b = reports.second;
   timings.emplace_back("read", timer.time());
   if (method == "bim")
     return run_map_bim(file_a, file_b, mesh_a, report_a, mesh_b, report_b, args, out_dir, target, timings, progress, pictures);

@@ -4,12 +4,17 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Symmetry_axis_correspondence/read_input.h>
 #include <CGAL/wrap_genus_zero.h>
+
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <cstdlib>
+#include <exception>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -95,6 +100,37 @@ inline CGAL::Symmetry_axis_correspondence::Wrap_mode wrap_mode(const Arguments& 
   if (v == "never")
     return Wrap_mode::never;
   throw Usage_error("--wrap expects always, auto or never, got '" + v + "'");
+}
+
+/// Reads two input files at once (`read_input()` on each, on two threads). A bad first file is
+/// reported before a bad second one, as when they are read one after the other.
+template <class Mesh>
+std::pair<CGAL::Symmetry_axis_correspondence::Input_report, CGAL::Symmetry_axis_correspondence::Input_report>
+read_two_inputs(const std::string& file_a, Mesh& mesh_a, const std::string& file_b, Mesh& mesh_b)
+{
+  using CGAL::Symmetry_axis_correspondence::Input_report;
+  std::optional<Input_report> a, b;
+  std::exception_ptr error_a, error_b;
+  tbb::parallel_invoke(
+    [&] {
+      try {
+        a = CGAL::Symmetry_axis_correspondence::read_input(file_a, mesh_a);
+      } catch (...) {
+        error_a = std::current_exception();
+      }
+    },
+    [&] {
+      try {
+        b = CGAL::Symmetry_axis_correspondence::read_input(file_b, mesh_b);
+      } catch (...) {
+        error_b = std::current_exception();
+      }
+    });
+  if (error_a)
+    std::rethrow_exception(error_a);
+  if (error_b)
+    std::rethrow_exception(error_b);
+  return {std::move(*a), std::move(*b)};
 }
 
 } // namespace symaxis

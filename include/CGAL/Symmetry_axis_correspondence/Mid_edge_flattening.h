@@ -5,15 +5,12 @@
 #define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_MID_EDGE_FLATTENING_H
 
 #include <CGAL/Default.h>
-#include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Polygon_mesh_processing/locate.h>
-#include <CGAL/Search_traits_2.h>
-#include <CGAL/Search_traits_adapter.h>
-#include <CGAL/Simple_cartesian.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/property_map.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/planar_kd_tree.h>
 
 #include <Eigen/Sparse>
 
@@ -158,19 +155,25 @@ public:
   /// \returns the face and the barycentric coordinates of the point
   Face_location locate(const Complex& w, bool* inside_image = nullptr) const
   {
-    double final_score = -std::numeric_limits<double>::infinity();
-    bool final_inside = false;
     std::array<double, 3> best_b{{1.0, 0.0, 0.0}};
     std::size_t best_f = m_puncture == 0 ? 1 : 0;
+    double best_score = -std::numeric_limits<double>::infinity();
+    bool inside = false;
+    // The faces around the 8 midpoint images nearest to w, then, when w is in none of their
+    // mid-edge triangles (the vertex polygons of the mid-edge mesh, most of the plane), around
+    // the 32 nearest. A face is scored once: a second round over the 32 nearest would meet the
+    // first 8 again in the same order, with the same scores.
+    std::array<std::size_t, 32> near;
+    std::array<std::size_t, 64> seen;
+    std::size_t n_seen = 0;
     for (std::size_t k : {std::size_t(8), std::size_t(32)}) {
-      double best_score = -std::numeric_limits<double>::infinity();
-      bool inside = false;
-      Distance dist(m_edge_map);
-      Search search(*m_tree, Point_2(w.real(), w.imag()), (std::min)(k, m_edge_image.size()), 0, true, dist);
-      for (auto it = search.begin(); it != search.end(); ++it) {
-        for (std::size_t f : m_edge_faces[it->first]) {
-          if (f == m_puncture)
+      const std::size_t found = m_tree.nearest(w.real(), w.imag(), k, near.data());
+      for (std::size_t q = 0; q < found; ++q) {
+        for (std::size_t f : m_edge_faces[near[q]]) {
+          if (f == m_puncture || std::find(seen.begin(), seen.begin() + n_seen, f) != seen.begin() + n_seen)
             continue;
+          if (n_seen < seen.size())
+            seen[n_seen++] = f;
           const std::array<double, 3> alpha = cr_coordinates(f, w);
           const double min_alpha = (std::min)({alpha[0], alpha[1], alpha[2]});
           const double max_alpha = (std::max)({alpha[0], alpha[1], alpha[2]});
@@ -187,13 +190,11 @@ public:
           }
         }
       }
-      final_score = best_score;
-      final_inside = inside;
       if (inside)
         break;
     }
     if (inside_image != nullptr)
-      *inside_image = final_inside || final_score >= -0.25;
+      *inside_image = inside || best_score >= -0.25;
     double sum = 0.0;
     for (double& b : best_b) {
       b = (std::max)(b, 0.0);
@@ -238,13 +239,6 @@ public:
   }
 
 private:
-  using K2 = CGAL::Simple_cartesian<double>;
-  using Point_2 = K2::Point_2;
-  using Point_map = CGAL::Pointer_property_map<Point_2>;
-  using Traits = CGAL::Search_traits_adapter<std::size_t, typename Point_map::type, CGAL::Search_traits_2<K2>>;
-  using Search = CGAL::Orthogonal_k_neighbor_search<Traits>;
-  using Tree = typename Search::Tree;
-  using Distance = typename Search::Distance;
   using Vec = std::array<double, 3>;
 
   static Vec sub(const Vec& a, const Vec& b) { return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}}; }
@@ -501,14 +495,12 @@ private:
         m_vertex_image[i] /= static_cast<double>(count[i]);
 
     // kd-tree over the midpoint images
-    m_edge_points.resize(ne);
-    for (std::size_t e = 0; e < ne; ++e)
-      m_edge_points[e] = Point_2(m_edge_image[e].real(), m_edge_image[e].imag());
-    m_edge_map = CGAL::make_property_map(m_edge_points);
-    m_tree = std::make_unique<Tree>(boost::counting_iterator<std::size_t>(0),
-                                    boost::counting_iterator<std::size_t>(ne), typename Tree::Splitter(),
-                                    Traits(m_edge_map));
-    m_tree->build();
+    std::vector<double> ex(ne), ey(ne);
+    for (std::size_t e = 0; e < ne; ++e) {
+      ex[e] = m_edge_image[e].real();
+      ey[e] = m_edge_image[e].imag();
+    }
+    m_tree = internal::Planar_kd_tree(ex, ey);
   }
 
   const TriangleMesh& m_tm;
@@ -523,9 +515,7 @@ private:
   std::vector<Complex> m_edge_image;
   std::vector<Complex> m_vertex_image;
   std::vector<double> m_vertex_log_factor;
-  std::vector<Point_2> m_edge_points;
-  typename Point_map::type m_edge_map;
-  std::unique_ptr<Tree> m_tree;
+  internal::Planar_kd_tree m_tree;
   std::size_t m_fold_overs = 0;
   std::size_t m_non_delaunay = 0;
   double m_conjugate_residual = 0.0;
