@@ -4,6 +4,7 @@
 
 #include <CGAL/Symmetry_axis_correspondence/Geodesic_distance_solver.h>
 #include <CGAL/Symmetry_axis_correspondence/geodesic_features.h>
+#include <CGAL/Symmetry_axis_correspondence/read_input.h>
 #include <CGAL/surface_geodesics.h>
 
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -18,9 +19,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <limits>
 #include <numeric>
 #include <set>
 #include <thread>
@@ -95,6 +98,71 @@ Mesh read_mesh(const std::filesystem::path& path)
 }
 
 double distance(const Point& a, const Point& b) { return std::sqrt(CGAL::squared_distance(a, b)); }
+
+// Bitwise equality (unlike ==, it tells -0 from +0).
+bool bit_identical(const std::vector<double>& a, const std::vector<double>& b)
+{
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+// An asymmetric bumpy sphere: no two fields alike, uneven triangles for the intrinsic flips.
+Mesh bumpy_sphere(int subdivisions)
+{
+  Mesh m = symaxis_test::icosphere(subdivisions);
+  for (Vertex v : m.vertices()) {
+    const Point& q = m.point(v);
+    const double r = 1.0 + 0.15 * std::sin(3.0 * q.x() + 1.0) * std::cos(2.0 * q.y() - 0.5) + 0.05 * q.z();
+    m.point(v) = Point(1.8 * r * q.x(), r * q.y() * (1.0 + 0.3 * q.x()), 0.6 * r * q.z());
+  }
+  return m;
+}
+
+// The blocked solves (every block size 1..8, every grouping) give each field exactly the values
+// of Eigen's SimplicialLDLT::solve() path, the former implementation.
+template <class Mode>
+void check_blocked_solves_equal_eigen(const Mesh& m, std::size_t fields)
+{
+  const SAC::internal::Geodesics_factored_engine<Point, Mode> engine(m);
+  const std::size_t n = m.number_of_vertices();
+  std::vector<std::size_t> sources;
+  for (std::size_t i = 0; i < fields; ++i)
+    sources.push_back((i * 7919 + 3) % n);
+  std::vector<std::vector<double>> reference(fields, std::vector<double>(n)), single = reference;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < fields; ++i) {
+    engine.solve_reference({sources[i]}, reference[i].data());
+    double* out = single[i].data();
+    engine.solve_singles(&sources[i], 1, &out);
+    for (std::size_t v = 0; v < n; ++v)
+      worst = std::max(worst, std::abs(reference[i][v] - single[i][v]));
+    EXPECT_TRUE(bit_identical(reference[i], single[i])) << "source " << sources[i];
+    EXPECT_EQ(single[i][sources[i]], 0.0);
+    EXPECT_GT(*std::max_element(single[i].begin(), single[i].end()), 0.0);
+  }
+  std::cout << "[ figure ] " << n << " vertices: max |Eigen solve - blocked solve| = " << worst << std::endl;
+  EXPECT_EQ(worst, 0.0);
+  EXPECT_FALSE(bit_identical(single[0], single[1]));
+  for (std::size_t block = 2; block <= engine.block_size; ++block)
+    for (std::size_t first = 0; first < fields; first += block) {
+      const std::size_t count = std::min(block, fields - first);
+      std::vector<std::vector<double>> fields_of_block(count, std::vector<double>(n, -1.0));
+      double* out[8];
+      for (std::size_t k = 0; k < count; ++k)
+        out[k] = fields_of_block[k].data();
+      engine.solve_singles(&sources[first], count, out);
+      for (std::size_t k = 0; k < count; ++k)
+        EXPECT_TRUE(bit_identical(fields_of_block[k], single[first + k]))
+          << "block of " << count << ", column " << k;
+    }
+  // The multiple-source field too.
+  const std::vector<std::size_t> set = {sources[0], sources[1], sources[2]};
+  std::vector<double> eigen_set(n), blocked_set(n);
+  engine.solve_reference(set, eigen_set.data());
+  engine.solve(set, blocked_set.data());
+  EXPECT_TRUE(bit_identical(eigen_set, blocked_set));
+  for (std::size_t s : set)
+    EXPECT_EQ(blocked_set[s], 0.0);
+}
 
 } // namespace
 
@@ -312,6 +380,48 @@ TEST(GeodesicSolver, FactoredOperatorsEqualCgalClassOnCamel)
   EXPECT_LT(idt, 1e-9);
 }
 
+TEST(GeodesicSolver, BlockedSolvesAreBitIdenticalToEigenSolve)
+{
+  const Mesh m = bumpy_sphere(3);
+  check_blocked_solves_equal_eigen<CGAL::Heat_method_3::Intrinsic_Delaunay>(m, 13);
+  check_blocked_solves_equal_eigen<CGAL::Heat_method_3::Direct>(m, 9);
+}
+
+TEST(GeodesicSolver, BlockedSolvesAreBitIdenticalToEigenSolveOnScape)
+{
+  SYMAXIS_REQUIRE_DATA(path, "klf11/SCAPE/Meshes/mesh000.off");
+  Mesh m;
+  SAC::read_input(path.string(), m);
+  ASSERT_GT(m.number_of_vertices(), 12000u);
+  check_blocked_solves_equal_eigen<CGAL::Heat_method_3::Intrinsic_Delaunay>(m, 11);
+}
+
+// Whatever the number of sources and of threads (hence the grouping into blocks), each row of
+// distances_from_many_indices() is bit-identical to the single-source field.
+TEST(GeodesicSolver, ManyIndicesRowsAreSingleFieldsForAnyBlocking)
+{
+  const Mesh m = bumpy_sphere(3);
+  const Solver solver(m);
+  std::vector<std::size_t> all;
+  for (std::size_t i = 0; i < 19; ++i)
+    all.push_back((i * 31 + 5) % m.number_of_vertices());
+  std::vector<std::vector<double>> single;
+  for (std::size_t s : all)
+    single.push_back(solver.distances_from_index(s));
+  for (int threads : {1, 2, 3})
+    for (std::size_t count : {std::size_t(1), std::size_t(2), std::size_t(3), std::size_t(9), std::size_t(17),
+                              std::size_t(19)}) {
+      const std::vector<std::size_t> sources(all.begin(), all.begin() + count);
+      std::vector<std::vector<double>> rows;
+      tbb::task_arena arena(threads);
+      arena.execute([&] { rows = solver.distances_from_many_indices(sources); });
+      ASSERT_EQ(rows.size(), count);
+      for (std::size_t k = 0; k < count; ++k)
+        EXPECT_TRUE(bit_identical(rows[k], single[k])) << threads << " threads, " << count << " sources, row " << k;
+    }
+  EXPECT_TRUE(solver.distances_from_many_indices({}).empty());
+}
+
 TEST(GeodesicSolver, ScalingAndVertexPointMap)
 {
   Mesh m = symaxis_test::icosphere(3);
@@ -401,6 +511,96 @@ TEST(FarthestPointSampling, DistinctFromStartWithDecreasingCoveringRadius)
   const SAC::Geodesic_samples deflt =
     SAC::compute_farthest_point_samples(solver, SAC::parameters::number_of_samples(3));
   EXPECT_EQ(deflt.samples.front(), 0u);
+}
+
+// The former sequential farthest-point sampling: one single-source solve per sample.
+SAC::Geodesic_samples sequential_farthest_point_samples(const Solver& solver, std::size_t count, std::size_t next)
+{
+  const std::size_t n = solver.number_of_vertices();
+  SAC::Geodesic_samples result;
+  std::vector<double> nearest(n, std::numeric_limits<double>::infinity());
+  std::vector<char> chosen(n, 0);
+  result.nearest_sample.assign(n, 0);
+  while (result.samples.size() < count) {
+    const std::size_t j = result.samples.size();
+    result.samples.push_back(next);
+    chosen[next] = 1;
+    result.distances.push_back(solver.distances_from_index(next));
+    const std::vector<double>& d = result.distances.back();
+    double radius = 0.0;
+    std::size_t farthest = n;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (d[i] < nearest[i]) {
+        nearest[i] = d[i];
+        result.nearest_sample[i] = j;
+      }
+      if (chosen[i])
+        nearest[i] = 0.0;
+      if (nearest[i] > radius)
+        radius = nearest[i];
+      if (!chosen[i] && (farthest == n || nearest[i] > nearest[farthest]))
+        farthest = i;
+    }
+    for (std::size_t k = 0; k <= j; ++k)
+      result.nearest_sample[result.samples[k]] = k;
+    result.covering_radii.push_back(radius);
+    if (farthest == n)
+      break;
+    next = farthest;
+  }
+  result.voronoi_areas.assign(result.samples.size(), 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    result.voronoi_areas[result.nearest_sample[i]] += solver.vertex_areas()[i];
+  return result;
+}
+
+// The speculative sampling returns exactly the sequential one, on 1 and 2 threads.
+void check_speculative_sampling_is_sequential(const Mesh& m, std::size_t count, std::size_t first)
+{
+  const Solver solver(m);
+  const SAC::Geodesic_samples expected = sequential_farthest_point_samples(solver, count, first);
+  for (int threads : {1, 2}) {
+    SAC::Geodesic_samples s;
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+      s = SAC::compute_farthest_point_samples(
+        solver, SAC::parameters::number_of_samples(count, SAC::parameters::first_sample(solver.vertex(first))));
+    });
+    ASSERT_EQ(s.samples, expected.samples);
+    EXPECT_EQ(s.covering_radii, expected.covering_radii);
+    EXPECT_EQ(s.nearest_sample, expected.nearest_sample);
+    EXPECT_EQ(s.voronoi_areas, expected.voronoi_areas);
+    ASSERT_EQ(s.distances.size(), expected.distances.size());
+    for (std::size_t j = 0; j < s.distances.size(); ++j)
+      EXPECT_TRUE(bit_identical(s.distances[j], expected.distances[j])) << "sample " << j;
+    EXPECT_GE(s.number_of_solved_fields, s.samples.size());
+    EXPECT_LE(s.number_of_predicted_samples, s.samples.size() - 1);
+    std::cout << "[ figure ] " << m.number_of_vertices() << " vertices, " << s.samples.size()
+              << " samples, " << threads << " thread(s): " << s.number_of_predicted_samples
+              << " predicted (hit rate " << 100.0 * double(s.number_of_predicted_samples) / double(s.samples.size())
+              << " %), " << s.number_of_solved_fields << " fields solved" << std::endl;
+  }
+}
+
+TEST(FarthestPointSampling, SpeculativeEqualsSequential)
+{
+  check_speculative_sampling_is_sequential(bumpy_sphere(4), 96, 42);
+  const symaxis_test::Four_legged_shape legs = symaxis_test::four_legged_shape(4);
+  check_speculative_sampling_is_sequential(legs.mesh, 128, 0);
+  // Fewer vertices than samples: every vertex is chosen, the speculation runs out of candidates.
+  const Mesh small = symaxis_test::icosphere(1);
+  const Solver solver(small);
+  const SAC::Geodesic_samples all = SAC::compute_farthest_point_samples(solver);
+  EXPECT_EQ(all.samples.size(), small.number_of_vertices());
+  EXPECT_EQ(all.samples, sequential_farthest_point_samples(solver, 256, 0).samples);
+}
+
+TEST(FarthestPointSampling, SpeculativeEqualsSequentialOnScape)
+{
+  SYMAXIS_REQUIRE_DATA(path, "klf11/SCAPE/Meshes/mesh000.off");
+  Mesh m;
+  SAC::read_input(path.string(), m);
+  check_speculative_sampling_is_sequential(m, 256, 0);
 }
 
 TEST(Agd, ConstantOnSphereAndScaleInvariant)

@@ -12,6 +12,7 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -49,6 +50,12 @@ struct Geodesic_samples
   std::vector<double> voronoi_areas;
   /// The surface area.
   double total_area = 0.0;
+  /// The number of distance fields `compute_farthest_point_samples()` solved: one per sample plus
+  /// the speculative fields of predicted samples that were not chosen (wasted work).
+  std::size_t number_of_solved_fields = 0;
+  /// The number of samples whose field had been solved speculatively, in the block of an earlier
+  /// sample, rather than in a block of its own.
+  std::size_t number_of_predicted_samples = 0;
 };
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
@@ -71,10 +78,17 @@ struct Geodesic_features
 /// \brief computes farthest-point samples in the heat-method geodesic metric of `solver`.
 ///
 /// The first sample is `first_sample`; each next sample is the vertex farthest from all the
-/// samples so far (the smallest vertex index on ties). This is deterministic. The samples are
-/// chosen one after the other, so the `number_of_samples` distance solves run sequentially
-/// (each in the calling thread); the distance fields are kept in the result for later use (AGD,
-/// descriptors). The sampling stops early if every vertex is a sample.
+/// samples so far (the smallest vertex index on ties). This is deterministic. The distance
+/// fields are kept in the result for later use (AGD, descriptors). The sampling stops early if
+/// every vertex is a sample.
+///
+/// The choice of a sample needs the fields of all earlier ones, but the solves are not run one
+/// after the other: with the field of the next sample, those of the samples predicted to follow
+/// it (the farthest points when the unknown distances from the predicted samples are replaced
+/// by Euclidean distances) are solved in the same call to `distances_from_many_indices()`, as a
+/// block, in parallel. A predicted field is used only if that vertex is indeed chosen later;
+/// since every field is bit-identical to its single-source query, the result is exactly that of
+/// the sequential algorithm, whatever the predictions and the number of threads.
 ///
 /// \tparam Solver an instance of `Geodesic_distance_solver`
 /// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
@@ -122,11 +136,72 @@ Geodesic_samples compute_farthest_point_samples(const Solver& solver,
   std::size_t next = solver.index(first);
   if (next >= n || !(solver.vertex(next) == first))
     throw std::invalid_argument("compute_farthest_point_samples: first_sample is not a vertex");
+
+  // Speculation: fields solved per block (the next sample and its predicted followers), and the
+  // fields solved but not used yet, kept while they may still be chosen.
+  const std::size_t block = 8, kept = 4 * block;
+  std::vector<std::array<double, 3>> position(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& p = solver.point(i);
+    position[i] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  }
+  std::vector<std::size_t> cached_vertex;
+  std::vector<std::vector<double>> cached_field;
+  std::vector<double> predicted_nearest;
+  std::vector<char> predicted(n, 0);
+
   while (result.samples.size() < count) {
     const std::size_t j = result.samples.size();
+    std::size_t slot = std::find(cached_vertex.begin(), cached_vertex.end(), next) - cached_vertex.begin();
+    if (slot < cached_vertex.size()) {
+      ++result.number_of_predicted_samples;
+    } else {
+      // The block: next, then greedily the farthest vertex under min(nearest, Euclidean distance
+      // to next and to the vertices predicted so far), up to the number of samples still wanted.
+      std::vector<std::size_t> sources(1, next);
+      std::vector<std::size_t> marked(1, next);
+      predicted[next] = 1;
+      predicted_nearest = nearest;
+      std::size_t last = next;
+      for (std::size_t ahead = 1; sources.size() < block && j + ahead < count; ++ahead) {
+        const std::array<double, 3>& q = position[last];
+        std::size_t best = n;
+        for (std::size_t i = 0; i < n; ++i) {
+          const double dx = position[i][0] - q[0], dy = position[i][1] - q[1], dz = position[i][2] - q[2];
+          const double e = std::sqrt(dx * dx + dy * dy + dz * dz);
+          if (e < predicted_nearest[i])
+            predicted_nearest[i] = e;
+          if (!chosen[i] && !predicted[i] && (best == n || predicted_nearest[i] > predicted_nearest[best]))
+            best = i;
+        }
+        if (best == n)
+          break;
+        predicted[best] = 1;
+        marked.push_back(best);
+        last = best;
+        if (std::find(cached_vertex.begin(), cached_vertex.end(), best) == cached_vertex.end())
+          sources.push_back(best);
+      }
+      for (std::size_t v : marked)
+        predicted[v] = 0;
+      std::vector<std::vector<double>> fields = solver.distances_from_many_indices(sources);
+      result.number_of_solved_fields += sources.size();
+      for (std::size_t k = 0; k < sources.size(); ++k) {
+        cached_vertex.push_back(sources[k]);
+        cached_field.push_back(std::move(fields[k]));
+      }
+      slot = cached_vertex.size() - sources.size();
+    }
     result.samples.push_back(next);
     chosen[next] = 1;
-    result.distances.push_back(solver.distances_from_index(next));
+    result.distances.push_back(std::move(cached_field[slot]));
+    cached_vertex.erase(cached_vertex.begin() + slot);
+    cached_field.erase(cached_field.begin() + slot);
+    if (cached_vertex.size() > kept) { // the oldest mispredictions are the least likely chosen
+      const std::size_t drop = cached_vertex.size() - kept;
+      cached_vertex.erase(cached_vertex.begin(), cached_vertex.begin() + drop);
+      cached_field.erase(cached_field.begin(), cached_field.begin() + drop);
+    }
     const std::vector<double>& d = result.distances.back();
     double radius = 0.0;
     std::size_t farthest = n;

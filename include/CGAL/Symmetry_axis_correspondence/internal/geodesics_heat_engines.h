@@ -14,6 +14,10 @@
 
 #include <tbb/enumerable_thread_specific.h>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -28,25 +32,6 @@
 namespace CGAL {
 namespace Symmetry_axis_correspondence {
 namespace internal {
-
-// For every vertex i: min over the sources s of |phi_i - phi_s| (0 when equal), as CGAL's
-// Surface_mesh_geodesic_distances_3::value_at_source_set().
-template <class Vec>
-void geodesics_value_at_sources(const Vec& phi, const std::vector<std::size_t>& sources, double* out)
-{
-  const std::size_t n = static_cast<std::size_t>(phi.size());
-  for (std::size_t i = 0; i < n; ++i) {
-    double best = (std::numeric_limits<double>::max)();
-    for (std::size_t s : sources) {
-      const double d = std::abs(phi[i] - phi[s]);
-      if (phi[s] == phi[i])
-        best = 0.0;
-      if (d < best)
-        best = d;
-    }
-    out[i] = best;
-  }
-}
 
 // Engine 1: CGAL's Surface_mesh_geodesic_distances_3, one instance per thread (the class is not
 // thread-safe), each built lazily on its own copy of the mesh.
@@ -77,6 +62,9 @@ class Geodesics_cgal_class_engine
 public:
   explicit Geodesics_cgal_class_engine(const Mesh& mesh) : m_mesh(mesh) { local(); }
 
+  // CGAL's class solves one field at a time.
+  static constexpr std::size_t block_size = 1;
+
   void solve(const std::vector<std::size_t>& sources, double* out) const
   {
     Instance& in = local();
@@ -84,6 +72,12 @@ public:
     for (std::size_t s : sources)
       in.heat.add_source(Vertex(static_cast<typename Mesh::size_type>(s)));
     in.heat.estimate_geodesic_distances(Writer{out});
+  }
+
+  void solve_singles(const std::size_t* sources, std::size_t count, double* const* out) const
+  {
+    for (std::size_t k = 0; k < count; ++k)
+      solve(std::vector<std::size_t>(1, sources[k]), out[k]);
   }
 
   std::size_t number_of_factorisations() const { return m_instances.size(); }
@@ -124,6 +118,25 @@ class Geodesics_factored_engine
     std::array<int, 3> v;    // corner vertex indices i, j, k
     std::array<V3, 3> g;     // gradient of the hat function of each corner
     std::array<V3, 3> w;     // divergence weights of each corner
+    std::array<int, 3> hv;   // positions of the corners in the heat factor's ordering
+    std::array<int, 3> pv;   // positions of the corners in the Poisson factor's ordering
+  };
+
+  // Raw view of a SimplicialLDLT factor P A P^T = L D L^T: L in CSC with unit diagonal (the
+  // entries of column i from first[i] to end[i], after the ones Eigen's triangular solvers skip),
+  // 1/D, and the permutation: vertex i is at position perm[i] of the factor's ordering.
+  // row and value point into the factor's own storage.
+  struct Factor_view
+  {
+    std::vector<int> first, end, perm;
+    const int* row = nullptr;
+    const double* value = nullptr;
+    std::vector<double> inv_d;
+  };
+
+  struct Workspace
+  {
+    std::vector<double> heat, poisson; // n x K, row-major, in each factor's ordering
   };
 
   static V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
@@ -143,6 +156,10 @@ class Geodesics_factored_engine
   }
 
 public:
+  // not copyable: the views point into the factors
+  Geodesics_factored_engine(const Geodesics_factored_engine&) = delete;
+  Geodesics_factored_engine& operator=(const Geodesics_factored_engine&) = delete;
+
   explicit Geodesics_factored_engine(const Mesh& mesh)
   {
     m_n = static_cast<std::size_t>(mesh.number_of_vertices());
@@ -210,9 +227,48 @@ public:
     m_poisson.compute(L);
     if (m_poisson.info() != Eigen::Success)
       throw std::runtime_error("Geodesic_distance_solver: factorisation of L failed");
+    view(m_heat, m_heat_view);
+    view(m_poisson, m_poisson_view);
+    for (Face_data& fd : m_faces)
+      for (int c = 0; c < 3; ++c) {
+        fd.hv[c] = m_heat_view.perm[fd.v[c]];
+        fd.pv[c] = m_poisson_view.perm[fd.v[c]];
+      }
   }
 
+  // The largest number of fields solved together by solve_singles().
+  static constexpr std::size_t block_size = 8;
+
+  // The field from the vertex set `sources` (CGAL's multiple-source heat method).
   void solve(const std::vector<std::size_t>& sources, double* out) const
+  {
+    solve_block<1>(&sources, &out);
+  }
+
+  // The fields from count <= block_size single sources, out[k] from sources[k], solved as one
+  // block: every column gets the same values as when it is solved alone.
+  void solve_singles(const std::size_t* sources, std::size_t count, double* const* out) const
+  {
+    std::vector<std::size_t> sets[block_size];
+    for (std::size_t k = 0; k < count; ++k)
+      sets[k].assign(1, sources[k]);
+    switch (count) {
+    case 0: return;
+    case 1: return solve_block<1>(sets, out);
+    case 2: return solve_block<2>(sets, out);
+    case 3: return solve_block<3>(sets, out);
+    case 4: return solve_block<4>(sets, out);
+    case 5: return solve_block<5>(sets, out);
+    case 6: return solve_block<6>(sets, out);
+    case 7: return solve_block<7>(sets, out);
+    case 8: return solve_block<8>(sets, out);
+    default: throw std::invalid_argument("Geodesics_factored_engine: block larger than block_size");
+    }
+  }
+
+  // The field from the vertex set `sources` through Eigen's own SimplicialLDLT::solve(), the
+  // former code path, kept as the reference the blocked solves are tested against.
+  void solve_reference(const std::vector<std::size_t>& sources, double* out) const
   {
     const Eigen::Index n = static_cast<Eigen::Index>(m_n);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
@@ -233,18 +289,226 @@ public:
         x[d] = fd.g[0][d] * ui + fd.g[1][d] * uj + fd.g[2][d] * uk;
       const double m = norm(x);
       if (!(m > 0.0) || !std::isfinite(m))
-        continue; // no gradient (heat underflow far from the source): no contribution
+        continue;
       x = scale(x, 1.0 / m);
       for (int c = 0; c < 3; ++c)
         div[fd.v[c]] += dot(x, fd.w[c]);
     }
     const Eigen::VectorXd phi = m_poisson.solve(div);
-    geodesics_value_at_sources(phi, sources, out);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double best = (std::numeric_limits<double>::max)();
+      for (std::size_t s : sources) {
+        const double d = std::abs(phi[i] - phi[static_cast<Eigen::Index>(s)]);
+        if (phi[static_cast<Eigen::Index>(s)] == phi[i])
+          best = 0.0;
+        if (d < best)
+          best = d;
+      }
+      out[i] = best;
+    }
   }
 
   std::size_t number_of_factorisations() const { return 1; }
 
 private:
+  void view(const Factor& factor, Factor_view& f) const
+  {
+    const int n = static_cast<int>(m_n);
+    // matrixL() is a unit-lower view of the factor; matrixU() its transpose, whose row i is the
+    // column i of L, so both substitutions read the columns of L.
+    const typename Factor::CholMatrixType& l = factor.matrixL().nestedExpression();
+    const auto* outer = l.outerIndexPtr();
+    const auto* inner = l.innerIndexPtr();
+    const auto* nnz = l.innerNonZeroPtr();
+    const double* values = l.valuePtr();
+    f.first.resize(m_n);
+    f.end.resize(m_n);
+    for (int i = 0; i < n; ++i) {
+      int p = static_cast<int>(outer[i]);
+      const int e = nnz ? p + static_cast<int>(nnz[i]) : static_cast<int>(outer[i + 1]);
+      // Eigen skips the leading entries above the diagonal, then the diagonal (unit) if stored.
+      while (p < e && inner[p] < i)
+        ++p;
+      if (p < e && inner[p] == i)
+        ++p;
+      f.first[i] = p;
+      f.end[i] = e;
+    }
+    f.row = inner;
+    f.value = values;
+    f.inv_d.resize(m_n);
+    for (std::size_t i = 0; i < m_n; ++i)
+      f.inv_d[i] = 1.0 / factor.vectorD()[static_cast<Eigen::Index>(i)]; // as D.inverse() * x
+    // Eigen's dest = P * b puts b[i] at P.indices()[i], and x = Pinv * dest takes x[i] back from
+    // there (Pinv is the inverse of P). An empty P is the identity.
+    const bool permuted = factor.permutationP().size() > 0;
+    f.perm.resize(m_n);
+    for (int i = 0; i < n; ++i)
+      f.perm[i] = permuted ? static_cast<int>(factor.permutationP().indices()[i]) : i;
+  }
+
+  // The three steps of SimplicialLDLT::_solve_impl on K right-hand sides stored row-major
+  // (x[i * K + k]), already permuted, with the per-column operations of Eigen's solvers in the
+  // same order, so that each column gets exactly the values of a single solve. One pass over L
+  // serves the K columns (the solves are bound by memory traffic, not arithmetic).
+  template <int K>
+  static void ldlt_solve_in_place(const Factor_view& f, double* x)
+  {
+    const int n = static_cast<int>(f.first.size());
+    const int* row = f.row;
+    const double* value = f.value;
+    // L y = b, column-oriented (Eigen's col-major forward substitution), which skips a column
+    // whose value is zero: the product is replaced by +0, which leaves every y exactly as is.
+    for (int i = 0; i < n; ++i) {
+      double t[K];
+      bool any = false;
+      for (int k = 0; k < K; ++k) {
+        t[k] = x[std::size_t(i) * K + k];
+        any = any || t[k] != 0.0;
+      }
+      if (!any)
+        continue;
+      for (int p = f.first[i], e = f.end[i]; p < e; ++p) {
+        double* y = x + std::size_t(row[p]) * K;
+        const double v = value[p];
+        for (int k = 0; k < K; ++k)
+          y[k] -= t[k] != 0.0 ? t[k] * v : 0.0;
+      }
+    }
+    // D z = y
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < K; ++k)
+        x[std::size_t(i) * K + k] = f.inv_d[i] * x[std::size_t(i) * K + k];
+    // L^T w = z, row-oriented (Eigen's row-major backward substitution on the transpose).
+    for (int i = n - 1; i >= 0; --i) {
+      double t[K];
+      for (int k = 0; k < K; ++k)
+        t[k] = x[std::size_t(i) * K + k];
+      for (int p = f.first[i], e = f.end[i]; p < e; ++p) {
+        const double* w = x + std::size_t(row[p]) * K;
+        const double v = value[p];
+        for (int k = 0; k < K; ++k)
+          t[k] -= v * w[k];
+      }
+      for (int k = 0; k < K; ++k)
+        x[std::size_t(i) * K + k] = t[k];
+    }
+  }
+
+#ifdef __SSE2__
+  // The face loop body of solve_block() on two columns. std::max(a, b) is a < b ? b : a; a
+  // skipped contribution becomes + 0.0, which changes no sum (a sum that starts at +0 is never -0).
+  static void face_pair(const Face_data& fd, const double* pu0, const double* pu1, const double* pu2,
+                        double* d0, double* d1, double* d2)
+  {
+    const __m128d abs_mask = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL));
+    const __m128d one = _mm_set1_pd(1.0), zero = _mm_setzero_pd(),
+                  inf = _mm_set1_pd(std::numeric_limits<double>::infinity());
+    auto select = [](__m128d mask, __m128d a, __m128d b) {
+      return _mm_or_pd(_mm_and_pd(mask, a), _mm_andnot_pd(mask, b));
+    };
+    __m128d ui = _mm_and_pd(_mm_loadu_pd(pu0), abs_mask), uj = _mm_and_pd(_mm_loadu_pd(pu1), abs_mask),
+            uk = _mm_and_pd(_mm_loadu_pd(pu2), abs_mask);
+    const __m128d mij = select(_mm_cmplt_pd(ui, uj), uj, ui);
+    const __m128d mx = select(_mm_cmplt_pd(mij, uk), uk, mij);
+    const __m128d r = _mm_div_pd(one, mx);
+    // r is in [0, inf] or NaN (mx is an absolute value): isinf(r) is r == inf.
+    const __m128d finite = _mm_cmpneq_pd(r, inf);
+    ui = select(finite, _mm_mul_pd(ui, r), ui);
+    uj = select(finite, _mm_mul_pd(uj, r), uj);
+    uk = select(finite, _mm_mul_pd(uk, r), uk);
+    __m128d g[3];
+    for (int c = 0; c < 3; ++c)
+      g[c] = _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_set1_pd(fd.g[0][c]), ui),
+                                   _mm_mul_pd(_mm_set1_pd(fd.g[1][c]), uj)),
+                        _mm_mul_pd(_mm_set1_pd(fd.g[2][c]), uk));
+    const __m128d m = _mm_sqrt_pd(
+      _mm_add_pd(_mm_add_pd(_mm_mul_pd(g[0], g[0]), _mm_mul_pd(g[1], g[1])), _mm_mul_pd(g[2], g[2])));
+    // m > 0 && isfinite(m), m being >= 0 or NaN.
+    const __m128d ok = _mm_and_pd(_mm_cmpgt_pd(m, zero), _mm_cmplt_pd(m, inf));
+    const __m128d s = _mm_div_pd(one, m);
+    for (int c = 0; c < 3; ++c)
+      g[c] = _mm_mul_pd(g[c], s);
+    double* d[3] = {d0, d1, d2};
+    for (int c = 0; c < 3; ++c) {
+      const __m128d w = _mm_add_pd(_mm_add_pd(_mm_mul_pd(g[0], _mm_set1_pd(fd.w[c][0])),
+                                              _mm_mul_pd(g[1], _mm_set1_pd(fd.w[c][1]))),
+                                   _mm_mul_pd(g[2], _mm_set1_pd(fd.w[c][2])));
+      _mm_storeu_pd(d[c], _mm_add_pd(_mm_loadu_pd(d[c]), _mm_and_pd(ok, w)));
+    }
+  }
+#endif
+
+  // K fields at once, column k from the vertex set sources[k], into out[k]: heat solve, the
+  // normalised gradient's divergence face by face, Poisson solve, with the operations of the
+  // former one-field code (Eigen's solve, then the same face loop) column by column.
+  template <int K>
+  void solve_block(const std::vector<std::size_t>* sources, double* const* out) const
+  {
+    Workspace& ws = m_workspaces.local();
+    const std::size_t size = m_n * K;
+    ws.heat.assign(size, 0.0);
+    ws.poisson.assign(size, 0.0);
+    double* u = ws.heat.data();
+    double* div = ws.poisson.data();
+    for (int k = 0; k < K; ++k)
+      for (std::size_t s : sources[k])
+        u[std::size_t(m_heat_view.perm[s]) * K + k] = 1.0;
+    ldlt_solve_in_place<K>(m_heat_view, u);
+    for (const Face_data& fd : m_faces) {
+      const double* u0 = u + std::size_t(fd.hv[0]) * K;
+      const double* u1 = u + std::size_t(fd.hv[1]) * K;
+      const double* u2 = u + std::size_t(fd.hv[2]) * K;
+      double* d[3] = {div + std::size_t(fd.pv[0]) * K, div + std::size_t(fd.pv[1]) * K,
+                      div + std::size_t(fd.pv[2]) * K};
+      int k = 0;
+#ifdef __SSE2__
+      // Two columns per instruction: the same IEEE operations in the same order as the scalar
+      // loop below, hence the same values (the face pass costs as much as the solves otherwise).
+      for (; k + 1 < K; k += 2)
+        face_pair(fd, u0 + k, u1 + k, u2 + k, d[0] + k, d[1] + k, d[2] + k);
+#endif
+      for (; k < K; ++k) {
+        double ui = std::abs(u0[k]), uj = std::abs(u1[k]), uk = std::abs(u2[k]);
+        const double r = 1.0 / (std::max)((std::max)(ui, uj), uk);
+        if (!std::isinf(r)) {
+          ui *= r;
+          uj *= r;
+          uk *= r;
+        }
+        V3 g;
+        for (int c = 0; c < 3; ++c)
+          g[c] = fd.g[0][c] * ui + fd.g[1][c] * uj + fd.g[2][c] * uk;
+        const double m = norm(g);
+        if (!(m > 0.0) || !std::isfinite(m))
+          continue; // no gradient (heat underflow far from the source): no contribution
+        g = scale(g, 1.0 / m);
+        for (int c = 0; c < 3; ++c)
+          d[c][k] += dot(g, fd.w[c]);
+      }
+    }
+    ldlt_solve_in_place<K>(m_poisson_view, div);
+    // For every vertex: min over the sources of |phi_i - phi_s| (0 when equal), as CGAL's
+    // value_at_source_set().
+    const int* pos = m_poisson_view.perm.data();
+    for (int k = 0; k < K; ++k) {
+      double* o = out[k];
+      for (std::size_t i = 0; i < m_n; ++i) {
+        const double phi_i = div[std::size_t(pos[i]) * K + k];
+        double best = (std::numeric_limits<double>::max)();
+        for (std::size_t s : sources[k]) {
+          const double phi_s = div[std::size_t(pos[s]) * K + k];
+          const double dd = std::abs(phi_i - phi_s);
+          if (phi_s == phi_i)
+            best = 0.0;
+          if (dd < best)
+            best = dd;
+        }
+        o[i] = best;
+      }
+    }
+  }
+
   // Intrinsic Delaunay mode: CGAL builds the triangulation and its face-local coordinates.
   void collect(const Mesh& mesh, std::vector<std::array<int, 3>>& corners,
                std::vector<std::array<V3, 3>>& coords, double& edge_sum, std::size_t& edges,
@@ -303,6 +567,8 @@ private:
   std::size_t m_n = 0;
   std::vector<Face_data> m_faces;
   Factor m_heat, m_poisson;
+  Factor_view m_heat_view, m_poisson_view;
+  mutable tbb::enumerable_thread_specific<Workspace> m_workspaces;
 };
 
 } // namespace internal
