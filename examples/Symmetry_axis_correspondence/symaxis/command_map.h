@@ -15,6 +15,8 @@
 
 #include <CGAL/Real_timer.h>
 
+#include <tbb/parallel_invoke.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -126,28 +128,34 @@ inline void write_map_files(const std::filesystem::path& out_dir, const SAC::Sur
   std::filesystem::create_directories(out_dir);
   const std::vector<std::size_t> ids_b = file_ids(report_b, mesh_b);
   const std::size_t n_file_a = report_a.input_points.size();
-  {
-    std::ofstream out((out_dir / "map.txt").string());
-    out << std::setprecision(9);
-    for (std::size_t i = 0; i < n_file_a; ++i) {
-      const std::size_t v = mesh_vertex_of_file_vertex(report_a, mesh_a, i);
-      const auto& loc = map.image(v);
-      const std::array<double, 3> w = SAC::Surface_map<Mesh>::weights_in_face_order(loc);
-      out << ids_b[map.nearest_target_vertex(v)] << ' ' << loc.first.idx() << ' ' << w[0] << ' ' << w[1] << ' '
-          << w[2] << '\n';
-    }
-  }
   const std::vector<std::array<int, 3>> colours_a = position_colours(mesh_a);
-  write_coloured_ply((out_dir / (stem_a + ".colored.ply")).string(), mesh_a, colours_a);
   const std::vector<std::array<int, 3>> colours_b = map.push_forward(colours_a);
-  write_coloured_ply((out_dir / (stem_b + ".colored.ply")).string(), mesh_b, colours_b);
   // map.ply: B turned into A's pose by the map itself (a few thousand of its vertex pairs)
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
   const std::size_t step = std::max<std::size_t>(1, num_vertices(mesh_a) / 2000);
   for (std::size_t v = 0; v < num_vertices(mesh_a); v += step)
     pairs.emplace_back(v, map.nearest_target_vertex(v));
-  pictures.add(out_dir / "map.ply",
-               write_side_by_side_ply((out_dir / "map.ply").string(), mesh_a, mesh_b, colours_a, colours_b, pairs));
+  Mesh side_by_side;
+  // four independent text files: written at once
+  tbb::parallel_invoke(
+    [&] {
+      std::ofstream out((out_dir / "map.txt").string());
+      out << std::setprecision(9);
+      for (std::size_t i = 0; i < n_file_a; ++i) {
+        const std::size_t v = mesh_vertex_of_file_vertex(report_a, mesh_a, i);
+        const auto& loc = map.image(v);
+        const std::array<double, 3> w = SAC::Surface_map<Mesh>::weights_in_face_order(loc);
+        out << ids_b[map.nearest_target_vertex(v)] << ' ' << loc.first.idx() << ' ' << w[0] << ' ' << w[1] << ' '
+            << w[2] << '\n';
+      }
+    },
+    [&] { write_coloured_ply((out_dir / (stem_a + ".colored.ply")).string(), mesh_a, colours_a); },
+    [&] { write_coloured_ply((out_dir / (stem_b + ".colored.ply")).string(), mesh_b, colours_b); },
+    [&] {
+      side_by_side =
+        write_side_by_side_ply((out_dir / "map.ply").string(), mesh_a, mesh_b, colours_a, colours_b, pairs);
+    });
+  pictures.add(out_dir / "map.ply", side_by_side);
 }
 
 // progress messages on stderr unless --quiet
