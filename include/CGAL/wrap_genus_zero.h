@@ -102,8 +102,9 @@ struct Wrap_report
   double bounding_box_diagonal = 0;    ///< of the input
   /// fraction of the input's samples sealed inside it: no voxel of the shrink-wrap's grid that
   /// the outside reaches through voxels clear of the input (whatever the topology) lies within
-  /// two voxels of them. These are inner parts (faces hidden inside other parts of a soup, a
-  /// closed cavity, or behind gaps narrower than a voxel) that no wrap of the outside reaches.
+  /// two voxels of them in sight (the segment between them crosses no input triangle). These
+  /// are inner parts (faces hidden inside other parts of a soup, a closed cavity, or behind
+  /// gaps narrower than a voxel) that no wrap of the outside reaches.
   double enclosed_fraction = 0;
   /// one-sided Hausdorff distance over the samples that are not sealed inside
   double visible_distance = 0;
@@ -170,7 +171,7 @@ Wrap_report wrap_genus_zero_impl(Wrap_input<K>& in, TriangleMesh& wrap, const NP
     visible.assign(samples.points.size(), 1);
     if (!reach.reached.empty())
       tbb::parallel_for(std::size_t(0), samples.points.size(), [&](std::size_t i) {
-        visible[i] = reach.near_outside(samples.points[i]) ? 1 : 0;
+        visible[i] = reach.sees_outside(samples.points[i], in.tree) ? 1 : 0;
       });
   };
   auto consider = [&](Mesh& m, Wrap_method how, double parameter, double seconds) {

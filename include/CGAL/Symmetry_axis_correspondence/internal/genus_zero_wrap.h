@@ -138,6 +138,98 @@ public:
     return best;
   }
 
+  // whether the segment from `a` to `b` meets a triangle at a parameter in (t0, 1] (edges and
+  // corners of a triangle count: a wall of several triangles has no cracks). `blocker`, when
+  // given, is a triangle tested first (a wall hides most segments from one point) and receives
+  // the triangle met.
+  bool segment_hits(const double a[3], const double b[3], double t0, std::size_t* blocker = nullptr) const
+  {
+    if (m_nodes.empty())
+      return false;
+    double d[3], inv[3];
+    for (int i = 0; i < 3; ++i) {
+      d[i] = b[i] - a[i];
+      inv[i] = d[i] != 0 ? 1.0 / d[i] : std::numeric_limits<double>::infinity();
+    }
+    if (blocker != nullptr && *blocker != none && segment_triangle(a, d, &m_coords[9 * *blocker], t0))
+      return true;
+    std::uint32_t stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const Node& nd = m_nodes[stack[--top]];
+      // slab test on [t0, 1], a little widened against rounding
+      double lo = t0, hi = 1.0;
+      bool miss = false;
+      for (int i = 0; i < 3 && !miss; ++i) {
+        const double e = 1e-12 * (nd.hi[i] - nd.lo[i]) + 1e-300;
+        if (d[i] == 0) {
+          miss = a[i] < nd.lo[i] - e || a[i] > nd.hi[i] + e;
+          continue;
+        }
+        double ta = (nd.lo[i] - e - a[i]) * inv[i], tb = (nd.hi[i] + e - a[i]) * inv[i];
+        if (ta > tb)
+          std::swap(ta, tb);
+        lo = (std::max)(lo, ta);
+        hi = (std::min)(hi, tb);
+        miss = lo > hi;
+      }
+      if (miss)
+        continue;
+      if (nd.count > 0) {
+        for (std::uint32_t k = nd.first; k < nd.first + nd.count; ++k)
+          if (segment_triangle(a, d, &m_coords[9 * m_order[k]], t0)) {
+            if (blocker != nullptr)
+              *blocker = m_order[k];
+            return true;
+          }
+        continue;
+      }
+      stack[top++] = nd.first;
+      stack[top++] = nd.first + 1;
+    }
+    return false;
+  }
+
+  // whether a + t d, t in (t0, 1], meets triangle t (Moeller-Trumbore, closed triangle)
+  static bool segment_triangle(const double a[3], const double d[3], const double* t, double t0)
+  {
+    const double* p0 = t;
+    const double* p1 = t + 3;
+    const double* p2 = t + 6;
+    double e1[3], e2[3], s[3];
+    for (int i = 0; i < 3; ++i) {
+      e1[i] = p1[i] - p0[i];
+      e2[i] = p2[i] - p0[i];
+      s[i] = a[i] - p0[i];
+    }
+    auto cross = [](const double* u, const double* v, double* w) {
+      w[0] = u[1] * v[2] - u[2] * v[1];
+      w[1] = u[2] * v[0] - u[0] * v[2];
+      w[2] = u[0] * v[1] - u[1] * v[0];
+    };
+    auto dot = [](const double* u, const double* v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
+    double pv[3], qv[3];
+    cross(d, e2, pv);
+    const double det = dot(e1, pv);
+    double n[3];
+    cross(e1, e2, n);
+    // parallel to the plane (within 1e-12 of the triangle's size): no crossing counted
+    if (std::abs(det) <= 1e-12 * std::sqrt(dot(n, n) * dot(d, d)))
+      return false;
+    const double f = 1.0 / det;
+    const double u = f * dot(s, pv);
+    const double tol = 1e-9;
+    if (u < -tol || u > 1 + tol)
+      return false;
+    cross(s, e1, qv);
+    const double v = f * dot(d, qv);
+    if (v < -tol || u + v > 1 + tol)
+      return false;
+    const double tt = f * dot(e2, qv);
+    return tt > t0 && tt <= 1.0;
+  }
+
   // squared distance from p to triangle t (corners t[0..8]) and the closest point q
   // (Ericson, Real-Time Collision Detection, 5.1.5)
   static double point_triangle(const double p[3], const double* t, double q[3])
@@ -1027,6 +1119,41 @@ struct Reachability
           if (reached[(std::size_t(k) * std::size_t(n[1]) + std::size_t(j)) * std::size_t(n[0]) + std::size_t(i)])
             return true;
         }
+    return false;
+  }
+
+  // whether a reached voxel within two voxels of p, a point of the input `tree`, is in sight of
+  // p: no triangle of the input between them. Without the sight line a sample just inside a
+  // closed part (toilet_0001: the bowl's walls poking into the tank, a voxel above its floor)
+  // would count as reached from across that zero-thickness floor.
+  template <class Point>
+  bool sees_outside(const Point& p, const Triangle_bvh& tree) const
+  {
+    const double x[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    int c[3];
+    for (int a = 0; a < 3; ++a)
+      c[a] = int(std::floor((x[a] - origin[a]) / h));
+    std::vector<std::pair<double, std::array<double, 3>>> seen; // reached centres, nearest first
+    for (int dk = -2; dk <= 2; ++dk)
+      for (int dj = -2; dj <= 2; ++dj)
+        for (int di = -2; di <= 2; ++di) {
+          const int i = c[0] + di, j = c[1] + dj, k = c[2] + dk;
+          if (i < 0 || j < 0 || k < 0 || i >= n[0] || j >= n[1] || k >= n[2])
+            return true; // outside the grid is outside
+          if (!reached[(std::size_t(k) * std::size_t(n[1]) + std::size_t(j)) * std::size_t(n[0]) + std::size_t(i)])
+            continue;
+          const std::array<double, 3> q{{origin[0] + (i + 0.5) * h, origin[1] + (j + 0.5) * h,
+                                         origin[2] + (k + 0.5) * h}};
+          seen.emplace_back((q[0] - x[0]) * (q[0] - x[0]) + (q[1] - x[1]) * (q[1] - x[1]) +
+                              (q[2] - x[2]) * (q[2] - x[2]), q);
+        }
+    std::sort(seen.begin(), seen.end());
+    // p lies on the input: crossings within a quarter voxel of p (its own triangles, layers of
+    // a soup doubled within that distance, which the fit does not resolve) do not hide it
+    std::size_t blocker = Triangle_bvh::none;
+    for (const auto& s : seen)
+      if (!tree.segment_hits(x, s.second.data(), 0.25 * h / std::sqrt(s.first), &blocker))
+        return true;
     return false;
   }
 };
