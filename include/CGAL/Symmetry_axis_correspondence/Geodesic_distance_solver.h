@@ -45,7 +45,9 @@ namespace Symmetry_axis_correspondence {
 /// \f$ LDL^T \f$ factorisations computed once and shared, read-only, by all threads. Its fields
 /// agree with those of `Per_thread_cgal_solvers` to rounding (relative difference below 1e-13 in
 /// the tests) and a query is about four times faster (0.8 ms instead of 3.3 ms on a 9,770-vertex
-/// mesh), with one factorisation in memory whatever the number of threads.
+/// mesh), with one factorisation in memory whatever the number of threads. `distances_from_many()`
+/// solves up to 8 fields per pass over the factors, about twice as fast per field again, with
+/// values bit-identical to single queries.
 struct Factored_heat_operators
 {};
 
