@@ -191,6 +191,14 @@ public:
     return false;
   }
 
+  static double dot(const double* u, const double* v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; }
+  static void cross(const double* u, const double* v, double* w)
+  {
+    w[0] = u[1] * v[2] - u[2] * v[1];
+    w[1] = u[2] * v[0] - u[0] * v[2];
+    w[2] = u[0] * v[1] - u[1] * v[0];
+  }
+
   // whether a + t d, t in (t0, 1], meets triangle t (Moeller-Trumbore, closed triangle)
   static bool segment_triangle(const double a[3], const double d[3], const double* t, double t0)
   {
@@ -203,12 +211,6 @@ public:
       e2[i] = p2[i] - p0[i];
       s[i] = a[i] - p0[i];
     }
-    auto cross = [](const double* u, const double* v, double* w) {
-      w[0] = u[1] * v[2] - u[2] * v[1];
-      w[1] = u[2] * v[0] - u[0] * v[2];
-      w[2] = u[0] * v[1] - u[1] * v[0];
-    };
-    auto dot = [](const double* u, const double* v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
     double pv[3], qv[3];
     cross(d, e2, pv);
     const double det = dot(e1, pv);
@@ -243,7 +245,6 @@ public:
       ac[i] = c[i] - a[i];
       ap[i] = p[i] - a[i];
     }
-    auto dot = [](const double* u, const double* v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
     auto at = [&](const double* o, const double* d, double s) {
       for (int i = 0; i < 3; ++i)
         q[i] = o[i] + s * d[i];

@@ -276,36 +276,10 @@ public:
       rhs[static_cast<Eigen::Index>(s)] = 1.0;
     const Eigen::VectorXd u = m_heat.solve(rhs);
     Eigen::VectorXd div = Eigen::VectorXd::Zero(n);
-    for (const Face_data& fd : m_faces) {
-      double ui = std::abs(u[fd.v[0]]), uj = std::abs(u[fd.v[1]]), uk = std::abs(u[fd.v[2]]);
-      const double r = 1.0 / (std::max)((std::max)(ui, uj), uk);
-      if (!std::isinf(r)) {
-        ui *= r;
-        uj *= r;
-        uk *= r;
-      }
-      V3 x;
-      for (int d = 0; d < 3; ++d)
-        x[d] = fd.g[0][d] * ui + fd.g[1][d] * uj + fd.g[2][d] * uk;
-      const double m = norm(x);
-      if (!(m > 0.0) || !std::isfinite(m))
-        continue;
-      x = scale(x, 1.0 / m);
-      for (int c = 0; c < 3; ++c)
-        div[fd.v[c]] += dot(x, fd.w[c]);
-    }
+    for (const Face_data& fd : m_faces)
+      add_face_divergence(fd, u[fd.v[0]], u[fd.v[1]], u[fd.v[2]], &div[fd.v[0]], &div[fd.v[1]], &div[fd.v[2]]);
     const Eigen::VectorXd phi = m_poisson.solve(div);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      double best = (std::numeric_limits<double>::max)();
-      for (std::size_t s : sources) {
-        const double d = std::abs(phi[i] - phi[static_cast<Eigen::Index>(s)]);
-        if (phi[static_cast<Eigen::Index>(s)] == phi[i])
-          best = 0.0;
-        if (d < best)
-          best = d;
-      }
-      out[i] = best;
-    }
+    value_at_sources(m_n, sources, [&](std::size_t i) { return phi[static_cast<Eigen::Index>(i)]; }, out);
   }
 
   std::size_t number_of_factorisations() const { return 1; }
@@ -468,44 +442,58 @@ private:
       for (; k + 1 < K; k += 2)
         face_pair(fd, u0 + k, u1 + k, u2 + k, d[0] + k, d[1] + k, d[2] + k);
 #endif
-      for (; k < K; ++k) {
-        double ui = std::abs(u0[k]), uj = std::abs(u1[k]), uk = std::abs(u2[k]);
-        const double r = 1.0 / (std::max)((std::max)(ui, uj), uk);
-        if (!std::isinf(r)) {
-          ui *= r;
-          uj *= r;
-          uk *= r;
-        }
-        V3 g;
-        for (int c = 0; c < 3; ++c)
-          g[c] = fd.g[0][c] * ui + fd.g[1][c] * uj + fd.g[2][c] * uk;
-        const double m = norm(g);
-        if (!(m > 0.0) || !std::isfinite(m))
-          continue; // no gradient (heat underflow far from the source): no contribution
-        g = scale(g, 1.0 / m);
-        for (int c = 0; c < 3; ++c)
-          d[c][k] += dot(g, fd.w[c]);
-      }
+      for (; k < K; ++k)
+        add_face_divergence(fd, u0[k], u1[k], u2[k], d[0] + k, d[1] + k, d[2] + k);
     }
     ldlt_solve_in_place<K>(m_poisson_view, div);
     // For every vertex: min over the sources of |phi_i - phi_s| (0 when equal), as CGAL's
     // value_at_source_set().
     const int* pos = m_poisson_view.perm.data();
-    for (int k = 0; k < K; ++k) {
-      double* o = out[k];
-      for (std::size_t i = 0; i < m_n; ++i) {
-        const double phi_i = div[std::size_t(pos[i]) * K + k];
-        double best = (std::numeric_limits<double>::max)();
-        for (std::size_t s : sources[k]) {
-          const double phi_s = div[std::size_t(pos[s]) * K + k];
-          const double dd = std::abs(phi_i - phi_s);
-          if (phi_s == phi_i)
-            best = 0.0;
-          if (dd < best)
-            best = dd;
-        }
-        o[i] = best;
+    for (int k = 0; k < K; ++k)
+      value_at_sources(m_n, sources[k], [&](std::size_t i) { return div[std::size_t(pos[i]) * K + k]; }, out[k]);
+  }
+
+  // The divergence of one face's normalised heat gradient added to its corners (the former
+  // one-field loop body; the SSE2 face_pair() does the same operations on two columns).
+  static void add_face_divergence(const Face_data& fd, double u0, double u1, double u2, double* d0, double* d1,
+                                  double* d2)
+  {
+    double ui = std::abs(u0), uj = std::abs(u1), uk = std::abs(u2);
+    const double r = 1.0 / (std::max)((std::max)(ui, uj), uk);
+    if (!std::isinf(r)) {
+      ui *= r;
+      uj *= r;
+      uk *= r;
+    }
+    V3 g;
+    for (int c = 0; c < 3; ++c)
+      g[c] = fd.g[0][c] * ui + fd.g[1][c] * uj + fd.g[2][c] * uk;
+    const double m = norm(g);
+    if (!(m > 0.0) || !std::isfinite(m))
+      return; // no gradient (heat underflow far from the source): no contribution
+    g = scale(g, 1.0 / m);
+    double* d[3] = {d0, d1, d2};
+    for (int c = 0; c < 3; ++c)
+      *d[c] += dot(g, fd.w[c]);
+  }
+
+  // For every vertex i: min over the sources s of |phi(i) - phi(s)| (0 when equal), as CGAL's
+  // Surface_mesh_geodesic_distances_3::value_at_source_set().
+  template <class Phi>
+  static void value_at_sources(std::size_t n, const std::vector<std::size_t>& sources, const Phi& phi, double* out)
+  {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double phi_i = phi(i);
+      double best = (std::numeric_limits<double>::max)();
+      for (std::size_t s : sources) {
+        const double phi_s = phi(s);
+        const double dd = std::abs(phi_i - phi_s);
+        if (phi_s == phi_i)
+          best = 0.0;
+        if (dd < best)
+          best = dd;
       }
+      out[i] = best;
     }
   }
 
