@@ -15,6 +15,7 @@
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/map_blending.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/map_refinement.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/run_both.h>
 #include <CGAL/Symmetry_axis_correspondence/parameters.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -173,11 +174,22 @@ void refine_blended_points(const Conformal_surface<TriangleMesh>& sa, const Work
   }
   const double source_scale = 1.0 / std::sqrt(sa.area()), target_scale = 1.0 / std::sqrt(sb.area());
   std::vector<Refined_image> refined;
+  // A landmark whose image did not move in the last round keeps its field: a field depends on
+  // its source vertex only (the blocked solves are bit-identical to single ones), and after the
+  // first round most images stay (154 of 256 on SCAPE mesh000 -> mesh001, 222 in the third).
+  std::vector<std::size_t> landmark_images(nk, std::numeric_limits<std::size_t>::max());
+  std::vector<std::vector<double>> fields(nk);
   for (std::size_t it = 0; it < iterations; ++it) {
-    std::vector<std::size_t> landmark_images(nk);
+    std::vector<std::size_t> moved, moved_images;
     for (std::size_t k = 0; k < nk; ++k)
-      landmark_images[k] = images[samples.samples[k]];
-    const std::vector<std::vector<double>> fields = sb.solver().distances_from_many_indices(landmark_images);
+      if (images[samples.samples[k]] != landmark_images[k]) {
+        landmark_images[k] = images[samples.samples[k]];
+        moved.push_back(k);
+        moved_images.push_back(landmark_images[k]);
+      }
+    std::vector<std::vector<double>> solved = sb.solver().distances_from_many_indices(moved_images);
+    for (std::size_t m = 0; m < moved.size(); ++m)
+      fields[moved[m]] = std::move(solved[m]);
     refined = refine_by_landmarks(nk, samples.distances, source_scale, fields, target_scale, connectivity, radius,
                                   images);
   }
@@ -566,7 +578,8 @@ Blended_map<TriangleMesh> blended_intrinsic_map(const Work_mesh<TriangleMesh>& a
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 ///
 /// \brief computes `blended_intrinsic_map()` between two input meshes: builds their work meshes
-/// and conformal analyses first.
+/// and conformal analyses first (the two surfaces' at once; when both are unusable, the error
+/// is the source's).
 ///
 /// \param tm1 the source surface: a connected, manifold, genus-zero triangle mesh
 /// \param tm2 the target surface, of the same kind
@@ -578,8 +591,14 @@ template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
 Blended_map<TriangleMesh> blended_intrinsic_map(const TriangleMesh& tm1, const TriangleMesh& tm2,
                                                 const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
-  const Work_mesh<TriangleMesh> a(tm1, np), b(tm2, np);
-  const Conformal_surface<TriangleMesh> sa(a.mesh(), np), sb(b.mesh(), np);
+  std::optional<Work_mesh<TriangleMesh>> work_a, work_b;
+  internal::run_both([&] { work_a.emplace(tm1, np); }, [&] { work_b.emplace(tm2, np); });
+  const Work_mesh<TriangleMesh>& a = *work_a;
+  const Work_mesh<TriangleMesh>& b = *work_b;
+  std::optional<Conformal_surface<TriangleMesh>> surface_a, surface_b;
+  internal::run_both([&] { surface_a.emplace(a.mesh(), np); }, [&] { surface_b.emplace(b.mesh(), np); });
+  const Conformal_surface<TriangleMesh>& sa = *surface_a;
+  const Conformal_surface<TriangleMesh>& sb = *surface_b;
   return blended_intrinsic_map(a, sa, b, sb, np);
 }
 

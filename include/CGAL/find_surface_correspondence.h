@@ -11,6 +11,7 @@
 #include <CGAL/Symmetry_axis_correspondence/Surface_analysis.h>
 #include <CGAL/Symmetry_axis_correspondence/Surface_correspondence.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/axis_features.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/run_both.h>
 #include <CGAL/Symmetry_axis_correspondence/parameters.h>
 #include <CGAL/align_symmetry_axes.h>
 #include <CGAL/blended_intrinsic_map.h>
@@ -817,9 +818,10 @@ find_surface_correspondence(const Surface_analysis<TriangleMesh>& a, const Surfa
 /// \brief computes a dense map between two surfaces by the symmetry-axis method of Liu, Kim and
 /// Funkhouser (2012), from the input meshes to the map on their vertices.
 ///
-/// Analyses both surfaces (`Surface_analysis`: work mesh, geodesics, flattening, symmetry
-/// axes, axis descriptors) and runs the overload taking the analyses; the per-surface steps
-/// appear first in `timings`, prefixed `"A: "` and `"B: "`.
+/// Analyses both surfaces, at once (`Surface_analysis`: work mesh, geodesics, flattening,
+/// symmetry axes, axis descriptors) and runs the overload taking the analyses; the per-surface
+/// steps appear first in `timings`, prefixed `"A: "` and `"B: "` (the two analyses overlap in
+/// time). When both surfaces are unusable, the error is the source's.
 ///
 /// \param tm1 the source surface: a connected, manifold, genus-zero triangle mesh
 /// \param tm2 the target surface, of the same kind
@@ -832,7 +834,10 @@ template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
 Surface_correspondence<TriangleMesh> find_surface_correspondence(const TriangleMesh& tm1, const TriangleMesh& tm2,
                                                                  const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
-  const Surface_analysis<TriangleMesh> a(tm1, np), b(tm2, np);
+  std::optional<Surface_analysis<TriangleMesh>> analysis_a, analysis_b;
+  internal::run_both([&] { analysis_a.emplace(tm1, np); }, [&] { analysis_b.emplace(tm2, np); });
+  const Surface_analysis<TriangleMesh>& a = *analysis_a;
+  const Surface_analysis<TriangleMesh>& b = *analysis_b;
   Surface_correspondence<TriangleMesh> out = find_surface_correspondence(a, b, np);
   std::vector<std::pair<std::string, double>> t;
   for (const auto& x : a.timings())

@@ -298,6 +298,42 @@ TEST(SurfaceCorrespondence, AnalysisIsReusedAcrossPairs)
   EXPECT_EQ(first.str(), fresh.str());
 }
 
+TEST(SurfaceCorrespondence, BadSurfacesReportTheSourceFirst)
+{
+  // The one-call entry points analyse both surfaces at once; when both are unusable, the error
+  // is about the source (as when they are analysed one after the other), whichever fails first.
+  std::vector<Point> pa, pb;
+  std::vector<Triangle> ta, tb;
+  icosphere_soup(2, 1.0, Vector(0, 0, 0), pa, ta); // two spheres: 2 components
+  icosphere_soup(2, 1.0, Vector(3, 0, 0), pa, ta);
+  for (int k = 0; k < 3; ++k) // three spheres
+    icosphere_soup(1, 0.5, Vector(0, 2.0 * k, 0), pb, tb);
+  const Mesh a = mesh_from_soup(pa, ta), b = mesh_from_soup(pb, tb);
+  const auto np = SAC::parameters::wrap_mode(SAC::Wrap_mode::never);
+  for (int run = 0; run < 4; ++run) {
+    for (int entry = 0; entry < 2; ++entry) {
+      try {
+        if (entry == 0)
+          SAC::find_surface_correspondence(a, b, np);
+        else
+          SAC::blended_intrinsic_map(a, b, np);
+        FAIL() << "no error";
+      } catch (const SAC::Input_error& e) {
+        EXPECT_NE(std::string(e.what()).find("2 components"), std::string::npos) << e.what();
+      }
+      try { // the target alone is reported when the source is fine
+        if (entry == 0)
+          SAC::find_surface_correspondence(icosphere(2), b, np);
+        else
+          SAC::blended_intrinsic_map(icosphere(2), b, np);
+        FAIL() << "no error";
+      } catch (const SAC::Input_error& e) {
+        EXPECT_NE(std::string(e.what()).find("3 components"), std::string::npos) << e.what();
+      }
+    }
+  }
+}
+
 // ---- the baseline pairs ----------------------------------------------------------------------------
 
 TEST(SurfaceCorrespondenceRealData, BaselinePairs)

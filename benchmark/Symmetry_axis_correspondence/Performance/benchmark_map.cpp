@@ -1,7 +1,8 @@
 // Time of the symmetry-axis method on SCAPE pairs, and what reusing a surface's analysis saves.
 //
 // usage: benchmark_map [--data DIR] [--runs R] [--threads T]
-//   Pair 1: SCAPE mesh000 -> mesh001, from scratch (both analyses, alignment, extrapolation).
+//   Pair 1: SCAPE mesh000 -> mesh001, from scratch (both analyses, at once, then alignment and
+//   extrapolation).
 //   Pair 2: mesh000 -> mesh002, from scratch, and with mesh000's analysis reused from pair 1
 //   (only mesh002 is analysed): the ratio is what the reuse saves.
 //   DIR defaults to $SYMAXIS_DATA_DIR, else the folder configured in CMake. Each figure is the
@@ -24,6 +25,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -74,7 +76,11 @@ int main(int argc, char** argv)
   for (int r = 0; r < runs; ++r) {
     CGAL::Real_timer t;
     t.start();
-    const SAC::Surface_analysis<Mesh> a0(m0), a1(m1);
+    // both analyses at once, as find_surface_correspondence(tm1, tm2) and `symaxis map` run them
+    std::optional<SAC::Surface_analysis<Mesh>> analysis_0, analysis_1;
+    SAC::internal::run_both([&] { analysis_0.emplace(m0); }, [&] { analysis_1.emplace(m1); });
+    const SAC::Surface_analysis<Mesh>& a0 = *analysis_0;
+    const SAC::Surface_analysis<Mesh>& a1 = *analysis_1;
     analysis.push_back(t.time());
     const SAC::Surface_correspondence<Mesh> c1 = SAC::find_surface_correspondence(a0, a1);
     first.push_back(t.time());

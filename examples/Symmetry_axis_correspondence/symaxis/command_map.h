@@ -197,11 +197,17 @@ inline int run_map_bim(const std::string& file_a, const std::string& file_b, con
   total.start();
   const auto np = SAC::parameters::number_of_work_vertices(std::size_t(target), SAC::parameters::wrap_mode(wrap_mode(args)));
   progress("work meshes");
-  const SAC::Work_mesh<Mesh> work_a(mesh_a, np), work_b(mesh_b, np);
+  std::optional<SAC::Work_mesh<Mesh>> work_mesh_a, work_mesh_b;
+  SAC::internal::run_both([&] { work_mesh_a.emplace(mesh_a, np); }, [&] { work_mesh_b.emplace(mesh_b, np); });
+  const SAC::Work_mesh<Mesh>& work_a = *work_mesh_a;
+  const SAC::Work_mesh<Mesh>& work_b = *work_mesh_b;
   timings.emplace_back("work meshes", timer.time());
   timer.reset();
   progress("geodesics and flattening");
-  const SAC::Conformal_surface<Mesh> surface_a(work_a.mesh()), surface_b(work_b.mesh());
+  std::optional<SAC::Conformal_surface<Mesh>> conformal_a, conformal_b;
+  SAC::internal::run_both([&] { conformal_a.emplace(work_a.mesh()); }, [&] { conformal_b.emplace(work_b.mesh()); });
+  const SAC::Conformal_surface<Mesh>& surface_a = *conformal_a;
+  const SAC::Conformal_surface<Mesh>& surface_b = *conformal_b;
   timings.emplace_back("geodesics and flattening", timer.time());
   timer.reset();
   progress("blended intrinsic maps");
@@ -279,10 +285,11 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
   CGAL::Real_timer timer;
   timer.start();
   const auto np = SAC::parameters::number_of_work_vertices(std::size_t(target), SAC::parameters::wrap_mode(wrap_mode(args)));
-  progress("analysing " + file_a + ": work mesh, geodesics, flattening, symmetry axes");
-  const SAC::Surface_analysis<Mesh> a(mesh_a, np);
-  progress("analysing " + file_b);
-  const SAC::Surface_analysis<Mesh> b(mesh_b, np);
+  progress("analysing " + file_a + " and " + file_b + ": work meshes, geodesics, flattening, symmetry axes");
+  std::optional<SAC::Surface_analysis<Mesh>> analysis_a, analysis_b;
+  SAC::internal::run_both([&] { analysis_a.emplace(mesh_a, np); }, [&] { analysis_b.emplace(mesh_b, np); });
+  const SAC::Surface_analysis<Mesh>& a = *analysis_a;
+  const SAC::Surface_analysis<Mesh>& b = *analysis_b;
   for (const auto* s : {&a, &b})
     for (const auto& t : s->timings())
       timings.emplace_back((s == &a ? "A: " : "B: ") + t.first, t.second);

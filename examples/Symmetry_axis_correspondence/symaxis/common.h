@@ -4,10 +4,10 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/run_both.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
 #include <CGAL/wrap_genus_zero.h>
 
-#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -110,26 +110,9 @@ read_two_inputs(const std::string& file_a, Mesh& mesh_a, const std::string& file
 {
   using CGAL::Symmetry_axis_correspondence::Input_report;
   std::optional<Input_report> a, b;
-  std::exception_ptr error_a, error_b;
-  tbb::parallel_invoke(
-    [&] {
-      try {
-        a = CGAL::Symmetry_axis_correspondence::read_input(file_a, mesh_a);
-      } catch (...) {
-        error_a = std::current_exception();
-      }
-    },
-    [&] {
-      try {
-        b = CGAL::Symmetry_axis_correspondence::read_input(file_b, mesh_b);
-      } catch (...) {
-        error_b = std::current_exception();
-      }
-    });
-  if (error_a)
-    std::rethrow_exception(error_a);
-  if (error_b)
-    std::rethrow_exception(error_b);
+  CGAL::Symmetry_axis_correspondence::internal::run_both(
+    [&] { a = CGAL::Symmetry_axis_correspondence::read_input(file_a, mesh_a); },
+    [&] { b = CGAL::Symmetry_axis_correspondence::read_input(file_b, mesh_b); });
   return {std::move(*a), std::move(*b)};
 }
 

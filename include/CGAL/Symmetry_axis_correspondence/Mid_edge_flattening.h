@@ -161,37 +161,36 @@ public:
     bool inside = false;
     // The faces around the 8 midpoint images nearest to w, then, when w is in none of their
     // mid-edge triangles (the vertex polygons of the mid-edge mesh, most of the plane), around
-    // the 32 nearest. A face is scored once: a second round over the 32 nearest would meet the
-    // first 8 again in the same order, with the same scores.
+    // the next 24 of the 32 nearest. One search for the 32 serves both rounds: most queries
+    // take the second, and its first 8 are those of the first round, in the same order. A face
+    // is scored once.
     std::array<std::size_t, 32> near;
     std::array<std::size_t, 64> seen;
     std::size_t n_seen = 0;
-    for (std::size_t k : {std::size_t(8), std::size_t(32)}) {
-      const std::size_t found = m_tree.nearest(w.real(), w.imag(), k, near.data());
-      for (std::size_t q = 0; q < found; ++q) {
-        for (std::size_t f : m_edge_faces[near[q]]) {
-          if (f == m_puncture || std::find(seen.begin(), seen.begin() + n_seen, f) != seen.begin() + n_seen)
-            continue;
-          if (n_seen < seen.size())
-            seen[n_seen++] = f;
-          const std::array<double, 3> alpha = cr_coordinates(f, w);
-          const double min_alpha = (std::min)({alpha[0], alpha[1], alpha[2]});
-          const double max_alpha = (std::max)({alpha[0], alpha[1], alpha[2]});
-          // inside a mid-edge triangle: category 1, scored by its smallest coordinate;
-          // otherwise scored by the smallest face coordinate (1 - alpha) / 2
-          const bool in = min_alpha >= -1e-12;
-          const double score = in ? min_alpha : (1.0 - max_alpha) / 2.0;
-          if ((in && !inside) || ((in == inside) && score > best_score)) {
-            inside = in;
-            best_score = score;
-            best_f = f;
-            for (int c = 0; c < 3; ++c)
-              best_b[c] = (1.0 - alpha[c]) / 2.0;
-          }
+    const std::size_t found = m_tree.nearest(w.real(), w.imag(), near.size(), near.data());
+    for (std::size_t q = 0; q < found; ++q) {
+      if (q == 8 && inside)
+        break;
+      for (std::size_t f : m_edge_faces[near[q]]) {
+        if (f == m_puncture || std::find(seen.begin(), seen.begin() + n_seen, f) != seen.begin() + n_seen)
+          continue;
+        if (n_seen < seen.size())
+          seen[n_seen++] = f;
+        const std::array<double, 3> alpha = cr_coordinates(f, w);
+        const double min_alpha = (std::min)({alpha[0], alpha[1], alpha[2]});
+        const double max_alpha = (std::max)({alpha[0], alpha[1], alpha[2]});
+        // inside a mid-edge triangle: category 1, scored by its smallest coordinate;
+        // otherwise scored by the smallest face coordinate (1 - alpha) / 2
+        const bool in = min_alpha >= -1e-12;
+        const double score = in ? min_alpha : (1.0 - max_alpha) / 2.0;
+        if ((in && !inside) || ((in == inside) && score > best_score)) {
+          inside = in;
+          best_score = score;
+          best_f = f;
+          for (int c = 0; c < 3; ++c)
+            best_b[c] = (1.0 - alpha[c]) / 2.0;
         }
       }
-      if (inside)
-        break;
     }
     if (inside_image != nullptr)
       *inside_image = inside || best_score >= -0.25;

@@ -97,16 +97,22 @@ class Reflection_plane_finder
 public:
   Reflection_plane_finder(const Tree& tree, double area) : m_tree(tree), m_area(area) {}
 
-  // distances |reflect(p_i) - surface| and the closest points, in parallel, in sample order
+  // distances |reflect(p_i) - surface| and the closest points, in parallel, in sample order.
+  // With `use_hints`, `closest` holds the closest points for a nearby plane (the previous ICP
+  // iteration): each starts the tree's search, which then visits far fewer boxes than from the
+  // tree's own nearest-vertex hint. The closest point found is the same.
   void reflect_and_match(const std::vector<Eigen::Vector3d>& samples, const Eigen::Vector3d& n,
                          double d, std::vector<Eigen::Vector3d>& closest,
-                         std::vector<double>& residual) const
+                         std::vector<double>& residual, bool use_hints = false) const
   {
+    use_hints = use_hints && closest.size() == samples.size();
     closest.resize(samples.size());
     residual.resize(samples.size());
     tbb::parallel_for(std::size_t(0), samples.size(), [&](std::size_t i) {
       const Eigen::Vector3d r = reflect(samples[i], n, d);
-      const Point c = m_tree.closest_point(Point(r.x(), r.y(), r.z()));
+      const Point q(r.x(), r.y(), r.z());
+      const Point c = use_hints ? m_tree.closest_point(q, Point(closest[i].x(), closest[i].y(), closest[i].z()))
+                                : m_tree.closest_point(q);
       closest[i] = Eigen::Vector3d(CGAL::to_double(c.x()), CGAL::to_double(c.y()), CGAL::to_double(c.z()));
       residual[i] = (closest[i] - r).norm();
     });
@@ -135,7 +141,7 @@ public:
     std::vector<Eigen::Vector3d> closest;
     std::vector<double> residual;
     for (int it = 0; it < iterations; ++it) {
-      reflect_and_match(samples, n, d, closest, residual);
+      reflect_and_match(samples, n, d, closest, residual, it > 0);
       if (it >= 3) {
         double mean = 0;
         for (double r : residual)
