@@ -599,11 +599,11 @@ TEST(AlignmentRealData, OnAxisGroundTruthFeatures)
     // Pairs still above the 0.05 floor (issues 5 and 6 stay open for them), measured 2026-12-17.
     // Every one but dog0->dog1 has intrinsic axes on its second mesh, and the chosen axis of that
     // mesh passes 0.07 (mesh003) to 0.5 (mesh007) from an on-axis feature ("off B"): the
-    // intrinsic axis itself is off, which no alignment can repair; the best axes of mesh004 and
-    // centaur1 are wrong ones, aligned backwards. dog0->dog1 misses by one feature. Their measured errors are
+    // intrinsic axis itself is off, which no alignment can repair; centaur1's best axis is a
+    // wrong one, aligned backwards. dog0->dog1 misses by one feature. Their measured errors are
     // regression ceilings; every other pair must meet the floor and run forwards.
     static const std::map<std::string, double> known_shortfalls = {
-      {"mesh000->mesh003", 0.075}, {"mesh000->mesh004", 0.677}, {"mesh000->mesh006", 0.281}, {"mesh000->mesh007", 0.770},
+      {"mesh000->mesh003", 0.075}, {"mesh000->mesh006", 0.281}, {"mesh000->mesh007", 0.770},
       {"cat0->cat1", 0.222},       {"cat0->cat2", 0.391},       {"dog0->dog1", 0.067},
       {"centaur0->centaur1", 0.619}};
     const auto known = known_shortfalls.find(name);
@@ -612,7 +612,7 @@ TEST(AlignmentRealData, OnAxisGroundTruthFeatures)
       EXPECT_EQ(winding, 1) << "the alignment runs backwards";
     } else {
       EXPECT_LE(worst, known->second + 0.02) << "regression on a pair below the floor\n" << details.str();
-      if (name != "centaur0->centaur1" && name != "mesh000->mesh004")
+      if (name != "centaur0->centaur1")
         EXPECT_EQ(winding, 1) << "the alignment runs backwards";
     }
     table << std::left << std::setw(22) << (name + (A.relaxed || B.relaxed ? " *" : (A.intrinsic || B.intrinsic ? " i" : ""))) << std::right
