@@ -115,49 +115,35 @@ std::vector<Self_triplet> self_triplets(const Conformal_surface<TriangleMesh>& c
   for (std::size_t k = 0; k < samples.samples.size() && k < 64; ++k)
     if (std::find(axis_points.begin(), axis_points.end(), samples.samples[k]) == axis_points.end())
       axis_points.push_back(samples.samples[k]);
-  // mirror-pair hypotheses (b, c): the pairs within the tolerances; when fewer than two are,
-  // those within twice the tolerances (a pose far from isometric to its mirror image, such as
-  // SCAPE mesh004's, puts its true pairs at 0.056-0.067 in profile: with no pair, no map at all)
-  struct Pair_hypothesis
-  {
-    std::size_t i, j;
-    double dagd, dprof;
-  };
-  std::vector<Pair_hypothesis> strict, loose;
+  std::vector<Self_triplet> out;
   for (std::size_t i = 0; i < features.size(); ++i)
     for (std::size_t j = i + 1; j < features.size(); ++j) {
-      const double dbc = fd[i][features[j]] * scale;
+      const std::size_t b = features[i], c = features[j];
+      const double dbc = fd[i][c] * scale;
       if (dbc < 0.05)
         continue; // too close to be told apart
-      const std::size_t b = features[i], c = features[j];
       const double dagd = std::abs(agd[b] - agd[c]) / (0.5 * (agd[b] + agd[c]));
       const double dprof = profile_difference(profiles[i], profiles[j]);
-      if (dagd <= s.agd_tolerance && dprof <= s.profile_tolerance)
-        strict.push_back({i, j, dagd, dprof});
-      if (dagd <= 2.0 * s.agd_tolerance && dprof <= 2.0 * s.profile_tolerance)
-        loose.push_back({i, j, dagd, dprof});
-    }
-  std::vector<Self_triplet> out;
-  for (const Pair_hypothesis& h : strict.size() >= 2 ? strict : loose) {
-    const std::size_t i = h.i, j = h.j, b = features[i], c = features[j];
-    std::vector<Self_triplet> pair;
-    for (std::size_t a : axis_points) {
-      if (a == b || a == c)
+      if (dagd > s.agd_tolerance || dprof > s.profile_tolerance)
         continue;
-      const double dab = fd[i][a] * scale, dac = fd[j][a] * scale;
-      if ((std::min)(dab, dac) < 0.1)
-        continue; // a triplet of nearby points is ill-conditioned
-      const double asym = std::abs(dab - dac);
-      if (asym > s.axis_tolerance)
-        continue;
-      pair.push_back({a, b, c, asym / s.axis_tolerance + h.dagd / s.agd_tolerance + h.dprof / s.profile_tolerance});
+      std::vector<Self_triplet> pair;
+      for (std::size_t a : axis_points) {
+        if (a == b || a == c)
+          continue;
+        const double dab = fd[i][a] * scale, dac = fd[j][a] * scale;
+        if ((std::min)(dab, dac) < 0.1)
+          continue; // a triplet of nearby points is ill-conditioned
+        const double asym = std::abs(dab - dac);
+        if (asym > s.axis_tolerance)
+          continue;
+        pair.push_back({a, b, c, asym / s.axis_tolerance + dagd / s.agd_tolerance + dprof / s.profile_tolerance});
+      }
+      std::stable_sort(pair.begin(), pair.end(),
+                       [](const Self_triplet& x, const Self_triplet& y) { return x.cost < y.cost; });
+      if (pair.size() > s.axis_points_per_pair)
+        pair.resize(s.axis_points_per_pair);
+      out.insert(out.end(), pair.begin(), pair.end());
     }
-    std::stable_sort(pair.begin(), pair.end(),
-                     [](const Self_triplet& x, const Self_triplet& y) { return x.cost < y.cost; });
-    if (pair.size() > s.axis_points_per_pair)
-      pair.resize(s.axis_points_per_pair);
-    out.insert(out.end(), pair.begin(), pair.end());
-  }
   std::stable_sort(out.begin(), out.end(), [](const Self_triplet& x, const Self_triplet& y) { return x.cost < y.cost; });
   if (out.size() > s.maximum_candidate_maps)
     out.resize(s.maximum_candidate_maps);
