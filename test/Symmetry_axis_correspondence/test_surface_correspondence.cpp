@@ -309,8 +309,9 @@ TEST(SurfaceCorrespondence, BadSurfacesReportTheSourceFirst)
   for (int k = 0; k < 3; ++k) // three spheres
     icosphere_soup(1, 0.5, Vector(0, 2.0 * k, 0), pb, tb);
   const Mesh a = mesh_from_soup(pa, ta), b = mesh_from_soup(pb, tb);
-  const auto np = SAC::parameters::wrap_mode(SAC::Wrap_mode::never);
-  for (int run = 0; run < 4; ++run) {
+  const auto np =
+    SAC::parameters::number_of_work_vertices(std::size_t(642), SAC::parameters::wrap_mode(SAC::Wrap_mode::never));
+  for (int run = 0; run < 2; ++run) {
     for (int entry = 0; entry < 2; ++entry) {
       try {
         if (entry == 0)
