@@ -100,7 +100,8 @@ public:
   // distances |reflect(p_i) - surface| and the closest points, in parallel, in sample order.
   // With `use_hints`, `closest` holds the closest points for a nearby plane (the previous ICP
   // iteration): each starts the tree's search, which then visits far fewer boxes than from the
-  // tree's own nearest-vertex hint. The closest point found is the same.
+  // tree's own nearest-vertex hint. The point found is at the same (least) distance: the same
+  // point unless two are exactly as close.
   void reflect_and_match(const std::vector<Eigen::Vector3d>& samples, const Eigen::Vector3d& n,
                          double d, std::vector<Eigen::Vector3d>& closest,
                          std::vector<double>& residual, bool use_hints = false) const
