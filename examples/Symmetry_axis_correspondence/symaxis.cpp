@@ -56,7 +56,8 @@ const Command commands[] = {
            "                              [--geodesics heat|dijkstra] [--out DIR]\n"
            "                              benchmark errors of a map against ground truth", &symaxis::run_eval},
   {"map", "A B [--method symaxis|bim] [--out DIR] [--vertices N] [--candidates N] [--no-fallback]\n"
-          "                              [--axis-pairs FILE] [--feature-pairs FILE] [--refinement N] [--quiet]\n"
+          "                              [--axis-pairs FILE] [--feature-pairs FILE] [--refinement N]\n"
+          "                              [--refinement-stiffness S] [--quiet]\n"
           "                              dense map from A to B (symmetry axes, or Blended Intrinsic Maps)",
    &symaxis::run_map},
   {"wrap", "IN OUT [--vertices N] [--method best|shrink|alpha] [--resolution N]\n"

@@ -82,6 +82,16 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_refinement_landmarks
 /// the refinement (default 0.07).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(refinement_radius)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// How strongly the refinement holds the ratio of the two surfaces' normalised geodesic
+/// distances at 1 (default `std::numeric_limits<double>::infinity()`: s = 1, the surfaces taken
+/// as nearly isometric): at each vertex the target's distances are scaled by the factor s
+/// minimising \f$ \sum_k w_k (x_k - s\,d_k)^2 + \lambda (s - 1)^2 \sum_k w_k x_k^2 \f$, so that
+/// shapes of different proportions (a lion and a cat) match by the shape of their distance
+/// profiles. 0.3 takes the benchmark's lion to cat from 0.683 to 0.725 of the points within
+/// 0.05 sqrt(area), and costs poses of one body up to 0.03 (`benchmark/README.md`).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(refinement_scale_stiffness)
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// A correspondence of three source points with three target points (work-mesh vertex indices).
@@ -152,6 +162,10 @@ void refine_blended_points(const Conformal_surface<TriangleMesh>& sa, const Work
     return;
   if (!(radius > 0.0))
     throw std::invalid_argument("refinement_radius must be positive");
+  const double stiffness = choose_parameter(get_parameter(np, internal_np::refinement_scale_stiffness),
+                                            std::numeric_limits<double>::infinity());
+  if (!(stiffness >= 0.0))
+    throw std::invalid_argument("refinement_scale_stiffness must be non-negative");
   const TriangleMesh& wb = b.mesh();
   const Indexed_triangle_mesh connectivity(wb);
   const auto vim = CGAL::get_initialized_vertex_index_map(wb);
@@ -191,7 +205,7 @@ void refine_blended_points(const Conformal_surface<TriangleMesh>& sa, const Work
     for (std::size_t m = 0; m < moved.size(); ++m)
       fields[moved[m]] = std::move(solved[m]);
     refined = refine_by_landmarks(nk, samples.distances, source_scale, fields, target_scale, connectivity, radius,
-                                  images);
+                                  stiffness, images);
   }
   for (std::size_t v = 0; v < blended.size(); ++v) {
     Point3 p{{0.0, 0.0, 0.0}};
@@ -491,12 +505,16 @@ std::vector<Point3> blended_intrinsic_map_on_work_meshes(const Conformal_surface
 /// agree with the set where both are confident; the set of best coverage less isometric
 /// distortion (the mean change of geodesic distances between samples, over sqrt(area)) is
 /// blended with
-/// per-point confidence weights around the weighted mode of the images. The blend is then
+/// per-point confidence weights around the weighted mode of the images; where no map is
+/// confident (a thin protrusion, such as a tail's tuft, that every conformal map shrinks to
+/// almost nothing) a point takes, after its more confident neighbours, the mode nearest to
+/// their images. The blend is then
 /// refined by geodesic landmarks (`number_of_refinement_iterations` rounds): each vertex moves,
 /// by a descent from its image, to the target point whose geodesic distances to the images of
-/// the source's farthest-point samples best match its own distances to them, nearby samples
+/// the source's farthest-point samples best match its own distances to them (up to a local scale,
+/// for shapes of different proportions, with a finite `refinement_scale_stiffness`), nearby samples
 /// weighted most (a Gaussian of radius `refinement_radius`); this sharpens a map that is right at
-/// the scale of limbs, and assumes the surfaces nearly isometric. The result is carried to the input vertices of the first
+/// the scale of limbs. The result is carried to the input vertices of the first
 /// surface, each mapped to a point of the second input surface.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph`
@@ -556,6 +574,13 @@ std::vector<Point3> blended_intrinsic_map_on_work_meshes(const Conformal_surface
 ///       Gaussian weight in the refinement}
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{0.07}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{refinement_scale_stiffness}
+///     \cgalParamDescription{how strongly the refinement holds the local scale of the target's
+///       normalised distances against the source's at 1 (infinity: the surfaces taken as nearly
+///       isometric; 0.3 suits shapes of different proportions)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{`std::numeric_limits<double>::infinity()`}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
@@ -619,7 +644,8 @@ Blended_map<TriangleMesh> blended_intrinsic_map(const TriangleMesh& tm1, const T
 /// \param np optional named parameters: `maximum_number_of_blended_maps` (default 25),
 ///   `confidence_smoothing_iterations` (default 10), the refinement's
 ///   `number_of_refinement_iterations` (default 2), `number_of_refinement_landmarks` (default 256)
-///   and `refinement_radius` (default 0.07), see `blended_intrinsic_map()`
+///   `refinement_radius` (default 0.07) and `refinement_scale_stiffness` (default infinity), see
+///   `blended_intrinsic_map()`
 /// \throws std::invalid_argument when no triplet defines a map
 /// \returns the dense map, with the triplets blended and their confidences
 template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>

@@ -18,6 +18,7 @@
 #include <fstream>
 #include <map>
 #include <numeric>
+#include <limits>
 #include <random>
 #include <optional>
 #include <sstream>
@@ -129,9 +130,17 @@ TEST(BlendedMaps, InterpolationOfTrueCorrespondencesOnARemeshedCopy)
 
 // The refinement by geodesic landmarks (internal/map_refinement.h) on a self-map: the identity
 // is a fixed point, and a map whose images are scattered a few rings away from the truth
-// (random walks over the mesh) is pulled back close to the identity.
-TEST(BlendedMaps, RefinementByLandmarksSharpensAScatteredMap)
+// (random walks over the mesh) is pulled back close to the identity; with the default scale
+// stiffness (a local scale of distances fitted) and with an infinite one (an isometry).
+class RefinementByLandmarks : public ::testing::TestWithParam<double>
+{};
+
+INSTANTIATE_TEST_SUITE_P(BlendedMaps, RefinementByLandmarks,
+                         ::testing::Values(0.3, std::numeric_limits<double>::infinity()));
+
+TEST_P(RefinementByLandmarks, SharpensAScatteredMap)
 {
+  const double stiffness = GetParam();
   const Mesh a = asymmetric_blob(4);
   const Work wa(a, work_parameters());
   const Surface sa(wa.mesh());
@@ -147,7 +156,8 @@ TEST(BlendedMaps, RefinementByLandmarksSharpensAScatteredMap)
       for (std::size_t k = 0; k < nk; ++k)
         landmark_images[k] = images[samples.samples[k]];
       const auto fields = sa.solver().distances_from_many_indices(landmark_images);
-      r = SAC::internal::refine_by_landmarks(nk, samples.distances, scale, fields, scale, connectivity, 0.07, images);
+      r = SAC::internal::refine_by_landmarks(nk, samples.distances, scale, fields, scale, connectivity, 0.07, stiffness,
+                                             images);
     }
     return r;
   };
@@ -185,7 +195,8 @@ TEST(BlendedMaps, RefinementByLandmarksSharpensAScatteredMap)
     mean_error([&](std::size_t v) { return m.point(Mesh::Vertex_index(Mesh::size_type(images[v]))); });
   const std::vector<SAC::internal::Refined_image> refined = refine(images);
   const double after = mean_error([&](std::size_t v) { return point_of(refined[v]); });
-  std::cout << "  scattered self-map: mean error " << before << " -> " << after << " (" << nk << " landmarks)\n";
+  std::cout << "  scattered self-map, scale stiffness " << stiffness << ": mean error " << before << " -> " << after
+            << " (" << nk << " landmarks)\n";
   EXPECT_GT(before, 0.02);
   EXPECT_LT(after, 0.3 * before);
 }
@@ -301,11 +312,13 @@ TEST(BlendedMapsRealData, AutomaticBimOnTheBaselinePairs)
   // Measured with the benchmark's metric (edge-graph Dijkstra, 400 pairs); the map shipped with
   // the benchmark for scape_000_001 scores 0.950 with it (test_evaluation.cpp), not 0.963.
   // The refinement by geodesic landmarks lifted horse0_horse5 (0.970 -> 0.9925) and
-  // centaur0_centaur1 (0.930 -> 0.9625) above the original program, and lowered lion_cat
-  // (0.725 -> 0.665: different proportions, see benchmark/README.md).
+  // centaur0_centaur1 (0.930 -> 0.9625) above the original program, and lowers lion_cat
+  // (0.745 -> 0.6825: different proportions, see benchmark/README.md). Blending the points that no
+  // map is confident about after their neighbours took lion_cat's <= 0.25 from 0.9775 to 1 (the
+  // tail's tuft was mapped to the cat's rump).
   const std::map<std::string, Pair_figures> below = {
     {"scape_000_001", {0.95, 1.0}},   {"scape_000_005", {0.925, 1.0}}, {"scape_002_007", {0.3725, 1.0}},
-    {"tosca_dog0_dog1", {0.75, 0.7975}}, {"lion_cat", {0.665, 0.9775}}};
+    {"tosca_dog0_dog1", {0.75, 0.7975}}, {"lion_cat", {0.6825, 1.0}}};
   const std::vector<Baseline_pair> pairs = read_baseline_pairs(pairs_file);
   std::size_t mapped = 0;
   for (const Baseline_pair& p : pairs) {

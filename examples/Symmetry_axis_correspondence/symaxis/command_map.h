@@ -17,6 +17,7 @@
 
 #include <tbb/parallel_invoke.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -181,6 +182,27 @@ inline std::size_t refinement_iterations(const Arguments& args)
   return std::size_t(n);
 }
 
+// --refinement-stiffness S: how strongly the refinement holds the local scale of distances at 1
+// (default inf: nearly isometric surfaces; 0.3 for shapes of different proportions)
+inline double refinement_stiffness(const Arguments& args)
+{
+  if (!args.has("refinement-stiffness"))
+    return std::numeric_limits<double>::infinity();
+  const std::string text = args.get("refinement-stiffness", "");
+  char* end = nullptr;
+  const double s = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(s >= 0.0))
+    throw Usage_error("--refinement-stiffness expects a number >= 0 or inf, not '" + text + "'");
+  return s;
+}
+
+// the named parameters of the refinement given on the command line
+inline auto refinement_parameters(const Arguments& args)
+{
+  return SAC::parameters::number_of_refinement_iterations(
+    refinement_iterations(args), SAC::parameters::refinement_scale_stiffness(refinement_stiffness(args)));
+}
+
 inline int run_map_bim(const std::string& file_a, const std::string& file_b, const Mesh& mesh_a,
                        const SAC::Input_report& report_a, const Mesh& mesh_b, const SAC::Input_report& report_b,
                        const Arguments& args, const std::filesystem::path& out_dir, long target,
@@ -214,7 +236,7 @@ inline int run_map_bim(const std::string& file_a, const std::string& file_b, con
   const SAC::Blended_map<Mesh> result = SAC::blended_intrinsic_map(
     work_a, surface_a, work_b, surface_b,
     SAC::parameters::maximum_number_of_candidate_maps(
-      std::size_t(candidates), SAC::parameters::number_of_refinement_iterations(refinement_iterations(args))));
+      std::size_t(candidates), refinement_parameters(args)));
   for (const auto& t : result.timings)
     timings.push_back(t);
   timer.reset();
@@ -308,7 +330,7 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
       !args.has("no-fallback"),
       SAC::parameters::axis_landmarks(
         axis_pairs, SAC::parameters::given_feature_pairs(
-                      feature_pairs, SAC::parameters::number_of_refinement_iterations(refinement_iterations(args))))));
+                      feature_pairs, refinement_parameters(args)))));
   const bool from_bim = result.method == SAC::Correspondence_method::blended_intrinsic_maps;
   timings.insert(timings.end(), result.timings.begin(), result.timings.end());
   timer.reset();
@@ -417,11 +439,11 @@ inline int run_map(const std::vector<std::string>& argv)
   using namespace map_detail;
   const Arguments args(argv, {"quiet", "png", "no-fallback"},
                        {"out", "method", "vertices", "candidates", "wrap", "size", "view", "up", "axis-pairs",
-                        "feature-pairs", "refinement"});
+                        "feature-pairs", "refinement", "refinement-stiffness"});
   if (args.positional().size() != 2)
     throw Usage_error("usage: symaxis map A B [--method symaxis|bim] [--out DIR] [--vertices N] [--candidates N] "
                       "[--wrap always|auto|never] [--no-fallback] [--axis-pairs FILE] [--feature-pairs FILE] "
-                      "[--refinement N] [--quiet] [--png [--size WxH]]");
+                      "[--refinement N] [--refinement-stiffness S] [--quiet] [--png [--size WxH]]");
   for (const char* option : {"no-fallback", "axis-pairs", "feature-pairs"})
     if (args.has(option) && args.get("method", "symaxis") != "symaxis")
       throw Usage_error(std::string("--") + option + " is an option of --method symaxis");
@@ -437,6 +459,7 @@ inline int run_map(const std::vector<std::string>& argv)
     throw Usage_error("--vertices must be at least 4");
   wrap_mode(args); // validates --wrap before the long steps
   refinement_iterations(args);
+  refinement_stiffness(args);
   const std::string stem_a = std::filesystem::path(file_a).stem().string();
   const std::string stem_b = std::filesystem::path(file_b).stem().string();
   const std::filesystem::path out_dir = args.get("out", stem_a + "_to_" + stem_b);

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstddef>
 #include <numeric>
+#include <queue>
 #include <vector>
 
 namespace CGAL {
@@ -237,8 +238,10 @@ std::vector<std::vector<std::size_t>> vertex_neighbours(const TriangleMesh& tm)
 // smoothed by `smoothing_iterations` rounds of neighbour averaging, weights normalised, weights
 // below `minimum_weight` of the largest dropped, and the image points within `mode_radius` of
 // the weighted mode averaged (on the target, not yet projected onto it). Also returns the
-// blended confidence per vertex. `masks`, when given, multiplies the confidence of map m at
-// vertex v by masks[m][v] before smoothing (an empty mask leaves that map as it is).
+// blended confidence per vertex. A vertex where no map has 1% of the largest confidence found
+// on the source takes, after its more confident neighbours, the mode of the image nearest to
+// theirs. `masks`, when given, multiplies the confidence of map m at vertex v by masks[m][v]
+// before smoothing (an empty mask leaves that map as it is).
 template <class Map>
 void blend_maps_at_vertices(const std::vector<Map>& maps, std::size_t smoothing_iterations,
                             double minimum_weight, double mode_radius, std::vector<Point3>& blended,
@@ -274,31 +277,17 @@ void blend_maps_at_vertices(const std::vector<Map>& maps, std::size_t smoothing_
   blended.assign(nv, Point3{{0.0, 0.0, 0.0}});
   blended_confidence.assign(nv, 0.0);
   const double r2 = mode_radius * mode_radius;
-  tbb::parallel_for(std::size_t(0), nv, [&](std::size_t v) {
-    double top = 0.0;
-    for (std::size_t m = 0; m < nm; ++m)
-      top = (std::max)(top, conf[m][v]);
-    // the weighted mode: the image with the most weight within mode_radius; maps that send the
-    // point elsewhere (another limb) must not be averaged in
-    std::size_t anchor = 0;
-    double anchor_weight = -1.0;
-    for (std::size_t m = 0; m < nm; ++m) {
-      if (!(conf[m][v] > 0.0) || conf[m][v] < minimum_weight * top)
-        continue;
-      double w = 0.0;
-      for (std::size_t l = 0; l < nm; ++l)
-        if (conf[l][v] >= minimum_weight * top && squared_distance3(images[m][v], images[l][v]) <= r2)
-          w += conf[l][v];
-      if (w > anchor_weight) {
-        anchor_weight = w;
-        anchor = m;
-      }
-    }
+  std::vector<double> top(nv, 0.0);
+  for (std::size_t m = 0; m < nm; ++m)
+    for (std::size_t v = 0; v < nv; ++v)
+      top[v] = (std::max)(top[v], conf[m][v]);
+  // averages the images within mode_radius of map `anchor`'s, by confidence
+  auto blend_around = [&](std::size_t v, std::size_t anchor) {
     double wsum = 0.0, csum = 0.0;
     Point3 p{{0.0, 0.0, 0.0}};
     for (std::size_t m = 0; m < nm; ++m) {
       const double w = conf[m][v];
-      if (!(w > 0.0) || w < minimum_weight * top || squared_distance3(images[m][v], images[anchor][v]) > r2)
+      if (!(w > 0.0) || w < minimum_weight * top[v] || squared_distance3(images[m][v], images[anchor][v]) > r2)
         continue;
       for (int d = 0; d < 3; ++d)
         p[d] += w * images[m][v][d];
@@ -313,7 +302,80 @@ void blend_maps_at_vertices(const std::vector<Map>& maps, std::size_t smoothing_
       p = images[anchor][v]; // no map is confident here
     }
     blended[v] = p;
+  };
+  // Where some map is confident, the image is the weighted mode of the images. Where none is
+  // (a thin protrusion that every conformal map shrinks to almost nothing: a tail's tuft), the
+  // modes are noise; such a vertex takes, after its more confident neighbours, the image
+  // nearest to theirs, so that the protrusion stays attached to where its base went.
+  double global_top = 0.0;
+  for (std::size_t v = 0; v < nv; ++v)
+    global_top = (std::max)(global_top, top[v]);
+  const double confident = 0.01 * global_top; // 0.003 to 0.1 give the same maps on the benchmark
+  std::vector<char> done(nv, 0);
+  tbb::parallel_for(std::size_t(0), nv, [&](std::size_t v) {
+    if (!(top[v] >= confident))
+      return;
+    // the weighted mode: the image with the most weight within mode_radius; maps that send the
+    // point elsewhere (another limb) must not be averaged in
+    std::size_t anchor = 0;
+    double anchor_weight = -1.0;
+    for (std::size_t m = 0; m < nm; ++m) {
+      if (!(conf[m][v] > 0.0) || conf[m][v] < minimum_weight * top[v])
+        continue;
+      double w = 0.0;
+      for (std::size_t l = 0; l < nm; ++l)
+        if (conf[l][v] >= minimum_weight * top[v] && squared_distance3(images[m][v], images[l][v]) <= r2)
+          w += conf[l][v];
+      if (w > anchor_weight) {
+        anchor_weight = w;
+        anchor = m;
+      }
+    }
+    blend_around(v, anchor);
+    done[v] = 1;
   });
+  // the others, most confident first among those next to a blended vertex (ties by index)
+  std::priority_queue<std::pair<double, std::size_t>> queue; // (top, -index)
+  auto push_neighbours = [&](std::size_t v) {
+    for (std::size_t u : adj[v])
+      if (!done[u])
+        queue.emplace(top[u], nv - 1 - u);
+  };
+  for (std::size_t v = 0; v < nv; ++v)
+    if (done[v])
+      push_neighbours(v);
+  while (!queue.empty()) {
+    const std::size_t v = nv - 1 - queue.top().second;
+    queue.pop();
+    if (done[v])
+      continue;
+    Point3 ref{{0.0, 0.0, 0.0}};
+    std::size_t n = 0;
+    for (std::size_t u : adj[v])
+      if (done[u]) {
+        for (int d = 0; d < 3; ++d)
+          ref[d] += blended[u][d];
+        ++n;
+      }
+    for (int d = 0; d < 3; ++d)
+      ref[d] /= static_cast<double>(n);
+    std::size_t anchor = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t m = 0; m < nm; ++m) {
+      const double d = squared_distance3(images[m][v], ref);
+      if (d < best) {
+        best = d;
+        anchor = m;
+      }
+    }
+    blend_around(v, anchor);
+    done[v] = 1;
+    push_neighbours(v);
+  }
+  // a source with no confident vertex at all
+  for (std::size_t v = 0; v < nv; ++v)
+    if (!done[v])
+      blend_around(v, 0);
 }
 
 } // namespace internal

@@ -67,8 +67,11 @@ struct Refined_image
 class Landmark_cost
 {
 public:
-  // `fields[k][t]` times `scale`: normalised distance from landmark k's image to target vertex t
-  Landmark_cost(const std::vector<std::vector<double>>& fields, double scale) : m_fields(fields), m_scale(scale) {}
+  // `fields[k][t]` times `scale`: normalised distance from landmark k's image to target vertex t;
+  // `stiffness`: see `best_scale()`
+  Landmark_cost(const std::vector<std::vector<double>>& fields, double scale, double stiffness)
+    : m_fields(fields), m_scale(scale), m_stiffness(stiffness)
+  {}
 
   void set_source(std::vector<std::size_t> landmarks, std::vector<double> distances, std::vector<double> weights)
   {
@@ -77,14 +80,45 @@ public:
     m_w = std::move(weights);
   }
 
+  // The cost at target vertex t, the target's distances multiplied by the scale that best fits
+  // them (`best_scale()`).
   double at_vertex(std::size_t t) const
   {
-    double c = 0.0;
-    for (std::size_t i = 0; i < m_k.size(); ++i) {
-      const double r = m_x[i] - m_scale * m_fields[m_k[i]][t];
-      c += m_w[i] * r * r;
+    if (std::isinf(m_stiffness)) {
+      double c = 0.0;
+      for (std::size_t i = 0; i < m_k.size(); ++i) {
+        const double r = m_x[i] - m_scale * m_fields[m_k[i]][t];
+        c += m_w[i] * r * r;
+      }
+      return c;
     }
-    return c;
+    double xx = 0.0, xd = 0.0, dd = 0.0;
+    for (std::size_t i = 0; i < m_k.size(); ++i) {
+      const double d = m_scale * m_fields[m_k[i]][t];
+      xx += m_w[i] * m_x[i] * m_x[i];
+      xd += m_w[i] * m_x[i] * d;
+      dd += m_w[i] * d * d;
+    }
+    const double s = scale_of(xx, xd, dd);
+    return xx - 2.0 * s * xd + s * s * dd + m_stiffness * (s - 1.0) * (s - 1.0) * xx;
+  }
+
+  // The factor s of the target's distances at vertex t minimising
+  // sum_i w_i (x_i - s d_i)^2 + stiffness (s - 1)^2 sum_i w_i x_i^2: shapes of different
+  // proportions (a lion and a cat) differ by a local scale, which a stiffness of infinity (an
+  // isometry) does not allow.
+  double best_scale(std::size_t t) const
+  {
+    if (std::isinf(m_stiffness))
+      return 1.0;
+    double xx = 0.0, xd = 0.0, dd = 0.0;
+    for (std::size_t i = 0; i < m_k.size(); ++i) {
+      const double d = m_scale * m_fields[m_k[i]][t];
+      xx += m_w[i] * m_x[i] * m_x[i];
+      xd += m_w[i] * m_x[i] * d;
+      dd += m_w[i] * d * d;
+    }
+    return scale_of(xx, xd, dd);
   }
 
   // The best point of triangle t with distances interpolated linearly over it: weighted least
@@ -145,7 +179,17 @@ public:
     return best;
   }
 
+  const std::vector<std::size_t>& landmarks() const { return m_k; }
+  const std::vector<double>& distances() const { return m_x; }
+  const std::vector<double>& weights() const { return m_w; }
+
 private:
+  double scale_of(double xx, double xd, double dd) const
+  {
+    const double den = dd + m_stiffness * xx;
+    return den > 0.0 ? (xd + m_stiffness * xx) / den : 1.0;
+  }
+
   double cost_at(const std::array<std::size_t, 3>& t, const std::array<double, 3>& b) const
   {
     double c = 0.0;
@@ -158,7 +202,7 @@ private:
   }
 
   const std::vector<std::vector<double>>& m_fields;
-  double m_scale;
+  double m_scale, m_stiffness;
   std::vector<std::size_t> m_k;
   std::vector<double> m_x, m_w;
 };
@@ -168,19 +212,21 @@ private:
 // vertices, `target_fields[k]` that of its image over the target's; `source_scale` and
 // `target_scale` normalise them (1 / sqrt(area)). Landmark k weighs exp(-x^2 / (2 radius^2)) at
 // a source vertex at normalised distance x from it (weights below 1e-4 of that vertex's largest
-// are left out). `images` holds one target vertex per source vertex, the start of each descent,
+// are left out); the target's distances are scaled per vertex (`Landmark_cost::best_scale()`
+// with `scale_stiffness`). `images` holds one target vertex per source vertex, the start of each descent,
 // and receives the vertex reached. Each vertex is refined independently: the result does not
 // depend on the number of threads.
 inline std::vector<Refined_image>
 refine_by_landmarks(std::size_t number_of_landmarks, const std::vector<std::vector<double>>& source_fields,
                     double source_scale, const std::vector<std::vector<double>>& target_fields, double target_scale,
-                    const Indexed_triangle_mesh& target, double radius, std::vector<std::size_t>& images)
+                    const Indexed_triangle_mesh& target, double radius, double scale_stiffness,
+                    std::vector<std::size_t>& images)
 {
   const std::size_t nk = number_of_landmarks;
   const std::size_t nv = images.size();
   std::vector<Refined_image> out(nv);
   tbb::parallel_for(std::size_t(0), nv, [&](std::size_t v) {
-    Landmark_cost cost(target_fields, target_scale);
+    Landmark_cost cost(target_fields, target_scale, scale_stiffness);
     std::vector<double> all_w(nk);
     double top = 0.0;
     for (std::size_t k = 0; k < nk; ++k) {
@@ -223,9 +269,12 @@ refine_by_landmarks(std::size_t number_of_landmarks, const std::vector<std::vect
     }
     images[v] = t;
     double best = std::numeric_limits<double>::infinity();
+    // the best point of the faces around t, at the scale fitted at t
+    Landmark_cost fixed(target_fields, target_scale * cost.best_scale(t), std::numeric_limits<double>::infinity());
+    fixed.set_source(cost.landmarks(), cost.distances(), cost.weights());
     for (std::size_t f : target.incident_faces[t]) {
       std::array<double, 3> b;
-      const double cf = cost.in_triangle(target.face_corners[f], b);
+      const double cf = fixed.in_triangle(target.face_corners[f], b);
       if (cf < best) {
         best = cf;
         r.face = f;
