@@ -83,6 +83,13 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_refinement_landmarks
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(refinement_radius)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Number of best-ranked candidate triplets screened (default 3000): those after the first
+/// `maximum_number_of_candidate_maps` are evaluated on the first 32 farthest-point samples only,
+/// and the most confident quarter of `maximum_number_of_candidate_maps` of them joins the
+/// candidates (a value no larger than `maximum_number_of_candidate_maps` screens none).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_screened_candidate_maps)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// How strongly the refinement holds the ratio of the two surfaces' normalised geodesic
 /// distances at 1 (default `std::numeric_limits<double>::infinity()`: s = 1, the surfaces taken
 /// as nearly isometric): at each vertex the target's distances are scaled by the factor s
@@ -409,6 +416,8 @@ std::vector<Point3> blended_intrinsic_map_on_work_meshes(const Conformal_surface
   using CGAL::parameters::get_parameter;
   const std::size_t max_candidates = static_cast<std::size_t>(
     choose_parameter(get_parameter(np, internal_np::maximum_number_of_candidate_maps), std::size_t(1000)));
+  const std::size_t max_screened = static_cast<std::size_t>(
+    choose_parameter(get_parameter(np, internal_np::number_of_screened_candidate_maps), std::size_t(3000)));
 
   CGAL::Real_timer timer;
   timer.start();
@@ -447,8 +456,9 @@ std::vector<Point3> blended_intrinsic_map_on_work_meshes(const Conformal_surface
   out.number_of_candidate_triplets = candidates.size();
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const Candidate& x, const Candidate& y) { return x.cost < y.cost; });
-  if (candidates.size() > max_candidates)
-    candidates.resize(max_candidates);
+  const std::size_t first_cut = (std::max)(max_candidates, max_screened);
+  if (candidates.size() > first_cut)
+    candidates.resize(first_cut);
 
   std::vector<Conformal_map<TriangleMesh>> maps;
   std::vector<Triplet_correspondence> triplets;
@@ -460,6 +470,39 @@ std::vector<Point3> blended_intrinsic_map_on_work_meshes(const Conformal_surface
       maps.push_back(*m);
       triplets.push_back(t);
     }
+  }
+  // The triplet cost misses good maps on shapes with many similar features (dog0 -> dog1: every
+  // set of the first 1000 maps a foreleg onto the chest). The maps after the first
+  // `max_candidates`, up to `max_screened`, are screened on the first 32 farthest-point samples,
+  // and the most confident quarter of `max_candidates` of them is evaluated too.
+  if (maps.size() > max_candidates) {
+    const Geodesic_samples& samples = sa.features().samples;
+    const std::size_t ns = (std::min)(std::size_t(32), samples.samples.size());
+    std::vector<double> screened(maps.size());
+    tbb::parallel_for(max_candidates, maps.size(), [&](std::size_t m) {
+      double sum = 0.0, wsum = 0.0;
+      for (std::size_t k = 0; k < ns; ++k) {
+        double c = 0.0;
+        maps[m].image_and_confidence(samples.samples[k], c);
+        sum += samples.voronoi_areas[k] * c;
+        wsum += samples.voronoi_areas[k];
+      }
+      screened[m] = wsum > 0.0 ? sum / wsum : 0.0;
+    });
+    // the first max_candidates kept whatever their screened confidence
+    for (std::size_t m = 0; m < max_candidates; ++m)
+      screened[m] = std::numeric_limits<double>::infinity();
+    std::vector<std::size_t> order = internal::decreasing_order(screened);
+    order.resize((std::min)(order.size(), max_candidates + max_candidates / 4));
+    std::sort(order.begin(), order.end());
+    std::vector<Conformal_map<TriangleMesh>> kept_maps;
+    std::vector<Triplet_correspondence> kept_triplets;
+    for (std::size_t m : order) {
+      kept_maps.push_back(maps[m]);
+      kept_triplets.push_back(triplets[m]);
+    }
+    maps.swap(kept_maps);
+    triplets.swap(kept_triplets);
   }
   out.timings.emplace_back("candidates", timer.time());
   timer.reset();
@@ -497,7 +540,10 @@ std::vector<Point3> blended_intrinsic_map_on_work_meshes(const Conformal_surface
 /// Intrinsic Maps method (Kim, Lipman and Funkhouser 2011).
 ///
 /// Candidate conformal maps come from triplets of AGD feature points of both surfaces, ranked by
-/// how well the triplets' mutual geodesic distances and AGD values agree; each candidate is
+/// how well the triplets' mutual geodesic distances and AGD values agree: the first
+/// `maximum_number_of_candidate_maps` are candidates, and of the next ones, up to
+/// `number_of_screened_candidate_maps`, those most confident on 32 samples (a quarter as many);
+/// each candidate is
 /// evaluated at the farthest-point samples of the first surface (area-distortion confidence);
 /// the consistency matrix of the 200 most confident candidates gives, through its top three
 /// eigenvectors, three seed maps, joined by the ten most confident candidates; each seed grows greedily into a set, adding the map that most
@@ -531,6 +577,13 @@ std::vector<Point3> blended_intrinsic_map_on_work_meshes(const Conformal_surface
 ///     \cgalParamDescription{the number of best-ranked candidate triplets turned into conformal maps}
 ///     \cgalParamType{`std::size_t`}
 ///     \cgalParamDefault{1000}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_screened_candidate_maps}
+///     \cgalParamDescription{the number of best-ranked candidate triplets screened on 32 samples, of
+///       which the most confident quarter of `maximum_number_of_candidate_maps` beyond the first
+///       `maximum_number_of_candidate_maps` joins the candidates}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{3000}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{maximum_number_of_blended_maps}
 ///     \cgalParamDescription{the largest consistent set blended}

@@ -315,10 +315,12 @@ TEST(BlendedMapsRealData, AutomaticBimOnTheBaselinePairs)
   // centaur0_centaur1 (0.930 -> 0.9625) above the original program, and lowers lion_cat
   // (0.745 -> 0.6825: different proportions, see benchmark/README.md). Blending the points that no
   // map is confident about after their neighbours took lion_cat's <= 0.25 from 0.9775 to 1 (the
-  // tail's tuft was mapped to the cat's rump).
+  // tail's tuft was mapped to the cat's rump). Screening 3000 candidate triplets for 250 more
+  // candidates took tosca_dog0_dog1 from 0.75 (a foreleg on the chest in every set of the first
+  // 1000) to 0.905, above the original program.
   const std::map<std::string, Pair_figures> below = {
-    {"scape_000_001", {0.95, 1.0}},   {"scape_000_005", {0.925, 1.0}}, {"scape_002_007", {0.3725, 1.0}},
-    {"tosca_dog0_dog1", {0.75, 0.7975}}, {"lion_cat", {0.6825, 1.0}}};
+    {"scape_000_001", {0.95, 1.0}}, {"scape_000_005", {0.925, 1.0}}, {"scape_002_007", {0.3725, 1.0}},
+    {"lion_cat", {0.6825, 1.0}}};
   const std::vector<Baseline_pair> pairs = read_baseline_pairs(pairs_file);
   std::size_t mapped = 0;
   for (const Baseline_pair& p : pairs) {
