@@ -478,16 +478,11 @@ std::vector<Point3> blended_intrinsic_map_on_work_meshes(const Conformal_surface
   if (maps.size() > max_candidates) {
     const Geodesic_samples& samples = sa.features().samples;
     const std::size_t ns = (std::min)(std::size_t(32), samples.samples.size());
+    const std::vector<std::size_t> first_samples(samples.samples.begin(), samples.samples.begin() + ns);
+    const std::vector<double> first_weights(samples.voronoi_areas.begin(), samples.voronoi_areas.begin() + ns);
     std::vector<double> screened(maps.size());
     tbb::parallel_for(max_candidates, maps.size(), [&](std::size_t m) {
-      double sum = 0.0, wsum = 0.0;
-      for (std::size_t k = 0; k < ns; ++k) {
-        double c = 0.0;
-        maps[m].image_and_confidence(samples.samples[k], c);
-        sum += samples.voronoi_areas[k] * c;
-        wsum += samples.voronoi_areas[k];
-      }
-      screened[m] = wsum > 0.0 ? sum / wsum : 0.0;
+      screened[m] = internal::evaluate_map(maps[m], first_samples, first_weights).mean_confidence;
     });
     // the first max_candidates kept whatever their screened confidence
     for (std::size_t m = 0; m < max_candidates; ++m)

@@ -130,8 +130,8 @@ TEST(BlendedMaps, InterpolationOfTrueCorrespondencesOnARemeshedCopy)
 
 // The refinement by geodesic landmarks (internal/map_refinement.h) on a self-map: the identity
 // is a fixed point, and a map whose images are scattered a few rings away from the truth
-// (random walks over the mesh) is pulled back close to the identity; with the default scale
-// stiffness (a local scale of distances fitted) and with an infinite one (an isometry).
+// (random walks over the mesh) is pulled back close to the identity; with the default, infinite
+// scale stiffness (an isometry) and with 0.3 (a local scale of distances fitted).
 class RefinementByLandmarks : public ::testing::TestWithParam<double>
 {};
 

@@ -372,7 +372,8 @@ void blend_maps_at_vertices(const std::vector<Map>& maps, std::size_t smoothing_
     done[v] = 1;
     push_neighbours(v);
   }
-  // a source with no confident vertex at all
+  // a component of the source with no confident vertex (none on a connected work mesh): a blend
+  // around the first map's image rather than no image at all
   for (std::size_t v = 0; v < nv; ++v)
     if (!done[v])
       blend_around(v, 0);

@@ -92,46 +92,29 @@ public:
       }
       return c;
     }
-    double xx = 0.0, xd = 0.0, dd = 0.0;
-    for (std::size_t i = 0; i < m_k.size(); ++i) {
-      const double d = m_scale * m_fields[m_k[i]][t];
-      xx += m_w[i] * m_x[i] * m_x[i];
-      xd += m_w[i] * m_x[i] * d;
-      dd += m_w[i] * d * d;
-    }
-    const double s = scale_of(xx, xd, dd);
-    return xx - 2.0 * s * xd + s * s * dd + m_stiffness * (s - 1.0) * (s - 1.0) * xx;
+    const Moments m = moments(t);
+    const double s = scale_of(m);
+    return m.xx - 2.0 * s * m.xd + s * s * m.dd + m_stiffness * (s - 1.0) * (s - 1.0) * m.xx;
   }
 
   // The factor s of the target's distances at vertex t minimising
   // sum_i w_i (x_i - s d_i)^2 + stiffness (s - 1)^2 sum_i w_i x_i^2: shapes of different
   // proportions (a lion and a cat) differ by a local scale, which a stiffness of infinity (an
   // isometry) does not allow.
-  double best_scale(std::size_t t) const
-  {
-    if (std::isinf(m_stiffness))
-      return 1.0;
-    double xx = 0.0, xd = 0.0, dd = 0.0;
-    for (std::size_t i = 0; i < m_k.size(); ++i) {
-      const double d = m_scale * m_fields[m_k[i]][t];
-      xx += m_w[i] * m_x[i] * m_x[i];
-      xd += m_w[i] * m_x[i] * d;
-      dd += m_w[i] * d * d;
-    }
-    return scale_of(xx, xd, dd);
-  }
+  double best_scale(std::size_t t) const { return std::isinf(m_stiffness) ? 1.0 : scale_of(moments(t)); }
 
   // The best point of triangle t with distances interpolated linearly over it: weighted least
   // squares over the barycentric coordinates, on the triangle's edges when the free optimum is
   // outside it. Returns the cost; `b` receives the weights of t[0], t[1], t[2].
-  double in_triangle(const std::array<std::size_t, 3>& t, std::array<double, 3>& b) const
+  double in_triangle(const std::array<std::size_t, 3>& t, std::array<double, 3>& b, double factor = 1.0) const
   {
+    const double scale = m_scale * factor; // the target's distances scaled by `factor` too
     // residual r_i(b1, b2) = (x_i - D0) - b1 (D1 - D0) - b2 (D2 - D0)
     double a11 = 0.0, a12 = 0.0, a22 = 0.0, r1 = 0.0, r2 = 0.0;
     for (std::size_t i = 0; i < m_k.size(); ++i) {
       const std::vector<double>& f = m_fields[m_k[i]];
-      const double d0 = m_scale * f[t[0]];
-      const double e1 = m_scale * f[t[1]] - d0, e2 = m_scale * f[t[2]] - d0, r = m_x[i] - d0;
+      const double d0 = scale * f[t[0]];
+      const double e1 = scale * f[t[1]] - d0, e2 = scale * f[t[2]] - d0, r = m_x[i] - d0;
       a11 += m_w[i] * e1 * e1;
       a12 += m_w[i] * e1 * e2;
       a22 += m_w[i] * e2 * e2;
@@ -143,13 +126,13 @@ public:
       const double b1 = (a22 * r1 - a12 * r2) / det, b2 = (a11 * r2 - a12 * r1) / det;
       if (b1 >= 0.0 && b2 >= 0.0 && b1 + b2 <= 1.0) {
         b = {{1.0 - b1 - b2, b1, b2}};
-        return cost_at(t, b);
+        return cost_at(t, b, scale);
       }
     }
     double best = std::numeric_limits<double>::infinity();
     auto clamp01 = [](double s) { return (std::min)(1.0, (std::max)(0.0, s)); };
     auto try_weights = [&](const std::array<double, 3>& w) {
-      const double c = cost_at(t, w);
+      const double c = cost_at(t, w, scale);
       if (c < best) {
         best = c;
         b = w;
@@ -168,8 +151,8 @@ public:
     double num = 0.0, den = 0.0;
     for (std::size_t i = 0; i < m_k.size(); ++i) {
       const std::vector<double>& f = m_fields[m_k[i]];
-      const double e = m_scale * (f[t[1]] - f[t[2]]);
-      num += m_w[i] * e * (m_x[i] - m_scale * f[t[2]]);
+      const double e = scale * (f[t[1]] - f[t[2]]);
+      num += m_w[i] * e * (m_x[i] - scale * f[t[2]]);
       den += m_w[i] * e * e;
     }
     if (den > 0.0) {
@@ -179,23 +162,36 @@ public:
     return best;
   }
 
-  const std::vector<std::size_t>& landmarks() const { return m_k; }
-  const std::vector<double>& distances() const { return m_x; }
-  const std::vector<double>& weights() const { return m_w; }
-
 private:
-  double scale_of(double xx, double xd, double dd) const
+  // weighted sums of x^2, x d and d^2 over the landmarks at target vertex t
+  struct Moments
   {
-    const double den = dd + m_stiffness * xx;
-    return den > 0.0 ? (xd + m_stiffness * xx) / den : 1.0;
+    double xx = 0.0, xd = 0.0, dd = 0.0;
+  };
+  Moments moments(std::size_t t) const
+  {
+    Moments m;
+    for (std::size_t i = 0; i < m_k.size(); ++i) {
+      const double d = m_scale * m_fields[m_k[i]][t];
+      m.xx += m_w[i] * m_x[i] * m_x[i];
+      m.xd += m_w[i] * m_x[i] * d;
+      m.dd += m_w[i] * d * d;
+    }
+    return m;
   }
 
-  double cost_at(const std::array<std::size_t, 3>& t, const std::array<double, 3>& b) const
+  double scale_of(const Moments& m) const
+  {
+    const double den = m.dd + m_stiffness * m.xx;
+    return den > 0.0 ? (m.xd + m_stiffness * m.xx) / den : 1.0;
+  }
+
+  double cost_at(const std::array<std::size_t, 3>& t, const std::array<double, 3>& b, double scale) const
   {
     double c = 0.0;
     for (std::size_t i = 0; i < m_k.size(); ++i) {
       const std::vector<double>& f = m_fields[m_k[i]];
-      const double d = m_scale * (b[0] * f[t[0]] + b[1] * f[t[1]] + b[2] * f[t[2]]);
+      const double d = scale * (b[0] * f[t[0]] + b[1] * f[t[1]] + b[2] * f[t[2]]);
       c += m_w[i] * (m_x[i] - d) * (m_x[i] - d);
     }
     return c;
@@ -269,12 +265,10 @@ refine_by_landmarks(std::size_t number_of_landmarks, const std::vector<std::vect
     }
     images[v] = t;
     double best = std::numeric_limits<double>::infinity();
-    // the best point of the faces around t, at the scale fitted at t
-    Landmark_cost fixed(target_fields, target_scale * cost.best_scale(t), std::numeric_limits<double>::infinity());
-    fixed.set_source(cost.landmarks(), cost.distances(), cost.weights());
+    const double factor = cost.best_scale(t); // the faces around t at the scale fitted at t
     for (std::size_t f : target.incident_faces[t]) {
       std::array<double, 3> b;
-      const double cf = fixed.in_triangle(target.face_corners[f], b);
+      const double cf = cost.in_triangle(target.face_corners[f], b, factor);
       if (cf < best) {
         best = cf;
         r.face = f;
