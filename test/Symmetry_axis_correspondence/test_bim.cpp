@@ -316,7 +316,7 @@ TEST(BlendedMapsRealData, AutomaticBimOnTheBaselinePairs)
   // (0.745 -> 0.6825: different proportions, see benchmark/README.md). Blending the points that no
   // map is confident about after their neighbours took lion_cat's <= 0.25 from 0.9775 to 1 (the
   // tail's tuft was mapped to the cat's rump). Screening 3000 candidate triplets for 250 more
-  // candidates took tosca_dog0_dog1 from 0.75 (a foreleg on the chest in every set of the first
+  // candidates took tosca_dog0_dog1 from 0.75 (a foreleg on the chest in the sets of the first
   // 1000) to 0.905, above the original program.
   const std::map<std::string, Pair_figures> below = {
     {"scape_000_001", {0.95, 1.0}}, {"scape_000_005", {0.925, 1.0}}, {"scape_002_007", {0.3725, 1.0}},
