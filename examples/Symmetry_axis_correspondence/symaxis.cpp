@@ -52,7 +52,7 @@ const Command commands[] = {
   {"align", "A B [--out DIR] [--vertices N] [--threshold T] [--samples N] [--gap G]\n"
             "                              optimal alignment of the symmetry axes of two surfaces", &symaxis::run_align},
   {"eval", "SOURCE TARGET MAP [--gt-identity | --gt-rows F1 F2 | --gt-map FILE | --gt-pid F1 F2]\n"
-           "                              [--sym-info FILE | --sym-map FILE] [--pairs all|400]\n"
+           "                              [--sym-info FILE | --sym-map FILE] [--pairs all|400|400-truncated]\n"
            "                              [--geodesics heat|dijkstra] [--out DIR]\n"
            "                              benchmark errors of a map against ground truth", &symaxis::run_eval},
   {"map", "A B [--method symaxis|bim] [--out DIR] [--vertices N] [--candidates N] [--no-fallback]\n"

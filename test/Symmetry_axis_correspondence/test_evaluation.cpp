@@ -100,6 +100,30 @@ TEST(EvaluationGroundTruth, EvenlyChosenIndicesFollowRoundLinspace)
   EXPECT_EQ(SAC::evenly_chosen_indices(6, 3), (std::vector<std::size_t>{0, 2, 5}));
 }
 
+TEST(EvaluationGroundTruth, TruncatedIndicesFollowLinspaceAsInt)
+{
+  const auto truncated = SAC::Index_rounding::truncated;
+  const std::vector<std::size_t> ids = SAC::evenly_chosen_indices(12500, 400, truncated);
+  ASSERT_EQ(ids.size(), 400u);
+  EXPECT_EQ(ids.back(), 12499u);
+  std::size_t differ = 0;
+  const std::vector<std::size_t> nearest = SAC::evenly_chosen_indices(12500, 400);
+  for (std::size_t k = 0; k < 400; ++k) {
+    // k * 12499 / 399 rounded down, in exact integers
+    EXPECT_EQ(ids[k], std::size_t(k * 12499u / 399u)) << k;
+    differ += ids[k] != nearest[k];
+  }
+  // the two rules pick different pairs wherever the fraction is at least one half
+  EXPECT_GT(differ, 150u);
+  EXPECT_LT(differ, 250u);
+  // linspace(0, 3, 3) = 0, 1.5, 3 -> 0, 1, 3; linspace(0, 10, 4) = 0, 3.33, 6.67, 10 -> 0, 3, 6, 10
+  EXPECT_EQ(SAC::evenly_chosen_indices(4, 3, truncated), (std::vector<std::size_t>{0, 1, 3}));
+  EXPECT_EQ(SAC::evenly_chosen_indices(11, 4, truncated), (std::vector<std::size_t>{0, 3, 6, 10}));
+  EXPECT_EQ(SAC::evenly_chosen_indices(11, 4), (std::vector<std::size_t>{0, 3, 7, 10}));
+  // fewer pairs than wanted: all of them, whatever the rounding
+  EXPECT_EQ(SAC::evenly_chosen_indices(3, 400, truncated), (std::vector<std::size_t>{0, 1, 2}));
+}
+
 TEST(EvaluationGroundTruth, ReadersAndTheirErrors)
 {
   const std::string a = write_file("a.vts", "  3 0.1 0.2 0.3\n\n  7 1 2 3\n1 0 0 0\n");
@@ -457,12 +481,23 @@ TEST(EvaluationRealData, ScapeSampleMapReproducesTheBaseline)
             << "  heat:     <=0.05 " << h.fraction_below(0.05) << "  <=0.25 " << h.fraction_below(0.25)
             << "  mean " << h.mean << "  median " << h.median << "  (" << t_heat << " s)\n";
   EXPECT_EQ(d.number_of_pairs, 400u);
-  // Measured: 0.950 / 1.000 / 0.0175. The fraction is 5 pairs short of the published 0.963:
-  // not a metric question, since exact geodesics (Surface_mesh_shortest_path) on the same 400
-  // pairs give 0.9575 / 1.000 / 0.0166, still below it; the mean and the tail agree.
+  // Measured: 0.950 / 1.000 / 0.0175, 5 pairs short of the published 0.963. Not the metric
+  // (exact geodesics, Surface_mesh_shortest_path, give 0.9575 / 1.000 / 0.0166) but the pairs:
+  // the table's figures follow linspace(0, n-1, 400) rounded toward zero, below.
   EXPECT_NEAR(d.fraction_below(0.05), 0.963, 0.015);
   EXPECT_NEAR(d.fraction_below(0.25), 1.000, 0.002);
   EXPECT_NEAR(d.mean, 0.0168, 0.002);
+  const SAC::Ground_truth gt_truncated = SAC::to_mesh_vertices(
+    SAC::evenly_chosen_pairs(SAC::identity_ground_truth(12500), 400, SAC::Index_rounding::truncated),
+    sr.input_vertex_to_mesh_vertex, tr.input_vertex_to_mesh_vertex);
+  const SAC::Error_summary t =
+    SAC::summarize_errors(SAC::correspondence_errors(map, gt_truncated, SAC::Edge_graph_dijkstra()).errors);
+  std::cout << "  Dijkstra, truncated indices: <=0.05 " << t.fraction_below(0.05) << "  <=0.25 "
+            << t.fraction_below(0.25) << "  mean " << t.mean << "\n";
+  // measured 0.9625 / 1 / 0.01675: the published 0.963 / 1.000 / 0.0168 to their digits
+  EXPECT_NEAR(t.fraction_below(0.05), 0.963, 0.001);
+  EXPECT_NEAR(t.fraction_below(0.25), 1.000, 1e-12);
+  EXPECT_NEAR(t.mean, 0.0168, 0.0001);
   // heat geodesics are shorter than edge paths: the mean is a little lower, within 15%
   EXPECT_LT(h.mean, d.mean);
   EXPECT_GT(h.mean, 0.85 * d.mean);

@@ -28,7 +28,7 @@ namespace SAC = CGAL::Symmetry_axis_correspondence;
 inline const char* eval_usage()
 {
   return "usage: symaxis eval SOURCE TARGET MAP [--gt-identity | --gt-rows F1 F2 | --gt-map FILE |\n"
-         "       --gt-pid F1 F2] [--sym-info FILE | --sym-map FILE] [--pairs all|400]\n"
+         "       --gt-pid F1 F2] [--sym-info FILE | --sym-map FILE] [--pairs all|400|400-truncated]\n"
          "       [--geodesics heat|dijkstra] [--out DIR]";
 }
 
@@ -101,8 +101,8 @@ inline int run_eval(const std::vector<std::string>& argv_in)
       }
     }
   const std::string pairs_option = args.get("pairs", "400");
-  if (pairs_option != "all" && pairs_option != "400")
-    throw Usage_error("--pairs expects 'all' or '400', got '" + pairs_option + "'");
+  if (pairs_option != "all" && pairs_option != "400" && pairs_option != "400-truncated")
+    throw Usage_error("--pairs expects 'all', '400' or '400-truncated', got '" + pairs_option + "'");
   const std::string geodesics = args.get("geodesics", "heat");
   if (geodesics != "heat" && geodesics != "dijkstra")
     throw Usage_error("--geodesics expects 'heat' or 'dijkstra', got '" + geodesics + "'");
@@ -146,6 +146,8 @@ inline int run_eval(const std::vector<std::string>& argv_in)
   const std::size_t number_of_ground_truth_pairs = gt.size();
   if (pairs_option == "400")
     gt = SAC::evenly_chosen_pairs(gt, 400);
+  else if (pairs_option == "400-truncated")
+    gt = SAC::evenly_chosen_pairs(gt, 400, SAC::Index_rounding::truncated);
   std::size_t dropped = 0;
   gt = SAC::to_mesh_vertices(gt, sr.input_vertex_to_mesh_vertex, tr.input_vertex_to_mesh_vertex, &dropped);
 
@@ -163,7 +165,9 @@ inline int run_eval(const std::vector<std::string>& argv_in)
   std::cout << source_file << " -> " << target_file << ", map " << map_file << "\n"
             << "ground truth: " << gt_kind << ", " << number_of_ground_truth_pairs << " pairs, "
             << summary.number_of_pairs << " evaluated ("
-            << (summary.number_of_pairs + dropped < number_of_ground_truth_pairs ? "400 evenly chosen" : "all")
+            << (summary.number_of_pairs + dropped < number_of_ground_truth_pairs
+                  ? (pairs_option == "400-truncated" ? "400 evenly chosen, truncated indices" : "400 evenly chosen")
+                  : "all")
             << ")";
   if (dropped > 0)
     std::cout << ", " << dropped << " dropped (points no face uses)";

@@ -269,13 +269,28 @@ inline void read_symmetry_map(const std::string& file, Ground_truth& gt,
 }
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// \brief the indices of the benchmark protocol's evenly chosen pairs among `n`:
-/// `round(linspace(0, n-1, m))` (rounding half to even, as NumPy does), duplicates removed, so
-/// that all `n` are kept when `n <= m`.
+/// How `evenly_chosen_indices()` turns the positions `k (n-1) / (m-1)` into indices.
+enum class Index_rounding
+{
+  /// to the nearest integer, half to even (NumPy's `round(linspace(0, n-1, m))`): the rule that
+  /// `../shared/baselines/README.md` states
+  nearest,
+  /// toward zero (NumPy's `linspace(0, n-1, m).astype(int)`): the rule the figures of that table
+  /// follow. The map the benchmark ships for SCAPE mesh000 -> mesh001 gives its published 0.963
+  /// within 0.05 and mean 0.0168 with these indices, and 0.950 and 0.0175 with the nearest ones.
+  truncated
+};
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief the indices of the benchmark protocol's evenly chosen pairs among `n`: the positions
+/// `linspace(0, n-1, m)` rounded by `rounding`, duplicates removed, so that all `n` are kept when
+/// `n <= m`.
 /// \param n the number of pairs
 /// \param m the number of pairs wanted
+/// \param rounding how the positions become indices (see `Index_rounding`)
 /// \returns increasing indices in `[0, n)`
-inline std::vector<std::size_t> evenly_chosen_indices(std::size_t n, std::size_t m = 400)
+inline std::vector<std::size_t> evenly_chosen_indices(std::size_t n, std::size_t m = 400,
+                                                      Index_rounding rounding = Index_rounding::nearest)
 {
   std::vector<std::size_t> out;
   if (n == 0 || m == 0)
@@ -288,7 +303,7 @@ inline std::vector<std::size_t> evenly_chosen_indices(std::size_t n, std::size_t
     const unsigned long long num = k * (n - 1);
     unsigned long long q = num / den;
     const unsigned long long r2 = 2 * (num % den);
-    if (r2 > den || (r2 == den && q % 2 == 1))
+    if (rounding == Index_rounding::nearest && (r2 > den || (r2 == den && q % 2 == 1)))
       ++q;
     if (out.empty() || out.back() != q)
       out.push_back(static_cast<std::size_t>(q));
@@ -297,16 +312,18 @@ inline std::vector<std::size_t> evenly_chosen_indices(std::size_t n, std::size_t
 }
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// \brief the benchmark protocol's subset of `gt`: the pairs of `evenly_chosen_indices(gt.size(), m)`,
-/// in order (all pairs when there are at most `m`).
+/// \brief the benchmark protocol's subset of `gt`: the pairs of
+/// `evenly_chosen_indices(gt.size(), m, rounding)`, in order (all pairs when there are at most `m`).
 /// \param gt the ground truth
 /// \param m the number of pairs wanted
+/// \param rounding how the evenly spaced positions become indices (see `Index_rounding`)
 /// \returns the chosen pairs
-inline Ground_truth evenly_chosen_pairs(const Ground_truth& gt, std::size_t m = 400)
+inline Ground_truth evenly_chosen_pairs(const Ground_truth& gt, std::size_t m = 400,
+                                        Index_rounding rounding = Index_rounding::nearest)
 {
   Ground_truth out;
   out.description = gt.description;
-  for (std::size_t k : evenly_chosen_indices(gt.size(), m))
+  for (std::size_t k : evenly_chosen_indices(gt.size(), m, rounding))
     out.pairs.push_back(gt.pairs[k]);
   return out;
 }
