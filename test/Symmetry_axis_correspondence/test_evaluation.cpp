@@ -494,10 +494,11 @@ TEST(EvaluationRealData, ScapeSampleMapReproducesTheBaseline)
     SAC::summarize_errors(SAC::correspondence_errors(map, gt_truncated, SAC::Edge_graph_dijkstra()).errors);
   std::cout << "  Dijkstra, truncated indices: <=0.05 " << t.fraction_below(0.05) << "  <=0.25 "
             << t.fraction_below(0.25) << "  mean " << t.mean << "\n";
-  // measured 0.9625 / 1 / 0.01675: the published 0.963 / 1.000 / 0.0168 to their digits
+  // measured 0.9625 / 1 / 0.016752: the published 0.963 / 1.000 / 0.0168 to their digits (the
+  // nearest indices give 0.950 and 0.0175)
   EXPECT_NEAR(t.fraction_below(0.05), 0.963, 0.001);
   EXPECT_NEAR(t.fraction_below(0.25), 1.000, 1e-12);
-  EXPECT_NEAR(t.mean, 0.0168, 0.0001);
+  EXPECT_NEAR(t.mean, 0.0168, 0.00005);
   // heat geodesics are shorter than edge paths: the mean is a little lower, within 15%
   EXPECT_LT(h.mean, d.mean);
   EXPECT_GT(h.mean, 0.85 * d.mean);
