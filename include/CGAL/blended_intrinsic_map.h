@@ -13,6 +13,7 @@
 #include <CGAL/Symmetry_axis_correspondence/Conformal_surface.h>
 #include <CGAL/Symmetry_axis_correspondence/Surface_map.h>
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/extremity_refit.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/map_blending.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/map_refinement.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/run_both.h>
@@ -99,6 +100,16 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_screened_candidate_m
 /// 0.05 sqrt(area), and costs poses of one body up to 0.03 (`benchmark/README.md`).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(refinement_scale_stiffness)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Geodesic radius, as a fraction of sqrt(source area), of the disk around each feature point
+/// of the source that is refitted rigidly before the refinement (default 0.08; 0 refits none).
+/// Near the tip of a limb a blend of conformal maps may turn the tip about the limb (the hands
+/// of SCAPE's mesh000 -> mesh001 by about 110 degrees), which the refinement by landmarks does
+/// not undo: each disk is fitted onto the target's surface by ICP from 8 turns about the limb,
+/// and the best fit replaces the blend in the disk when its mean distance to the surface is
+/// below 3/4 of that of the fit started from the blend.
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(extremity_refit_radius)
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// A correspondence of three source points with three target points (work-mesh vertex indices).
@@ -127,6 +138,8 @@ struct Blended_map
   std::size_t number_of_candidate_triplets = 0;
   /// the number of candidate conformal maps evaluated
   std::size_t number_of_evaluated_maps = 0;
+  /// the number of feature-point disks whose blend a rigid fit replaced (`extremity_refit_radius`)
+  std::size_t number_of_refitted_extremities = 0;
   /// the area-weighted mean over the first work mesh of the blended map's confidence
   double mean_confidence = 0.0;
   /// the isometric distortion of the chosen set on the samples: the mean difference of
@@ -227,6 +240,50 @@ void refine_blended_points(const Conformal_surface<TriangleMesh>& sa, const Work
   }
 }
 
+// Refits the disks around the source's feature points in the blended points (on or near the
+// target's work mesh) rigidly (internal/extremity_refit.h); returns the number of disks refitted.
+template <class TriangleMesh, class NamedParameters>
+std::size_t refit_blended_extremities(const Conformal_surface<TriangleMesh>& sa, const Conformal_surface<TriangleMesh>& sb,
+                                      const NamedParameters& np, std::vector<Point3>& blended)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  Extremity_refit_settings settings;
+  settings.radius = choose_parameter(get_parameter(np, internal_np::extremity_refit_radius), settings.radius);
+  if (!(settings.radius >= 0.0))
+    throw std::invalid_argument("extremity_refit_radius must be non-negative");
+  if (settings.radius == 0.0 || sa.feature_points().empty())
+    return 0;
+  auto points_of = [](const TriangleMesh& tm) {
+    const auto vim = CGAL::get_initialized_vertex_index_map(tm);
+    std::vector<Point3> out(num_vertices(tm));
+    for (auto v : vertices(tm)) {
+      const auto& q = get(CGAL::vertex_point, tm, v);
+      out[get(vim, v)] = {{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}};
+    }
+    return out;
+  };
+  const std::vector<Point3> source_points = points_of(sa.mesh()), target_points = points_of(sb.mesh());
+  const Indexed_triangle_mesh target(sb.mesh());
+  const std::vector<std::size_t>& tips = sa.feature_points();
+  std::vector<std::size_t> tip_images(tips.size());
+  for (std::size_t k = 0; k < tips.size(); ++k) { // the nearest target vertex: a few queries
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t t = 0; t < target_points.size(); ++t) {
+      const double d = squared_distance3(target_points[t], blended[tips[k]]);
+      if (d < best) {
+        best = d;
+        tip_images[k] = t;
+      }
+    }
+  }
+  const std::vector<Extremity_refit> refits =
+    refit_extremities(source_points, tips, sa.feature_distances(), std::sqrt(sa.area()), target_points, target,
+                      std::sqrt(sb.area()), tip_images, settings, blended);
+  return static_cast<std::size_t>(
+    std::count_if(refits.begin(), refits.end(), [](const Extremity_refit& r) { return r.accepted; }));
+}
+
 // The blend of conformal maps between the work meshes at the source's work vertices (`masks`:
 // see `blend_maps_at_vertices()`), not yet refined: sets `out.mean_confidence` (the refinement
 // does not change it, so two blends can be compared before either is refined).
@@ -270,6 +327,9 @@ void refine_and_carry_to_input(std::vector<Point3>& blended, const Work_mesh<Tri
   using Point = typename Work_mesh<TriangleMesh>::Point;
   CGAL::Real_timer timer;
   timer.start();
+  out.number_of_refitted_extremities = refit_blended_extremities(sa, sb, np, blended);
+  out.timings.emplace_back("extremity refit", timer.time());
+  timer.reset();
   refine_blended_points(sa, b, sb, np, blended);
   out.timings.emplace_back("refinement", timer.time());
   timer.reset();
@@ -549,7 +609,9 @@ std::vector<Point3> blended_intrinsic_map_on_work_meshes(const Conformal_surface
 /// per-point confidence weights around the weighted mode of the images; where no map is
 /// confident (a thin protrusion, such as a tail's tuft, that every conformal map shrinks to
 /// almost nothing) a point takes, after its more confident neighbours, the mode nearest to
-/// their images. The blend is then
+/// their images. The disks around the source's feature points are then refitted rigidly where a
+/// rigid fit beats the blend's by a margin (`extremity_refit_radius`: a blend may turn a hand
+/// about its forearm), and the map is
 /// refined by geodesic landmarks (`number_of_refinement_iterations` rounds): each vertex moves,
 /// by a descent from its image, to the target point whose geodesic distances to the images of
 /// the source's farthest-point samples best match its own distances to them (up to a local scale,
@@ -630,6 +692,13 @@ std::vector<Point3> blended_intrinsic_map_on_work_meshes(const Conformal_surface
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{`std::numeric_limits<double>::infinity()`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{extremity_refit_radius}
+///     \cgalParamDescription{geodesic radius (fraction of sqrt(area) of the source) of the disk
+///       around each feature point refitted rigidly onto the target before the refinement
+///       (0: none)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.08}
+///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
 /// \returns the map from the input vertices of `a` to the input mesh of `b`, with the blended
@@ -692,8 +761,8 @@ Blended_map<TriangleMesh> blended_intrinsic_map(const TriangleMesh& tm1, const T
 /// \param np optional named parameters: `maximum_number_of_blended_maps` (default 25),
 ///   `confidence_smoothing_iterations` (default 10), the refinement's
 ///   `number_of_refinement_iterations` (default 2), `number_of_refinement_landmarks` (default 256)
-///   `refinement_radius` (default 0.07) and `refinement_scale_stiffness` (default infinity), see
-///   `blended_intrinsic_map()`
+///   `refinement_radius` (default 0.07) and `refinement_scale_stiffness` (default infinity), and
+///   `extremity_refit_radius` (default 0.08), see `blended_intrinsic_map()`
 /// \throws std::invalid_argument when no triplet defines a map
 /// \returns the dense map, with the triplets blended and their confidences
 template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>

@@ -7,6 +7,8 @@
 #include <CGAL/Symmetry_axis_correspondence/evaluate_correspondence.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
 #include <CGAL/blended_intrinsic_map.h>
+#include <CGAL/Symmetry_axis_correspondence/Geodesic_distance_solver.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/extremity_refit.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/map_refinement.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -201,6 +203,108 @@ TEST_P(RefinementByLandmarks, SharpensAScatteredMap)
   EXPECT_LT(after, 0.3 * before);
 }
 
+// A limb with a thumb beside its tip, mapped onto a rigidly moved copy by a map that is right
+// except that the tip's disk is turned about the limb (by 120 degrees at the tip, fading to none
+// at the rim, as the blends of SCAPE's hands): the refit restores the disk, and leaves a right
+// map, and the turned map of a round limb without a thumb (no turn to tell), as they are.
+TEST(ExtremityRefit, RestoresATurnedTipAndKeepsARightOne)
+{
+  using SAC::internal::Point3;
+  const Vec3 limb = {1, 0, 0};
+  auto shape = [&](bool thumb) {
+    std::vector<Bump> bumps = {{limb, 1.2, 0.25}, {normalized3({-0.4, 1, 0.3}), 0.5, 0.3}};
+    if (thumb)
+      bumps.push_back({normalized3({0.95, 0, 0.31}), 0.45, 0.07});
+    return bumpy_icosphere(5, bumps, thumb ? Vec3{1.0, 0.9, 0.8} : Vec3{1.0, 1.0, 1.0});
+  };
+  std::mt19937 gen(11);
+  const symaxis_test::Rigid_motion motion = random_rigid_motion(gen, 1.5);
+  for (const bool thumb : {true, false}) {
+    const Mesh a = shape(thumb), b = moved(a, motion);
+    const SAC::Geodesic_distance_solver<Mesh> solver(a);
+    const double sa = std::sqrt(solver.total_area());
+    std::size_t tip = 0; // the vertex farthest along the limb
+    double farthest = -std::numeric_limits<double>::infinity();
+    for (auto v : a.vertices()) {
+      const double h = dot3({a.point(v).x(), a.point(v).y(), a.point(v).z()}, limb);
+      if (h > farthest) {
+        farthest = h;
+        tip = v.idx();
+      }
+    }
+    const std::vector<std::vector<double>> fields = {solver.distances_from_index(tip)};
+    auto points = [](const Mesh& m) {
+      std::vector<Point3> out;
+      for (auto v : m.vertices())
+        out.push_back({{m.point(v).x(), m.point(v).y(), m.point(v).z()}});
+      return out;
+    };
+    const std::vector<Point3> pa = points(a), pb = points(b);
+    SAC::internal::Extremity_refit_settings settings;
+    settings.radius = 0.2; // the whole hand, thumb included
+    const double rho = settings.radius * sa;
+    // the true map, and the map turned about the limb's axis (through the disk's centroid)
+    Vec3 c = {0, 0, 0};
+    std::size_t n = 0;
+    for (std::size_t v = 0; v < pa.size(); ++v)
+      if (fields[0][v] < rho) {
+        for (int d = 0; d < 3; ++d)
+          c[d] += pa[v][d];
+        ++n;
+      }
+    for (int d = 0; d < 3; ++d)
+      c[d] /= double(n);
+    const Eigen::Vector3d centre(c[0], c[1], c[2]);
+    const Eigen::Vector3d axis = (Eigen::Vector3d(pa[tip][0], pa[tip][1], pa[tip][2]) - centre).normalized();
+    std::vector<Point3> truth = pb, turned = pb;
+    for (std::size_t v = 0; v < pa.size(); ++v) {
+      if (fields[0][v] >= rho)
+        continue;
+      const double angle = (2.0 * CGAL_PI / 3.0) * (1.0 - fields[0][v] / rho);
+      const Eigen::Vector3d x =
+        centre + Eigen::AngleAxisd(angle, axis) * (Eigen::Vector3d(pa[v][0], pa[v][1], pa[v][2]) - centre);
+      const Point q = motion(Point(x[0], x[1], x[2]));
+      turned[v] = {{q.x(), q.y(), q.z()}};
+    }
+    const SAC::internal::Indexed_triangle_mesh target(b);
+    auto disk_error = [&](const std::vector<Point3>& images) { // mean, over sqrt(area)
+      double sum = 0.0;
+      std::size_t inside = 0;
+      for (std::size_t v = 0; v < pa.size(); ++v)
+        if (fields[0][v] < 0.7 * rho) { // inside the rim, where the refit replaces the images fully
+          sum += std::sqrt(SAC::internal::squared_distance3(images[v], truth[v]));
+          ++inside;
+        }
+      return sum / (double(inside) * sa);
+    };
+    auto refit = [&](std::vector<Point3>& images) {
+      return SAC::internal::refit_extremities(pa, {tip}, fields, sa, pb, target, std::sqrt(PMP::area(b)), {tip},
+                                              settings, images);
+    };
+    std::vector<Point3> images = turned;
+    const double before = disk_error(images);
+    const std::vector<SAC::internal::Extremity_refit> r = refit(images);
+    ASSERT_EQ(r.size(), 1u);
+    const double after = disk_error(images);
+    std::cout << "  " << (thumb ? "limb with a thumb" : "limb without a thumb") << ": disk of " << r[0].disk.size()
+              << " vertices, ICP residual from the blend " << r[0].blend_residual << ", best " << r[0].best_residual
+              << " (turn " << r[0].best_turn << ")" << (r[0].accepted ? ", refitted" : "") << "; mean error in the disk "
+              << before << " -> " << after << "\n";
+    EXPECT_GT(r[0].disk.size(), 100u);
+    if (thumb) {
+      EXPECT_TRUE(r[0].accepted);
+      EXPECT_GT(before, 0.05);
+      EXPECT_LT(after, 0.01);
+    } else { // a round limb fits at every turn: nothing is refitted
+      EXPECT_FALSE(r[0].accepted);
+      EXPECT_EQ(after, before);
+    }
+    std::vector<Point3> right = truth; // a right map stays
+    EXPECT_FALSE(refit(right)[0].accepted);
+    EXPECT_EQ(disk_error(right), 0.0);
+  }
+}
+
 TEST(BlendedMaps, AutomaticMapOfAnAsymmetricShapeIsTheIdentity)
 {
   const Mesh a = asymmetric_blob(4);
@@ -317,10 +421,11 @@ TEST(BlendedMapsRealData, AutomaticBimOnTheBaselinePairs)
   // map is confident about after their neighbours took lion_cat's <= 0.25 from 0.9775 to 1 (the
   // tail's tuft was mapped to the cat's rump). Screening 3000 candidate triplets for 250 more
   // candidates took tosca_dog0_dog1 from 0.75 (a foreleg on the chest in the sets of the first
-  // 1000) to 0.905, above the original program.
-  const std::map<std::string, Pair_figures> below = {
-    {"scape_000_001", {0.95, 1.0}}, {"scape_000_005", {0.925, 1.0}}, {"scape_002_007", {0.3725, 1.0}},
-    {"lion_cat", {0.6825, 1.0}}};
+  // 1000) to 0.905, above the original program. The rigid refit of the feature points' disks
+  // (SCAPE's hands were turned about the forearm) took scape_000_001 from 0.95 to 1,
+  // scape_000_005 from 0.925 to 0.965 and scape_002_007 from 0.3725 to 0.4075, and lowers
+  // dog0_dog1 from 0.905 to 0.885.
+  const std::map<std::string, Pair_figures> below = {{"lion_cat", {0.6825, 1.0}}};
   const std::vector<Baseline_pair> pairs = read_baseline_pairs(pairs_file);
   std::size_t mapped = 0;
   for (const Baseline_pair& p : pairs) {

@@ -348,10 +348,10 @@ TEST(SurfaceCorrespondenceRealData, BaselinePairs)
   // shrec07_human_1_5) depend on its quality: centaur1's axis is wrong (0.0025 within 0.05).
   // The refinement by geodesic landmarks lifted dog0_dog1 (0.8475 -> 0.8925), horse0_horse5 and
   // centaur0_centaur1 above the original program, and lowers lion_cat (0.745 -> 0.6825); the
-  // blend of the points no map is confident about lifted lion_cat's <= 0.25 (0.9775 -> 1).
-  const std::map<std::string, Pair_figures> below = {
-    {"scape_000_001", {0.95, 1.0}}, {"scape_000_005", {0.925, 1.0}}, {"scape_002_007", {0.3725, 1.0}},
-    {"lion_cat", {0.6825, 1.0}}};
+  // blend of the points no map is confident about lifted lion_cat's <= 0.25 (0.9775 -> 1). The
+  // rigid refit of the feature points' disks lifted the three SCAPE pairs (0.95 -> 1,
+  // 0.925 -> 0.965, 0.3725 -> 0.4075) and lowers dog0_dog1 (0.905 -> 0.885).
+  const std::map<std::string, Pair_figures> below = {{"lion_cat", {0.6825, 1.0}}};
   const std::vector<Baseline_pair> pairs = read_baseline_pairs(pairs_file);
   std::size_t mapped = 0;
   for (const Baseline_pair& p : pairs) {

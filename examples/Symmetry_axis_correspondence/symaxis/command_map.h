@@ -196,11 +196,27 @@ inline double refinement_stiffness(const Arguments& args)
   return s;
 }
 
+// --extremity-refit R: radius (fraction of sqrt(area)) of the disks around the feature points
+// refitted rigidly before the refinement (default 0.08, 0: none)
+inline double extremity_refit_radius(const Arguments& args)
+{
+  if (!args.has("extremity-refit"))
+    return 0.08;
+  const std::string text = args.get("extremity-refit", "");
+  char* end = nullptr;
+  const double r = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(r >= 0.0) || !std::isfinite(r))
+    throw Usage_error("--extremity-refit expects a number >= 0, not '" + text + "'");
+  return r;
+}
+
 // the named parameters of the refinement given on the command line
 inline auto refinement_parameters(const Arguments& args)
 {
   return SAC::parameters::number_of_refinement_iterations(
-    refinement_iterations(args), SAC::parameters::refinement_scale_stiffness(refinement_stiffness(args)));
+    refinement_iterations(args),
+    SAC::parameters::refinement_scale_stiffness(
+      refinement_stiffness(args), SAC::parameters::extremity_refit_radius(extremity_refit_radius(args))));
 }
 
 inline int run_map_bim(const std::string& file_a, const std::string& file_b, const Mesh& mesh_a,
@@ -260,6 +276,8 @@ inline int run_map_bim(const std::string& file_a, const std::string& file_b, con
        << num_vertices(work_a.mesh()) << ", " << num_vertices(work_b.mesh())
        << "],\n  \"number_of_candidate_triplets\": " << result.number_of_candidate_triplets
        << ",\n  \"number_of_candidate_maps\": " << result.number_of_evaluated_maps
+       << ",\n  \"refitted_extremities\": " << result.number_of_refitted_extremities
+       << ",\n  \"isometric_distortion\": " << json_number(result.isometric_distortion)
        << ",\n  \"mean_confidence\": " << json_number(result.mean_confidence)
        << ",\n  \"confidence\": " << json_number(result.mean_confidence) << ",\n  \"blended\": [";
     for (std::size_t k = 0; k < result.blended_triplets.size(); ++k)
@@ -439,11 +457,11 @@ inline int run_map(const std::vector<std::string>& argv)
   using namespace map_detail;
   const Arguments args(argv, {"quiet", "png", "no-fallback"},
                        {"out", "method", "vertices", "candidates", "wrap", "size", "view", "up", "axis-pairs",
-                        "feature-pairs", "refinement", "refinement-stiffness"});
+                        "feature-pairs", "refinement", "refinement-stiffness", "extremity-refit"});
   if (args.positional().size() != 2)
     throw Usage_error("usage: symaxis map A B [--method symaxis|bim] [--out DIR] [--vertices N] [--candidates N] "
                       "[--wrap always|auto|never] [--no-fallback] [--axis-pairs FILE] [--feature-pairs FILE] "
-                      "[--refinement N] [--refinement-stiffness S] [--quiet] [--png [--size WxH]]");
+                      "[--refinement N] [--refinement-stiffness S] [--extremity-refit R] [--quiet] [--png [--size WxH]]");
   for (const char* option : {"no-fallback", "axis-pairs", "feature-pairs"})
     if (args.has(option) && args.get("method", "symaxis") != "symaxis")
       throw Usage_error(std::string("--") + option + " is an option of --method symaxis");
@@ -460,6 +478,7 @@ inline int run_map(const std::vector<std::string>& argv)
   wrap_mode(args); // validates --wrap before the long steps
   refinement_iterations(args);
   refinement_stiffness(args);
+  extremity_refit_radius(args);
   const std::string stem_a = std::filesystem::path(file_a).stem().string();
   const std::string stem_b = std::filesystem::path(file_b).stem().string();
   const std::filesystem::path out_dir = args.get("out", stem_a + "_to_" + stem_b);
