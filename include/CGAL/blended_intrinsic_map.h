@@ -163,8 +163,8 @@ namespace internal {
 // their images are those of the map being refined, so each round moves them too.
 template <class TriangleMesh, class NamedParameters>
 void refine_blended_points(const Conformal_surface<TriangleMesh>& sa, const Work_mesh<TriangleMesh>& b,
-                           const Conformal_surface<TriangleMesh>& sb, const NamedParameters& np,
-                           std::vector<Point3>& blended)
+                           const Conformal_surface<TriangleMesh>& sb, const Indexed_triangle_mesh& connectivity,
+                           const NamedParameters& np, std::vector<Point3>& blended)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -186,8 +186,7 @@ void refine_blended_points(const Conformal_surface<TriangleMesh>& sa, const Work
                                             std::numeric_limits<double>::infinity());
   if (!(stiffness >= 0.0))
     throw std::invalid_argument("refinement_scale_stiffness must be non-negative");
-  const TriangleMesh& wb = b.mesh();
-  const Indexed_triangle_mesh connectivity(wb);
+  const TriangleMesh& wb = b.mesh(); // `connectivity` is that of wb
   const auto vim = CGAL::get_initialized_vertex_index_map(wb);
   std::vector<Point> points(connectivity.neighbours.size());
   for (auto v : vertices(wb))
@@ -244,7 +243,8 @@ void refine_blended_points(const Conformal_surface<TriangleMesh>& sa, const Work
 // target's work mesh) rigidly (internal/extremity_refit.h); returns the number of disks refitted.
 template <class TriangleMesh, class NamedParameters>
 std::size_t refit_blended_extremities(const Conformal_surface<TriangleMesh>& sa, const Conformal_surface<TriangleMesh>& sb,
-                                      const NamedParameters& np, std::vector<Point3>& blended)
+                                      const Indexed_triangle_mesh& target, const NamedParameters& np,
+                                      std::vector<Point3>& blended)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -264,7 +264,6 @@ std::size_t refit_blended_extremities(const Conformal_surface<TriangleMesh>& sa,
     return out;
   };
   const std::vector<Point3> source_points = points_of(sa.mesh()), target_points = points_of(sb.mesh());
-  const Indexed_triangle_mesh target(sb.mesh());
   const std::vector<std::size_t>& tips = sa.feature_points();
   std::vector<std::size_t> tip_images(tips.size());
   for (std::size_t k = 0; k < tips.size(); ++k) { // the nearest target vertex: a few queries
@@ -327,10 +326,13 @@ void refine_and_carry_to_input(std::vector<Point3>& blended, const Work_mesh<Tri
   using Point = typename Work_mesh<TriangleMesh>::Point;
   CGAL::Real_timer timer;
   timer.start();
-  out.number_of_refitted_extremities = refit_blended_extremities(sa, sb, np, blended);
-  out.timings.emplace_back("extremity refit", timer.time());
-  timer.reset();
-  refine_blended_points(sa, b, sb, np, blended);
+  {
+    const Indexed_triangle_mesh target_connectivity(b.mesh()); // sb's mesh: both steps walk it
+    out.number_of_refitted_extremities = refit_blended_extremities(sa, sb, target_connectivity, np, blended);
+    out.timings.emplace_back("extremity refit", timer.time());
+    timer.reset();
+    refine_blended_points(sa, b, sb, target_connectivity, np, blended);
+  }
   out.timings.emplace_back("refinement", timer.time());
   timer.reset();
 

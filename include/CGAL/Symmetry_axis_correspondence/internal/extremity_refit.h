@@ -14,12 +14,9 @@
 
 #include <CGAL/Symmetry_axis_correspondence/internal/map_blending.h> // Point3
 #include <CGAL/Symmetry_axis_correspondence/internal/map_refinement.h> // Indexed_triangle_mesh
+#include <CGAL/Symmetry_axis_correspondence/internal/nearest_vertex.h>
 
-#include <CGAL/Orthogonal_k_neighbor_search.h>
-#include <CGAL/Search_traits_3.h>
-#include <CGAL/Search_traits_adapter.h>
 #include <CGAL/Simple_cartesian.h>
-#include <CGAL/property_map.h>
 
 #include <Eigen/Dense>
 
@@ -30,7 +27,6 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
-#include <memory>
 #include <queue>
 #include <utility>
 #include <vector>
@@ -79,43 +75,6 @@ inline Rigid_motion fit_rigid_motion(const std::vector<Eigen::Vector3d>& p, cons
   m.t = cq - m.R * cp;
   return m;
 }
-
-// Nearest-point queries over a small point set (a kd-tree of indices).
-class Point_cloud_index
-{
-  using K = CGAL::Simple_cartesian<double>;
-  using Point = K::Point_3;
-  using Point_map = CGAL::Pointer_property_map<Point>;
-  using Traits = CGAL::Search_traits_adapter<std::size_t, Point_map::type, CGAL::Search_traits_3<K>>;
-  using Search = CGAL::Orthogonal_k_neighbor_search<Traits>;
-  using Tree = Search::Tree;
-
-public:
-  explicit Point_cloud_index(const std::vector<Eigen::Vector3d>& points)
-  {
-    m_points.reserve(points.size());
-    for (const auto& p : points)
-      m_points.emplace_back(p[0], p[1], p[2]);
-    m_map = CGAL::make_property_map(m_points);
-    m_tree = std::make_unique<Tree>(boost::counting_iterator<std::size_t>(0),
-                                    boost::counting_iterator<std::size_t>(m_points.size()),
-                                    Tree::Splitter(), Traits(m_map));
-    m_tree->build();
-  }
-
-  // the index of the point nearest to q and the squared distance to it
-  std::pair<std::size_t, double> nearest(const Eigen::Vector3d& q) const
-  {
-    Search::Distance dist(m_map);
-    Search search(*m_tree, Point(q[0], q[1], q[2]), 1, 0, true, dist);
-    return {search.begin()->first, search.begin()->second};
-  }
-
-private:
-  std::vector<Point> m_points;
-  Point_map::type m_map;
-  std::unique_ptr<Tree> m_tree;
-};
 
 // The point of triangle (a, b, c) nearest to p (by the Voronoi regions of its corners, edges and
 // interior, after Ericson, Real-Time Collision Detection, 5.1.5).
@@ -225,10 +184,11 @@ refit_extremities(const std::vector<Point3>& source_points, const std::vector<st
       edge_graph_ball(target_points, target.neighbours, tip_images[k], 2.0 * settings.radius * target_sqrt_area);
     if (p.size() < settings.minimum_disk_size || ball.size() < settings.minimum_disk_size)
       return;
-    std::vector<Eigen::Vector3d> y;
+    using SK = CGAL::Simple_cartesian<double>;
+    std::vector<SK::Point_3> ball_points;
     for (std::size_t t : ball)
-      y.push_back(vec(target_points[t]));
-    const Point_cloud_index index(y);
+      ball_points.emplace_back(target_points[t][0], target_points[t][1], target_points[t][2]);
+    const Nearest_point_index<SK> index(std::move(ball_points));
     const Rigid_motion start = fit_rigid_motion(p, q);
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (const auto& x : p)
@@ -241,7 +201,7 @@ refit_extremities(const std::vector<Point3>& source_points, const std::vector<st
     std::vector<Eigen::Vector3d> matched(p.size());
     // the point of the target's surface nearest to x, among the faces around the nearest vertex
     auto closest = [&](const Eigen::Vector3d& x) {
-      const std::size_t u = ball[index.nearest(x).first];
+      const std::size_t u = ball[index.nearest(SK::Point_3(x[0], x[1], x[2]))];
       Eigen::Vector3d best = vec(target_points[u]);
       double best_d = (best - x).squaredNorm();
       for (std::size_t f : target.incident_faces[u]) {
