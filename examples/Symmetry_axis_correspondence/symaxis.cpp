@@ -57,7 +57,8 @@ const Command commands[] = {
            "                              benchmark errors of a map against ground truth", &symaxis::run_eval},
   {"map", "A B [--method symaxis|bim] [--out DIR] [--vertices N] [--candidates N] [--no-fallback]\n"
           "                              [--axis-pairs FILE] [--feature-pairs FILE] [--refinement N]\n"
-          "                              [--refinement-stiffness S] [--quiet]\n"
+          "                              [--refinement-stiffness S] [--refinement-scale-radius R]\n"
+          "                              [--extremity-refit R] [--quiet]\n"
           "                              dense map from A to B (symmetry axes, or Blended Intrinsic Maps)",
    &symaxis::run_map},
   {"wrap", "IN OUT [--vertices N] [--method best|shrink|alpha] [--resolution N]\n"

@@ -91,15 +91,28 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(refinement_radius)
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_screened_candidate_maps)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// How strongly the refinement holds the ratio of the two surfaces' normalised geodesic
-/// distances at 1 (default `std::numeric_limits<double>::infinity()`: s = 1, the surfaces taken
-/// as nearly isometric): at each vertex the target's distances are scaled by the factor s
-/// minimising \f$ \sum_k w_k (x_k - s\,d_k)^2 + \lambda (s - 1)^2 \sum_k w_k x_k^2 \f$, so that
-/// shapes of different proportions (a lion and a cat) match by the shape of their distance
-/// profiles. 0.3 takes the benchmark's lion to cat from 0.683 to 0.725 of the points within
-/// 0.05 sqrt(area), and costs poses of one body up to 0.03 (`benchmark/README.md`).
+/// How strongly the refinement holds, at each candidate point, the ratio of the target's
+/// normalised geodesic distances (times the map's local scale, `refinement_scale_radius`) to the
+/// source's at 1 (default `std::numeric_limits<double>::infinity()`: s = 1): at each target
+/// vertex the distances are scaled further by the factor s minimising
+/// \f$ \sum_k w_k (x_k - s\,d_k)^2 + \lambda (s - 1)^2 \sum_k w_k x_k^2 \f$. Without the local
+/// scale (`refinement_scale_radius(0)`), 0.3 took the benchmark's lion to cat from 0.683 to 0.725
+/// of the points within 0.05 sqrt(area), and cost poses of one body up to 0.03
+/// (`benchmark/README.md`); the local scale, fitted once on the blend, does better on both.
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(refinement_scale_stiffness)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Geodesic radius, as a fraction of sqrt(source area), over which the refinement averages the
+/// local scale of the map (default 0.07; 0: no local scale, the surfaces taken as isometric).
+/// Before the first round, the factor between the target's and the source's normalised
+/// distances to the landmarks is fitted at each vertex of the blend and its logarithm averaged
+/// with Gaussian weights of this radius; the refinement then matches the source's distances with
+/// the target's times that factor. A blend that is shifted keeps a factor near 1, and shapes of
+/// different proportions get theirs: the benchmark's lion to cat from 0.6825 to 0.735 of the
+/// points within 0.05 sqrt(area), the poses of one body within one or two points of 400
+/// (`benchmark/README.md`).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(refinement_scale_radius)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Geodesic radius, as a fraction of sqrt(source area), of the disk around each feature point
 /// of the source that is refitted rigidly before the refinement (default 0.08; 0 refits none).
@@ -186,6 +199,9 @@ void refine_blended_points(const Conformal_surface<TriangleMesh>& sa, const Work
                                             std::numeric_limits<double>::infinity());
   if (!(stiffness >= 0.0))
     throw std::invalid_argument("refinement_scale_stiffness must be non-negative");
+  const double scale_radius = choose_parameter(get_parameter(np, internal_np::refinement_scale_radius), 0.07);
+  if (!(scale_radius >= 0.0))
+    throw std::invalid_argument("refinement_scale_radius must be non-negative");
   const TriangleMesh& wb = b.mesh(); // `connectivity` is that of wb
   const auto vim = CGAL::get_initialized_vertex_index_map(wb);
   std::vector<Point> points(connectivity.neighbours.size());
@@ -212,6 +228,7 @@ void refine_blended_points(const Conformal_surface<TriangleMesh>& sa, const Work
   // first round most images stay (154 of 256 on SCAPE mesh000 -> mesh001, 222 in the third).
   std::vector<std::size_t> landmark_images(nk, std::numeric_limits<std::size_t>::max());
   std::vector<std::vector<double>> fields(nk);
+  std::vector<double> factors; // the map's local scale, fitted on the blend (empty: 1)
   for (std::size_t it = 0; it < iterations; ++it) {
     std::vector<std::size_t> moved, moved_images;
     for (std::size_t k = 0; k < nk; ++k)
@@ -223,8 +240,11 @@ void refine_blended_points(const Conformal_surface<TriangleMesh>& sa, const Work
     std::vector<std::vector<double>> solved = sb.solver().distances_from_many_indices(moved_images);
     for (std::size_t m = 0; m < moved.size(); ++m)
       fields[moved[m]] = std::move(solved[m]);
+    if (it == 0 && scale_radius > 0.0)
+      factors = local_map_scales(nk, samples.distances, source_scale, fields, target_scale, radius, scale_radius,
+                                 images);
     refined = refine_by_landmarks(nk, samples.distances, source_scale, fields, target_scale, connectivity, radius,
-                                  stiffness, images);
+                                  stiffness, images, factors);
   }
   for (std::size_t v = 0; v < blended.size(); ++v) {
     Point3 p{{0.0, 0.0, 0.0}};
@@ -616,8 +636,9 @@ std::vector<Point3> blended_intrinsic_map_on_work_meshes(const Conformal_surface
 /// about its forearm), and the map is
 /// refined by geodesic landmarks (`number_of_refinement_iterations` rounds): each vertex moves,
 /// by a descent from its image, to the target point whose geodesic distances to the images of
-/// the source's farthest-point samples best match its own distances to them (up to a local scale,
-/// for shapes of different proportions, with a finite `refinement_scale_stiffness`), nearby samples
+/// the source's farthest-point samples best match its own distances to them, the target's
+/// times the map's local scale (fitted on the blend and averaged over `refinement_scale_radius`:
+/// shapes of different proportions), nearby samples
 /// weighted most (a Gaussian of radius `refinement_radius`); this sharpens a map that is right at
 /// the scale of limbs. The result is carried to the input vertices of the first
 /// surface, each mapped to a point of the second input surface.
@@ -688,11 +709,17 @@ std::vector<Point3> blended_intrinsic_map_on_work_meshes(const Conformal_surface
 ///     \cgalParamDefault{0.07}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{refinement_scale_stiffness}
-///     \cgalParamDescription{how strongly the refinement holds the local scale of the target's
-///       normalised distances against the source's at 1 (infinity: the surfaces taken as nearly
-///       isometric; 0.3 suits shapes of different proportions)}
+///     \cgalParamDescription{how strongly the refinement holds a further scale of the target's
+///       normalised distances at each candidate point at 1 (infinity: none)}
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{`std::numeric_limits<double>::infinity()`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{refinement_scale_radius}
+///     \cgalParamDescription{geodesic radius (fraction of sqrt(area) of the source) over which the
+///       map's local scale is averaged before the refinement (0: scale 1, the surfaces taken as
+///       isometric)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.07}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{extremity_refit_radius}
 ///     \cgalParamDescription{geodesic radius (fraction of sqrt(area) of the source) of the disk
@@ -763,7 +790,8 @@ Blended_map<TriangleMesh> blended_intrinsic_map(const TriangleMesh& tm1, const T
 /// \param np optional named parameters: `maximum_number_of_blended_maps` (default 25),
 ///   `confidence_smoothing_iterations` (default 10), the refinement's
 ///   `number_of_refinement_iterations` (default 2), `number_of_refinement_landmarks` (default 256)
-///   `refinement_radius` (default 0.07) and `refinement_scale_stiffness` (default infinity), and
+///   `refinement_radius` (default 0.07), `refinement_scale_radius` (default 0.07) and
+///   `refinement_scale_stiffness` (default infinity), and
 ///   `extremity_refit_radius` (default 0.08), see `blended_intrinsic_map()`
 /// \throws std::invalid_argument when no triplet defines a map
 /// \returns the dense map, with the triplets blended and their confidences

@@ -642,7 +642,8 @@ std::vector<Point3> extrapolate_on_work_meshes(const Surface_analysis<TriangleMe
 /// \param np optional named parameters among the ones listed below, and those of
 ///   `blend_triplet_maps()` (`maximum_number_of_blended_maps`, `confidence_smoothing_iterations`,
 ///   and the refinement: `number_of_refinement_iterations`, `number_of_refinement_landmarks`,
-///   `refinement_radius`, `refinement_scale_stiffness`; `extremity_refit_radius`)
+///   `refinement_radius`, `refinement_scale_radius`, `refinement_scale_stiffness`;
+///   `extremity_refit_radius`)
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{feature_persistence}
 ///     \cgalParamDescription{smallest persistence of a feature point, as a fraction of sqrt(area)}

@@ -17,6 +17,8 @@
 
 #include <tbb/global_control.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <numeric>
@@ -201,6 +203,129 @@ TEST_P(RefinementByLandmarks, SharpensAScatteredMap)
             << " (" << nk << " landmarks)\n";
   EXPECT_GT(before, 0.02);
   EXPECT_LT(after, 0.3 * before);
+}
+
+// The map's local scale (internal::local_map_scales()): exactly 1 on the identity, near 1 on a
+// map shifted coherently (the surface turned a little about an axis: some distances grow, others
+// shrink), and smaller on the enlarged side of a copy stretched on one side (the factor
+// multiplies the target's distances). With that scale, the refinement of the stretched copy's
+// true map stays nearer the truth than the isometric refinement, which pulls it towards
+// matching distances (not at the truth: across the transition the stretch is anisotropic, which
+// one factor per vertex does not describe). Measured: 0.010 for the turn (a map scattered at
+// random instead, each image three random steps off, gives 0.15: its distances are all longer);
+// 0.51 for the stretch; 0.0188 -> 0.0113 for the refinement.
+TEST(RefinementByLandmarks, LocalScaleOfAStretchedCopy)
+{
+  const Mesh a = asymmetric_blob(4);
+  const Work wa(a, work_parameters());
+  const Mesh& m = wa.mesh();
+  const Surface sa(m);
+  const SAC::Geodesic_samples& samples = sa.features().samples;
+  const std::size_t nk = samples.samples.size();
+  const double radius = 0.07, scale_radius = 0.07;
+  // enlarged smoothly towards +x: by 1 at x <= -0.3, by 2.2 at x >= 0.3
+  const double stretch = 1.2;
+  Mesh stretched = m;
+  for (auto v : stretched.vertices()) {
+    const Point& p = stretched.point(v);
+    const double t = std::clamp((p.x() + 0.3) / 0.6, 0.0, 1.0);
+    const double s = 1.0 + stretch * t * t * (3.0 - 2.0 * t);
+    stretched.point(v) = Point(s * p.x(), s * p.y(), s * p.z());
+  }
+  const Surface sb(stretched);
+  const SAC::internal::Indexed_triangle_mesh connectivity(stretched);
+  const double source_scale = 1.0 / std::sqrt(sa.area()), target_scale = 1.0 / std::sqrt(sb.area());
+  std::vector<std::size_t> identity(m.number_of_vertices());
+  std::iota(identity.begin(), identity.end(), std::size_t(0));
+  auto landmark_fields = [&](const Surface& s, const std::vector<std::size_t>& images) {
+    std::vector<std::size_t> landmark_images(nk);
+    for (std::size_t k = 0; k < nk; ++k)
+      landmark_images[k] = images[samples.samples[k]];
+    return s.solver().distances_from_many_indices(landmark_images);
+  };
+  auto median_abs_log = [](const std::vector<double>& f) {
+    std::vector<double> l;
+    for (double x : f)
+      l.push_back(std::abs(std::log(x)));
+    std::nth_element(l.begin(), l.begin() + l.size() / 2, l.end());
+    return l[l.size() / 2];
+  };
+
+  // the identity of the unstretched surface: a factor of exactly 1
+  const std::vector<double> on_identity = SAC::internal::local_map_scales(
+    nk, samples.distances, source_scale, landmark_fields(sa, identity), source_scale, radius, scale_radius, identity);
+  for (double f : on_identity)
+    ASSERT_EQ(f, 1.0);
+
+  // turned by 0.1 radian about the z axis (each vertex to the vertex nearest its turned position)
+  std::vector<std::size_t> turned(m.number_of_vertices());
+  double shift = 0.0;
+  for (auto v : m.vertices()) {
+    const Point& p = m.point(v);
+    const Point q(std::cos(0.1) * p.x() - std::sin(0.1) * p.y(), std::sin(0.1) * p.x() + std::cos(0.1) * p.y(), p.z());
+    double best = std::numeric_limits<double>::infinity();
+    for (auto u : m.vertices())
+      if (CGAL::squared_distance(m.point(u), q) < best) {
+        best = CGAL::squared_distance(m.point(u), q);
+        turned[v.idx()] = u.idx();
+      }
+    shift += std::sqrt(CGAL::squared_distance(m.point(Mesh::Vertex_index(Mesh::size_type(turned[v.idx()]))), p));
+  }
+  shift *= source_scale / m.number_of_vertices();
+  const double turned_log = median_abs_log(SAC::internal::local_map_scales(
+    nk, samples.distances, source_scale, landmark_fields(sa, turned), source_scale, radius, scale_radius, turned));
+
+  // the true map onto the stretched copy: the factor follows the stretch
+  const std::vector<double> on_stretch = SAC::internal::local_map_scales(
+    nk, samples.distances, source_scale, landmark_fields(sb, identity), target_scale, radius, scale_radius, identity);
+  double low = 0.0, high = 0.0;
+  std::size_t n_low = 0, n_high = 0;
+  for (auto v : m.vertices()) {
+    const double x = m.point(v).x();
+    if (x < -0.4) {
+      low += std::log(on_stretch[v.idx()]);
+      ++n_low;
+    } else if (x > 0.4) {
+      high += std::log(on_stretch[v.idx()]);
+      ++n_high;
+    }
+  }
+  ASSERT_GT(n_low, 0u);
+  ASSERT_GT(n_high, 0u);
+  const double ratio = std::exp(high / n_high - low / n_low);
+
+  // two rounds of refinement from the true map, with the landmarks' images refined too
+  auto refined_error = [&](bool with_scale) {
+    std::vector<std::size_t> images = identity;
+    std::vector<double> factors;
+    std::vector<SAC::internal::Refined_image> r;
+    for (int round = 0; round < 2; ++round) {
+      const auto fields = landmark_fields(sb, images);
+      if (round == 0 && with_scale)
+        factors = SAC::internal::local_map_scales(nk, samples.distances, source_scale, fields, target_scale, radius,
+                                                  scale_radius, images);
+      r = SAC::internal::refine_by_landmarks(nk, samples.distances, source_scale, fields, target_scale, connectivity,
+                                             radius, std::numeric_limits<double>::infinity(), images, factors);
+    }
+    double sum = 0.0;
+    for (auto v : stretched.vertices()) {
+      const auto& f = connectivity.face_corners[r[v.idx()].face];
+      Vector p(0, 0, 0);
+      for (int c = 0; c < 3; ++c)
+        p = p + r[v.idx()].weights[c] * (stretched.point(Mesh::Vertex_index(Mesh::size_type(f[c]))) - CGAL::ORIGIN);
+      sum += std::sqrt(CGAL::squared_distance(CGAL::ORIGIN + p, stretched.point(v)));
+    }
+    return sum * target_scale / stretched.number_of_vertices();
+  };
+  const double isometric = refined_error(false), scaled = refined_error(true);
+  std::cout << "  local scale: median |log| on the self-map turned by " << shift << " sqrt(area): " << turned_log
+            << "; stretched copy, factor of the enlarged side over the other " << ratio
+            << "; refined true map's mean error " << isometric << " (isometric) -> " << scaled
+            << " (with the local scale)\n";
+  EXPECT_LT(turned_log, 0.03);
+  EXPECT_LT(ratio, 0.7); // the enlarged side is 2.2 times as large, the other as it was
+  EXPECT_GT(isometric, 0.01);
+  EXPECT_LT(scaled, 0.75 * isometric);
 }
 
 // The nearest point of a triangle, against CGAL's point-triangle distance, on random triangles
@@ -441,7 +566,7 @@ TEST(BlendedMapsRealData, AutomaticBimOnTheBaselinePairs)
 {
   SYMAXIS_REQUIRE_DATA(pairs_file, "../baselines/pairs.tsv");
   const std::filesystem::path data = data_dir();
-  // Pairs where this implementation is still below the original program (issue 4 stays open):
+  // Pairs where this implementation is still below the original program (none left):
   // measured <=0.05 / <=0.25 fractions, asserted as regression floors 0.02 below.
   // Measured with the benchmark's metric (edge-graph Dijkstra, 400 pairs); the map shipped with
   // the benchmark for scape_000_001 scores 0.950 with it (test_evaluation.cpp), not 0.963.
@@ -454,8 +579,9 @@ TEST(BlendedMapsRealData, AutomaticBimOnTheBaselinePairs)
   // 1000) to 0.905, above the original program. The rigid refit of the feature points' disks
   // (SCAPE's hands were turned about the forearm) took scape_000_001 from 0.95 to 1,
   // scape_000_005 from 0.925 to 0.965 and scape_002_007 from 0.3725 to 0.4075, and lowers
-  // dog0_dog1 from 0.905 to 0.885.
-  const std::map<std::string, Pair_figures> below = {{"lion_cat", {0.6825, 1.0}}};
+  // dog0_dog1 from 0.905 to 0.885. The map's local scale in the refinement (fitted on the blend,
+  // averaged over 0.07 sqrt(area)) took lion_cat from 0.6825 to 0.735 and dog0_dog1 to 0.895.
+  const std::map<std::string, Pair_figures> below = {};
   const std::vector<Baseline_pair> pairs = read_baseline_pairs(pairs_file);
   std::size_t mapped = 0;
   for (const Baseline_pair& p : pairs) {

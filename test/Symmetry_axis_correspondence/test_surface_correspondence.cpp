@@ -341,7 +341,7 @@ TEST(SurfaceCorrespondenceRealData, BaselinePairs)
 {
   SYMAXIS_REQUIRE_DATA(pairs_file, "../baselines/pairs.tsv");
   const std::filesystem::path data = data_dir();
-  // Pairs where the method does not reach the original program yet (issue 7 stays open), with
+  // Pairs where the method does not reach the original program yet (none left), with
   // the figures measured here (with the Blended Intrinsic Maps fallback, which keeps the BIM map
   // on all of these but dog0_dog1); asserted as regression floors 0.02 below. Without the
   // fallback, the pairs with an intrinsic axis (000_005, 002_007, cat0_cat2, centaur0_centaur1,
@@ -350,8 +350,9 @@ TEST(SurfaceCorrespondenceRealData, BaselinePairs)
   // centaur0_centaur1 above the original program, and lowers lion_cat (0.745 -> 0.6825); the
   // blend of the points no map is confident about lifted lion_cat's <= 0.25 (0.9775 -> 1). The
   // rigid refit of the feature points' disks lifted the three SCAPE pairs (0.95 -> 1,
-  // 0.925 -> 0.965, 0.3725 -> 0.4075) and lowers dog0_dog1 (0.905 -> 0.885).
-  const std::map<std::string, Pair_figures> below = {{"lion_cat", {0.6825, 1.0}}};
+  // 0.925 -> 0.965, 0.3725 -> 0.4075) and lowers dog0_dog1 (0.905 -> 0.885). The map's local
+  // scale in the refinement took lion_cat from 0.6825 to 0.735 (the original program: 0.735).
+  const std::map<std::string, Pair_figures> below = {};
   const std::vector<Baseline_pair> pairs = read_baseline_pairs(pairs_file);
   std::size_t mapped = 0;
   for (const Baseline_pair& p : pairs) {

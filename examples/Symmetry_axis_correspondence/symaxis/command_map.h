@@ -210,13 +210,29 @@ inline double extremity_refit_radius(const Arguments& args)
   return r;
 }
 
+// --refinement-scale-radius R: radius (fraction of sqrt(area)) over which the refinement averages
+// the map's local scale (default 0.07, 0: scale 1, isometric surfaces)
+inline double refinement_scale_radius(const Arguments& args)
+{
+  if (!args.has("refinement-scale-radius"))
+    return 0.07;
+  const std::string text = args.get("refinement-scale-radius", "");
+  char* end = nullptr;
+  const double r = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(r >= 0.0) || !std::isfinite(r))
+    throw Usage_error("--refinement-scale-radius expects a number >= 0, not '" + text + "'");
+  return r;
+}
+
 // the named parameters of the refinement given on the command line
 inline auto refinement_parameters(const Arguments& args)
 {
   return SAC::parameters::number_of_refinement_iterations(
     refinement_iterations(args),
     SAC::parameters::refinement_scale_stiffness(
-      refinement_stiffness(args), SAC::parameters::extremity_refit_radius(extremity_refit_radius(args))));
+      refinement_stiffness(args),
+      SAC::parameters::refinement_scale_radius(
+        refinement_scale_radius(args), SAC::parameters::extremity_refit_radius(extremity_refit_radius(args)))));
 }
 
 inline int run_map_bim(const std::string& file_a, const std::string& file_b, const Mesh& mesh_a,
@@ -457,11 +473,13 @@ inline int run_map(const std::vector<std::string>& argv)
   using namespace map_detail;
   const Arguments args(argv, {"quiet", "png", "no-fallback"},
                        {"out", "method", "vertices", "candidates", "wrap", "size", "view", "up", "axis-pairs",
-                        "feature-pairs", "refinement", "refinement-stiffness", "extremity-refit"});
+                        "feature-pairs", "refinement", "refinement-stiffness", "refinement-scale-radius",
+                        "extremity-refit"});
   if (args.positional().size() != 2)
     throw Usage_error("usage: symaxis map A B [--method symaxis|bim] [--out DIR] [--vertices N] [--candidates N] "
                       "[--wrap always|auto|never] [--no-fallback] [--axis-pairs FILE] [--feature-pairs FILE] "
-                      "[--refinement N] [--refinement-stiffness S] [--extremity-refit R] [--quiet] [--png [--size WxH]]");
+                      "[--refinement N] [--refinement-stiffness S] [--refinement-scale-radius R] [--extremity-refit R] "
+                      "[--quiet] [--png [--size WxH]]");
   for (const char* option : {"no-fallback", "axis-pairs", "feature-pairs"})
     if (args.has(option) && args.get("method", "symaxis") != "symaxis")
       throw Usage_error(std::string("--") + option + " is an option of --method symaxis");
@@ -478,6 +496,7 @@ inline int run_map(const std::vector<std::string>& argv)
   wrap_mode(args); // validates --wrap before the long steps
   refinement_iterations(args);
   refinement_stiffness(args);
+  refinement_scale_radius(args);
   extremity_refit_radius(args);
   const std::string stem_a = std::filesystem::path(file_a).stem().string();
   const std::string stem_b = std::filesystem::path(file_b).stem().string();

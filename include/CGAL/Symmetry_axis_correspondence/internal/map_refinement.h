@@ -203,43 +203,111 @@ private:
   std::vector<double> m_x, m_w;
 };
 
+// The landmarks that one source vertex sees: landmark k weighs exp(-x^2 / (2 radius^2)) at
+// normalised distance x from it, and those below 1e-4 of the vertex's largest weight are left out.
+struct Seen_landmarks
+{
+  std::vector<std::size_t> landmarks;
+  std::vector<double> distances, weights;
+};
+
+inline Seen_landmarks landmarks_seen_from(std::size_t v, std::size_t number_of_landmarks,
+                                          const std::vector<std::vector<double>>& source_fields, double source_scale,
+                                          double radius)
+{
+  std::vector<double> all_w(number_of_landmarks);
+  double top = 0.0;
+  for (std::size_t k = 0; k < number_of_landmarks; ++k) {
+    const double x = source_scale * source_fields[k][v];
+    all_w[k] = std::exp(-x * x / (2.0 * radius * radius));
+    top = (std::max)(top, all_w[k]);
+  }
+  Seen_landmarks out;
+  for (std::size_t k = 0; k < number_of_landmarks; ++k)
+    if (all_w[k] > 1e-4 * top) {
+      out.landmarks.push_back(k);
+      out.distances.push_back(source_scale * source_fields[k][v]);
+      out.weights.push_back(all_w[k]);
+    }
+  return out;
+}
+
+// The local scale of a map at each source vertex, for shapes of different proportions (a lion
+// and a cat): at each vertex, the factor of the target's distances from its image to the
+// landmarks' images that best fits its own distances to the landmarks (`Landmark_cost::best_scale()`
+// with no stiffness); its logarithm averaged around each landmark with Gaussian weights of
+// normalised radius `averaging_radius`, and those averages interpolated back to the vertices with
+// the same weights. Where a map is shifted rather than stretched, distances grow on one side and
+// shrink on the other, so that the fitted factor stays near 1 there and the averaging removes
+// what is left; a true difference of proportions is alike over a whole part, and stays. The
+// arguments are those of `refine_by_landmarks()`; `images` is not changed. Each value is a sum
+// in a fixed order: the result does not depend on the number of threads.
+inline std::vector<double>
+local_map_scales(std::size_t number_of_landmarks, const std::vector<std::vector<double>>& source_fields,
+                 double source_scale, const std::vector<std::vector<double>>& target_fields, double target_scale,
+                 double radius, double averaging_radius, const std::vector<std::size_t>& images)
+{
+  const std::size_t nk = number_of_landmarks, nv = images.size();
+  std::vector<double> log_scale(nv, 0.0);
+  tbb::parallel_for(std::size_t(0), nv, [&](std::size_t v) {
+    Seen_landmarks seen = landmarks_seen_from(v, nk, source_fields, source_scale, radius);
+    if (seen.landmarks.size() < 3)
+      return;
+    Landmark_cost cost(target_fields, target_scale, 0.0);
+    cost.set_source(std::move(seen.landmarks), std::move(seen.distances), std::move(seen.weights));
+    log_scale[v] = std::log((std::max)(1e-3, cost.best_scale(images[v])));
+  });
+  auto gaussian = [&](std::size_t k, std::size_t v) {
+    const double x = source_scale * source_fields[k][v];
+    return std::exp(-x * x / (2.0 * averaging_radius * averaging_radius));
+  };
+  std::vector<double> around_landmark(nk, 0.0);
+  tbb::parallel_for(std::size_t(0), nk, [&](std::size_t k) {
+    double sum = 0.0, weight = 0.0;
+    for (std::size_t v = 0; v < nv; ++v) {
+      const double g = gaussian(k, v);
+      sum += g * log_scale[v];
+      weight += g;
+    }
+    around_landmark[k] = weight > 0.0 ? sum / weight : 0.0;
+  });
+  std::vector<double> out(nv, 1.0);
+  tbb::parallel_for(std::size_t(0), nv, [&](std::size_t v) {
+    double sum = 0.0, weight = 0.0;
+    for (std::size_t k = 0; k < nk; ++k) {
+      const double g = gaussian(k, v);
+      sum += g * around_landmark[k];
+      weight += g;
+    }
+    if (weight > 0.0)
+      out[v] = std::exp(sum / weight);
+  });
+  return out;
+}
+
 // One round of refinement, with the first `number_of_landmarks` fields of each set as the
 // landmarks. `source_fields[k]` is the distance field of source landmark k over the source's
 // vertices, `target_fields[k]` that of its image over the target's; `source_scale` and
 // `target_scale` normalise them (1 / sqrt(area)). Landmark k weighs exp(-x^2 / (2 radius^2)) at
-// a source vertex at normalised distance x from it (weights below 1e-4 of that vertex's largest
-// are left out); the target's distances are scaled per vertex (`Landmark_cost::best_scale()`
-// with `scale_stiffness`). `images` holds one target vertex per source vertex, the start of each descent,
-// and receives the vertex reached. Each vertex is refined independently: the result does not
-// depend on the number of threads.
+// a source vertex at normalised distance x from it (`landmarks_seen_from()`); the target's
+// distances at source vertex v are multiplied by `factors[v]` (1 if `factors` is empty; see
+// `local_map_scales()`) and scaled further per target vertex (`Landmark_cost::best_scale()` with
+// `scale_stiffness`). `images` holds one target vertex per source vertex, the start of each
+// descent, and receives the vertex reached. Each vertex is refined independently: the result
+// does not depend on the number of threads.
 inline std::vector<Refined_image>
 refine_by_landmarks(std::size_t number_of_landmarks, const std::vector<std::vector<double>>& source_fields,
                     double source_scale, const std::vector<std::vector<double>>& target_fields, double target_scale,
                     const Indexed_triangle_mesh& target, double radius, double scale_stiffness,
-                    std::vector<std::size_t>& images)
+                    std::vector<std::size_t>& images, const std::vector<double>& factors = {})
 {
   const std::size_t nk = number_of_landmarks;
   const std::size_t nv = images.size();
   std::vector<Refined_image> out(nv);
   tbb::parallel_for(std::size_t(0), nv, [&](std::size_t v) {
-    Landmark_cost cost(target_fields, target_scale, scale_stiffness);
-    std::vector<double> all_w(nk);
-    double top = 0.0;
-    for (std::size_t k = 0; k < nk; ++k) {
-      const double x = source_scale * source_fields[k][v];
-      all_w[k] = std::exp(-x * x / (2.0 * radius * radius));
-      top = (std::max)(top, all_w[k]);
-    }
-    std::vector<std::size_t> ks;
-    std::vector<double> xs, ws;
-    for (std::size_t k = 0; k < nk; ++k)
-      if (all_w[k] > 1e-4 * top) {
-        ks.push_back(k);
-        xs.push_back(source_scale * source_fields[k][v]);
-        ws.push_back(all_w[k]);
-      }
+    Seen_landmarks seen = landmarks_seen_from(v, nk, source_fields, source_scale, radius);
     Refined_image r;
-    if (ks.size() < 3) { // too few landmarks to place the point: keep the image
+    if (seen.landmarks.size() < 3) { // too few landmarks to place the point: keep the image
       r.face = target.incident_faces[images[v]].front();
       const auto& f = target.face_corners[r.face];
       for (int c = 0; c < 3; ++c)
@@ -247,7 +315,8 @@ refine_by_landmarks(std::size_t number_of_landmarks, const std::vector<std::vect
       out[v] = r;
       return;
     }
-    cost.set_source(std::move(ks), std::move(xs), std::move(ws));
+    Landmark_cost cost(target_fields, target_scale * (factors.empty() ? 1.0 : factors[v]), scale_stiffness);
+    cost.set_source(std::move(seen.landmarks), std::move(seen.distances), std::move(seen.weights));
     std::size_t t = images[v];
     double c = cost.at_vertex(t);
     for (;;) { // the cost strictly decreases: the descent ends
