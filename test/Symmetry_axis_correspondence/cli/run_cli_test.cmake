@@ -181,6 +181,7 @@ expect(1 "--candidates is an option of --method bim" map "${WORK_DIR}/octa.off" 
 expect(1 "--refinement must be 0 or more" map "${WORK_DIR}/octa.off" "${WORK_DIR}/octa.off" --refinement -1)
 expect(1 "--refinement-stiffness expects a number >= 0 or inf" map "${WORK_DIR}/octa.off" "${WORK_DIR}/octa.off" --refinement-stiffness -0.5)
 expect(1 "--extremity-refit expects a number >= 0, not 'wide'" map "${WORK_DIR}/octa.off" "${WORK_DIR}/octa.off" --extremity-refit wide)
+expect(1 "--refinement-scale-radius expects a number >= 0, not '-0.1'" map "${WORK_DIR}/octa.off" "${WORK_DIR}/octa.off" --refinement-scale-radius -0.1)
 expect(1 "--no-fallback is an option of --method symaxis" map "${WORK_DIR}/octa.off" "${WORK_DIR}/octa.off" --method bim --no-fallback)
 expect(1 "--wrap expects" map "${WORK_DIR}/octa.off" "${WORK_DIR}/octa.off" --wrap sometimes)
 expect(1 "--axis-pairs is an option of --method symaxis" map "${WORK_DIR}/octa.off" "${WORK_DIR}/octa.off" --method bim --axis-pairs "${WORK_DIR}/octa_id.map")
