@@ -196,32 +196,28 @@ inline double refinement_stiffness(const Arguments& args)
   return s;
 }
 
-// --extremity-refit R: radius (fraction of sqrt(area)) of the disks around the feature points
-// refitted rigidly before the refinement (default 0.08, 0: none)
-inline double extremity_refit_radius(const Arguments& args)
+// --NAME X: a finite number >= 0, `fallback` when the option is not given
+inline double non_negative_option(const Arguments& args, const std::string& name, double fallback)
 {
-  if (!args.has("extremity-refit"))
-    return 0.08;
-  const std::string text = args.get("extremity-refit", "");
+  if (!args.has(name))
+    return fallback;
+  const std::string text = args.get(name, "");
   char* end = nullptr;
   const double r = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0' || !(r >= 0.0) || !std::isfinite(r))
-    throw Usage_error("--extremity-refit expects a number >= 0, not '" + text + "'");
+    throw Usage_error("--" + name + " expects a number >= 0, not '" + text + "'");
   return r;
 }
+
+// --extremity-refit R: radius (fraction of sqrt(area)) of the disks around the feature points
+// refitted rigidly before the refinement (default 0.08, 0: none)
+inline double extremity_refit_radius(const Arguments& args) { return non_negative_option(args, "extremity-refit", 0.08); }
 
 // --refinement-scale-radius R: radius (fraction of sqrt(area)) over which the refinement averages
 // the map's local scale (default 0.07, 0: scale 1, isometric surfaces)
 inline double refinement_scale_radius(const Arguments& args)
 {
-  if (!args.has("refinement-scale-radius"))
-    return 0.07;
-  const std::string text = args.get("refinement-scale-radius", "");
-  char* end = nullptr;
-  const double r = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !(r >= 0.0) || !std::isfinite(r))
-    throw Usage_error("--refinement-scale-radius expects a number >= 0, not '" + text + "'");
-  return r;
+  return non_negative_option(args, "refinement-scale-radius", 0.07);
 }
 
 // the named parameters of the refinement given on the command line

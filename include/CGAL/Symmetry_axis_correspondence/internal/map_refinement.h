@@ -257,31 +257,24 @@ local_map_scales(std::size_t number_of_landmarks, const std::vector<std::vector<
     cost.set_source(std::move(seen.landmarks), std::move(seen.distances), std::move(seen.weights));
     log_scale[v] = std::log((std::max)(1e-3, cost.best_scale(images[v])));
   });
-  auto gaussian = [&](std::size_t k, std::size_t v) {
-    const double x = source_scale * source_fields[k][v];
-    return std::exp(-x * x / (2.0 * averaging_radius * averaging_radius));
+  // the Gaussian-weighted mean of `values` (over the landmarks if `over_landmarks`, else over
+  // the vertices) seen from vertex or landmark i; 0 if no weight
+  auto weighted_mean = [&](std::size_t i, bool over_landmarks, const std::vector<double>& values) {
+    double sum = 0.0, weight = 0.0;
+    for (std::size_t j = 0; j < values.size(); ++j) {
+      const double x = source_scale * (over_landmarks ? source_fields[j][i] : source_fields[i][j]);
+      const double g = std::exp(-x * x / (2.0 * averaging_radius * averaging_radius));
+      sum += g * values[j];
+      weight += g;
+    }
+    return weight > 0.0 ? sum / weight : 0.0;
   };
-  std::vector<double> around_landmark(nk, 0.0);
-  tbb::parallel_for(std::size_t(0), nk, [&](std::size_t k) {
-    double sum = 0.0, weight = 0.0;
-    for (std::size_t v = 0; v < nv; ++v) {
-      const double g = gaussian(k, v);
-      sum += g * log_scale[v];
-      weight += g;
-    }
-    around_landmark[k] = weight > 0.0 ? sum / weight : 0.0;
-  });
-  std::vector<double> out(nv, 1.0);
-  tbb::parallel_for(std::size_t(0), nv, [&](std::size_t v) {
-    double sum = 0.0, weight = 0.0;
-    for (std::size_t k = 0; k < nk; ++k) {
-      const double g = gaussian(k, v);
-      sum += g * around_landmark[k];
-      weight += g;
-    }
-    if (weight > 0.0)
-      out[v] = std::exp(sum / weight);
-  });
+  std::vector<double> around_landmark(nk);
+  tbb::parallel_for(std::size_t(0), nk,
+                    [&](std::size_t k) { around_landmark[k] = weighted_mean(k, false, log_scale); });
+  std::vector<double> out(nv);
+  tbb::parallel_for(std::size_t(0), nv,
+                    [&](std::size_t v) { out[v] = std::exp(weighted_mean(v, true, around_landmark)); });
   return out;
 }
 
