@@ -9,9 +9,12 @@
 #include <CGAL/Symmetry_axis_correspondence/evaluate_correspondence.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
 
+#include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -94,6 +97,67 @@ protocol_ground_truth(const Baseline_pair& p, const std::filesystem::path& data,
     gt = SAC::read_vertex_map_ground_truth((data / p.file_1).string(), ra.input_points.size(), rb.input_points.size());
   return SAC::to_mesh_vertices(SAC::evenly_chosen_pairs(gt), ra.input_vertex_to_mesh_vertex,
                                rb.input_vertex_to_mesh_vertex);
+}
+
+/// The benchmark's feature points of `p` with their mirror images (`.sym.info`), on the meshes of
+/// `read_input()`, where the dataset has them: SCAPE (`Corrs/1.pid`), TOSCA (`Corrs/<class>.pid`,
+/// one file for every mesh of a class) and SHREC'07 (the pair's rows, `Corrs/1.sym.info`); none
+/// for the others.
+inline std::optional<CGAL::Symmetry_axis_correspondence::Ground_truth>
+mirrored_feature_ground_truth(const Baseline_pair& p, const std::filesystem::path& data,
+                              const CGAL::Symmetry_axis_correspondence::Input_report& ra,
+                              const CGAL::Symmetry_axis_correspondence::Input_report& rb)
+{
+  namespace SAC = CGAL::Symmetry_axis_correspondence;
+  const std::filesystem::path source(p.source), target(p.target);
+  const std::filesystem::path corrs = data / source.parent_path().parent_path() / "Corrs";
+  const std::string dataset = source.parent_path().parent_path().filename().string();
+  std::filesystem::path rows_1, rows_2, mirrors = corrs / "1.sym.info";
+  if (dataset == "SCAPE")
+    rows_1 = rows_2 = corrs / "1.pid";
+  else if (dataset == "TOSCA") {
+    auto class_of = [](const std::filesystem::path& mesh) {
+      std::string stem = mesh.stem().string();
+      while (!stem.empty() && std::isdigit(static_cast<unsigned char>(stem.back())))
+        stem.pop_back();
+      return stem;
+    };
+    rows_1 = corrs / (class_of(source) + ".pid");
+    rows_2 = corrs / (class_of(target) + ".pid");
+    mirrors = corrs / (class_of(target) + ".sym.info");
+  } else if (dataset == "SHREC07" && p.kind == "rows") {
+    rows_1 = data / p.file_1;
+    rows_2 = data / p.file_2;
+  } else
+    return std::nullopt;
+  if (!std::filesystem::exists(rows_1) || !std::filesystem::exists(rows_2) || !std::filesystem::exists(mirrors))
+    return std::nullopt;
+  SAC::Ground_truth gt = SAC::read_row_ground_truth(rows_1.string(), rows_2.string(), ra.input_points.size(),
+                                                    rb.input_points.size());
+  SAC::read_symmetry_ground_truth(mirrors.string(), gt);
+  return SAC::to_mesh_vertices(gt, ra.input_vertex_to_mesh_vertex, rb.input_vertex_to_mesh_vertex);
+}
+
+/// Asserts that `map` does not swap left and right on the mirrored feature points of `p` (when
+/// the dataset has them): a swapped map has its plain errors far above the flip-tolerant ones,
+/// the smaller of the errors to the true point and to its mirror (about 0.3 against 0.05 on a
+/// swapped SHREC'07 3 to 12); a right one within a factor of 2 (`symaxis eval --gt-pid ...
+/// --sym-info ...` on the baseline pairs' maps: 1.07 to 1.47).
+template <class Map>
+void expect_no_left_right_flip(const Baseline_pair& p, const std::filesystem::path& data,
+                               const CGAL::Symmetry_axis_correspondence::Input_report& ra,
+                               const CGAL::Symmetry_axis_correspondence::Input_report& rb, const Map& map)
+{
+  namespace SAC = CGAL::Symmetry_axis_correspondence;
+  const std::optional<SAC::Ground_truth> gt = mirrored_feature_ground_truth(p, data, ra, rb);
+  if (!gt)
+    return;
+  const SAC::Correspondence_errors e = SAC::correspondence_errors(map, *gt, SAC::Edge_graph_dijkstra());
+  const double plain = SAC::summarize_errors(e.errors).mean;
+  const double tolerant = SAC::summarize_errors(e.flip_tolerant_errors).mean;
+  std::cout << "    " << p.name << ": mirrored features " << gt->size() << ", mean error " << plain
+            << ", flip-tolerant " << tolerant << "\n";
+  EXPECT_LT(plain, 2.0 * tolerant) << p.name << ": left and right swapped";
 }
 
 /// Prints the pair's figures beside the original program's and asserts them: no lower than the

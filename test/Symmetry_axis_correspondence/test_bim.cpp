@@ -599,6 +599,7 @@ TEST(BlendedMapsRealData, AutomaticBimOnTheBaselinePairs)
     const SAC::Error_summary s =
       SAC::summarize_errors(SAC::correspondence_errors(r.map, gt, SAC::Edge_graph_dijkstra()).errors);
     expect_baseline_figures(p, s, below, std::to_string(seconds) + " s");
+    expect_no_left_right_flip(p, data, ra, rb, r.map);
   }
   EXPECT_EQ(mapped, pairs.size());
 }

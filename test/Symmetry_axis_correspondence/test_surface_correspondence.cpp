@@ -385,6 +385,7 @@ TEST(SurfaceCorrespondenceRealData, BaselinePairs)
                               " feature pairs, confidence " + std::to_string(r.symmetry_axis_confidence) +
                               " (BIM " + std::to_string(r.blended_intrinsic_map_confidence) + "): " +
                               (r.method == SAC::Correspondence_method::symmetry_axes ? "symmetry-axis map" : "BIM map"));
+    expect_no_left_right_flip(p, data, ra, rb, r.map);
   }
   std::cout << "  " << mapped << " of " << pairs.size() << " pairs mapped\n";
   EXPECT_EQ(mapped, pairs.size()); // every surface has an axis (extrinsic or intrinsic) and a work mesh
