@@ -98,7 +98,8 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_screened_candidate_m
 /// \f$ \sum_k w_k (x_k - s\,d_k)^2 + \lambda (s - 1)^2 \sum_k w_k x_k^2 \f$. Without the local
 /// scale (`refinement_scale_radius(0)`), 0.3 took the benchmark's lion to cat from 0.683 to 0.725
 /// of the points within 0.05 sqrt(area), and cost poses of one body up to 0.03
-/// (`benchmark/README.md`); the local scale, fitted once on the blend, does better on both.
+/// (`benchmark/README.md`); the local scale, fitted once on the blend, does better on lion to
+/// cat and loses less on the poses.
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(refinement_scale_stiffness)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
@@ -109,8 +110,8 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(refinement_scale_stiffness)
 /// with Gaussian weights of this radius; the refinement then matches the source's distances with
 /// the target's times that factor. A blend that is shifted keeps a factor near 1, and shapes of
 /// different proportions get theirs: the benchmark's lion to cat from 0.6825 to 0.735 of the
-/// points within 0.05 sqrt(area), the poses of one body within one or two points of 400
-/// (`benchmark/README.md`).
+/// points within 0.05 sqrt(area); on the other benchmark pairs it gains up to 0.08 (SHREC'07 3
+/// to 12) and loses at most one ground-truth point on a pair (`benchmark/README.md`).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(refinement_scale_radius)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
