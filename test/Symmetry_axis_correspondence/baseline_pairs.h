@@ -103,6 +103,7 @@ protocol_ground_truth(const Baseline_pair& p, const std::filesystem::path& data,
 /// `read_input()`, where the dataset has them: SCAPE (`Corrs/1.pid`), TOSCA (`Corrs/<class>.pid`,
 /// one file for every mesh of a class) and SHREC'07 (the pair's rows, `Corrs/1.sym.info`); none
 /// for the others.
+/// \throws std::runtime_error when one of those files is missing
 inline std::optional<CGAL::Symmetry_axis_correspondence::Ground_truth>
 mirrored_feature_ground_truth(const Baseline_pair& p, const std::filesystem::path& data,
                               const CGAL::Symmetry_axis_correspondence::Input_report& ra,
@@ -130,8 +131,9 @@ mirrored_feature_ground_truth(const Baseline_pair& p, const std::filesystem::pat
     rows_2 = data / p.file_2;
   } else
     return std::nullopt;
-  if (!std::filesystem::exists(rows_1) || !std::filesystem::exists(rows_2) || !std::filesystem::exists(mirrors))
-    return std::nullopt;
+  for (const std::filesystem::path& f : {rows_1, rows_2, mirrors}) // the dataset has them: a missing one is an error
+    if (!std::filesystem::exists(f))
+      throw std::runtime_error(p.name + ": no " + f.string());
   SAC::Ground_truth gt = SAC::read_row_ground_truth(rows_1.string(), rows_2.string(), ra.input_points.size(),
                                                     rb.input_points.size());
   SAC::read_symmetry_ground_truth(mirrors.string(), gt);
@@ -152,6 +154,7 @@ void expect_no_left_right_flip(const Baseline_pair& p, const std::filesystem::pa
   const std::optional<SAC::Ground_truth> gt = mirrored_feature_ground_truth(p, data, ra, rb);
   if (!gt)
     return;
+  ASSERT_TRUE(gt->has_symmetry()) << p.name << ": no mirror read"; // else the check could not fail
   const SAC::Correspondence_errors e = SAC::correspondence_errors(map, *gt, SAC::Edge_graph_dijkstra());
   const double plain = SAC::summarize_errors(e.errors).mean;
   const double tolerant = SAC::summarize_errors(e.flip_tolerant_errors).mean;

@@ -328,36 +328,6 @@ TEST(RefinementByLandmarks, LocalScaleOfAStretchedCopy)
   EXPECT_LT(scaled, 0.75 * isometric);
 }
 
-// The nearest point of a triangle, against CGAL's point-triangle distance, on random triangles
-// (degenerate ones too) and points all around them.
-TEST(ExtremityRefit, ClosestPointOnTriangle)
-{
-  std::mt19937 gen(7);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  auto random_point = [&] { return Eigen::Vector3d(u(gen), u(gen), u(gen)); };
-  double worst = 0.0;
-  for (int k = 0; k < 2000; ++k) {
-    const Eigen::Vector3d a = random_point(), b = random_point();
-    const Eigen::Vector3d c = k % 10 == 0 ? a + 0.5 * (b - a) : random_point(); // every tenth flat
-    const Eigen::Vector3d p = 2.0 * random_point();
-    const Eigen::Vector3d q = SAC::internal::closest_point_on_triangle(p, a, b, c);
-    auto P = [](const Eigen::Vector3d& x) { return Point(x[0], x[1], x[2]); };
-    const double expected = std::sqrt(k % 10 == 0 ? CGAL::squared_distance(P(p), Kernel::Segment_3(P(a), P(b)))
-                                                  : CGAL::squared_distance(P(p), Kernel::Triangle_3(P(a), P(b), P(c))));
-    worst = std::max(worst, std::abs((q - p).norm() - expected));
-    // q is a point of the triangle: its barycentric coordinates are in [0, 1] (non-flat ones)
-    const Eigen::Vector3d n = (b - a).cross(c - a);
-    if (n.norm() > 1e-6) {
-      const double area = n.squaredNorm();
-      const double wa = (b - q).cross(c - q).dot(n) / area, wb = (c - q).cross(a - q).dot(n) / area;
-      EXPECT_GE(wa, -1e-9);
-      EXPECT_GE(wb, -1e-9);
-      EXPECT_LE(wa + wb, 1.0 + 1e-9);
-    }
-  }
-  EXPECT_LT(worst, 1e-12);
-}
-
 // A limb with a thumb beside its tip, mapped onto a rigidly moved copy by a map that is right
 // except that the tip's disk is turned about the limb (by 120 degrees at the tip, fading to none
 // at the rim, as the blends of SCAPE's hands): the refit restores the disk, and leaves a right

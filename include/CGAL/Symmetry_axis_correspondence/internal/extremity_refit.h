@@ -76,39 +76,6 @@ inline Rigid_motion fit_rigid_motion(const std::vector<Eigen::Vector3d>& p, cons
   return m;
 }
 
-// The point of triangle (a, b, c) nearest to p (by the Voronoi regions of its corners, edges and
-// interior, after Ericson, Real-Time Collision Detection, 5.1.5).
-inline Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                                                 const Eigen::Vector3d& b, const Eigen::Vector3d& c)
-{
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0)
-    return a;
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3)
-    return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
-    return a + (d1 / (d1 - d3)) * ab;
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6)
-    return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
-    return a + (d2 / (d2 - d6)) * ac;
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
-    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
-  const double sum = va + vb + vc;
-  if (!(sum > 0.0)) // a degenerate triangle: its nearest corner
-    return (p - a).squaredNorm() <= (p - b).squaredNorm() ? ((p - a).squaredNorm() <= (p - c).squaredNorm() ? a : c)
-                                                          : ((p - b).squaredNorm() <= (p - c).squaredNorm() ? b : c);
-  return a + (vb / sum) * ab + (vc / sum) * ac;
-}
-
 // The vertices within geodesic (edge-graph) distance `radius` of `seed`.
 inline std::vector<std::size_t> edge_graph_ball(const std::vector<Point3>& points,
                                                 const std::vector<std::vector<std::size_t>>& neighbours,
@@ -200,14 +167,18 @@ refit_extremities(const std::vector<Point3>& source_points, const std::vector<st
     const Eigen::Vector3d axis = to_tip.normalized();
     std::vector<Eigen::Vector3d> matched(p.size());
     // the point of the target's surface nearest to x, among the faces around the nearest vertex
+    // (CGAL's projection onto a triangle is its nearest point, as in the AABB tree's queries)
+    const SK::Construct_projected_point_3 project;
+    auto point = [&](std::size_t t) { return SK::Point_3(target_points[t][0], target_points[t][1], target_points[t][2]); };
     auto closest = [&](const Eigen::Vector3d& x) {
-      const std::size_t u = ball[index.nearest(SK::Point_3(x[0], x[1], x[2]))];
+      const SK::Point_3 px(x[0], x[1], x[2]);
+      const std::size_t u = ball[index.nearest(px)];
       Eigen::Vector3d best = vec(target_points[u]);
       double best_d = (best - x).squaredNorm();
       for (std::size_t f : target.incident_faces[u]) {
         const auto& corners = target.face_corners[f];
-        const Eigen::Vector3d e = closest_point_on_triangle(x, vec(target_points[corners[0]]),
-                                                            vec(target_points[corners[1]]), vec(target_points[corners[2]]));
+        const SK::Point_3 q = project(SK::Triangle_3(point(corners[0]), point(corners[1]), point(corners[2])), px);
+        const Eigen::Vector3d e(q.x(), q.y(), q.z());
         const double d = (e - x).squaredNorm();
         if (d < best_d) {
           best_d = d;
