@@ -8,6 +8,7 @@
 #include <CGAL/blended_intrinsic_map.h>
 #include <CGAL/Symmetry_axis_correspondence/Symmetry_axis.h>
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/antisymmetric_field.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/axis_extraction.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/intrinsic_symmetry.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/nearest_vertex.h>
@@ -118,10 +119,15 @@ double closed_length(const std::vector<Point>& p)
   return l;
 }
 
-// Axis of the self-map `map` (work-vertex indices), f = image distances. Empty loop on failure.
+// Axis of the self-map `axis.work_map` (work-vertex indices), f = `axis.image_distance`.
+// Without `g`, the halves are the watershed of f from a far vertex a and r(a) (extrinsic maps:
+// exact up to the plane fit, and projected onto the plane afterwards). With `g`, the lowest
+// antisymmetric eigenfunction of the map (intrinsic maps, which are noisy), they are its signs and
+// the loop's points are placed at its zero crossings. Returns false when there is no loop.
 template <class TriangleMesh, class Point, class Tree>
 bool extract_axis_curve(const TriangleMesh& tm, const std::vector<Point>& positions,
-                        const Tree& tree, Symmetry_axis<Point>& axis)
+                        const Tree& tree, Symmetry_axis<Point>& axis,
+                        std::vector<double> g = std::vector<double>())
 {
   const std::vector<double>& f = axis.image_distance;
   double fmax = 0;
@@ -137,12 +143,49 @@ bool extract_axis_curve(const TriangleMesh& tm, const std::vector<Point>& positi
   if (a == b)
     return false;
   Axis_loop_extractor<TriangleMesh> extractor(tm);
-  axis.loop = extractor.boundary_loop(extractor.watershed(f, a, b));
+  std::vector<int> side;
+  if (!g.empty()) {
+    if (g[a] < 0)
+      for (double& x : g)
+        x = -x;
+    side.resize(g.size());
+    for (std::size_t v = 0; v < g.size(); ++v)
+      side[v] = g[v] > 0 ? 0 : 1;
+  } else {
+    side = extractor.watershed(f, a, b);
+  }
+  axis.loop = extractor.boundary_loop(side);
   if (axis.loop.size() < 3)
     return false;
   std::vector<Point> raw;
-  for (std::size_t v : axis.loop)
-    raw.push_back(positions[v]);
+  if (g.empty()) {
+    for (std::size_t v : axis.loop)
+      raw.push_back(positions[v]);
+  } else {
+    // each loop vertex (g > 0 but for the pinches resolved) moves to the mean of the zero
+    // crossings on its edges to the other side
+    std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> vd(positions.size());
+    const auto vim = CGAL::get_initialized_vertex_index_map(tm);
+    for (auto v : vertices(tm))
+      vd[get(vim, v)] = v;
+    for (std::size_t v : axis.loop) {
+      double x = 0, y = 0, z = 0;
+      int count = 0;
+      for (auto w : vertices_around_target(halfedge(vd[v], tm), tm)) {
+        const std::size_t wi = std::size_t(get(vim, w));
+        if (!(g[v] > 0 && g[wi] <= 0))
+          continue;
+        const double t = g[v] / (g[v] - g[wi]);
+        const Point& p = positions[v];
+        const Point& q = positions[wi];
+        x += CGAL::to_double(p.x()) + t * CGAL::to_double(q.x() - p.x());
+        y += CGAL::to_double(p.y()) + t * CGAL::to_double(q.y() - p.y());
+        z += CGAL::to_double(p.z()) + t * CGAL::to_double(q.z() - p.z());
+        ++count;
+      }
+      raw.push_back(count > 0 ? Point(x / count, y / count, z / count) : positions[v]);
+    }
+  }
   axis.polyline = smooth_closed_polyline(raw, tree, 3);
   axis.length = closed_length(axis.polyline);
   return true;
@@ -305,7 +348,11 @@ OutputIterator intrinsic_symmetry_axes(const Work_mesh<TriangleMesh>& work, cons
     axis.kind = Symmetry_kind::intrinsic;
     axis.work_map = c.work_map;
     axis.image_distance = landmark_image_distance(cs, axis.work_map, settings.number_of_landmarks);
-    if (!extract_axis_curve(tm, positions, tree, axis))
+    // a map that admits no antisymmetric function is no reflection
+    Antisymmetric_field g = antisymmetric_eigenfunction(tm, positions, axis.work_map);
+    if (g.antisymmetry > settings.maximum_antisymmetry)
+      continue;
+    if (!extract_axis_curve(tm, positions, tree, axis, std::move(g.values)))
       continue;
     axis.quality = axis.length / sqrt_area * (c.mean_confidence - settings.confidence_threshold) /
                    (1.0 - settings.confidence_threshold);

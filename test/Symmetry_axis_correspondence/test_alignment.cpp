@@ -596,24 +596,24 @@ TEST(AlignmentRealData, OnAxisGroundTruthFeatures)
                   << ") best " << (x.reversed ? "rev" : "fwd") << " cost " << x.cost << " score " << x.score
                   << ": largest feature error " << worst_error(x, da, db) << "\n";
         }
-    // Pairs still above the 0.05 floor (issues 5 and 6 stay open for them), measured 2026-12-17.
-    // Every one but dog0->dog1 has intrinsic axes on its second mesh, and the chosen axis of that
-    // mesh passes 0.07 (mesh003) to 0.5 (mesh007) from an on-axis feature ("off B"): the
-    // intrinsic axis itself is off, which no alignment can repair; centaur1's best axis is a
-    // wrong one, aligned backwards. dog0->dog1 misses by one feature. Their measured errors are
-    // regression ceilings; every other pair must meet the floor and run forwards.
+    // Pairs still above the 0.05 floor (issues 5 and 6 stay open for them), measured 2026-12-18
+    // with the intrinsic axes as the zero sets of antisymmetric eigenfunctions. All but
+    // dog0->dog1 have intrinsic axes on their second mesh. mesh003's first map is wrong (18 of
+    // its 28 mirror pairs right); its zero set is a long loop of QAxis 1.54 that wins over the
+    // right map's (0.88); the flood of d(v, r(v)) used to close a shorter loop on it (0.075 then,
+    // while mesh006, mesh007, cat1 and centaur1 were at 0.28, 0.77, 0.22 and 0.62 backwards).
+    // dog0->dog1 misses by one feature. Their measured errors are regression ceilings; every
+    // other pair must meet the floor, and all must run forwards.
     static const std::map<std::string, double> known_shortfalls = {
-      {"mesh000->mesh003", 0.075}, {"mesh000->mesh006", 0.281}, {"mesh000->mesh007", 0.770},
-      {"cat0->cat1", 0.222},       {"cat0->cat2", 0.391},       {"dog0->dog1", 0.067},
-      {"centaur0->centaur1", 0.619}};
+      {"mesh000->mesh003", 0.534}, {"mesh000->mesh006", 0.053}, {"mesh000->mesh007", 0.130},
+      {"cat0->cat2", 0.362},       {"dog0->dog1", 0.068},       {"centaur0->centaur1", 0.147}};
     const auto known = known_shortfalls.find(name);
     if (known == known_shortfalls.end()) {
       EXPECT_LE(worst, 0.05) << details.str();
       EXPECT_EQ(winding, 1) << "the alignment runs backwards";
     } else {
       EXPECT_LE(worst, known->second + 0.02) << "regression on a pair below the floor\n" << details.str();
-      if (name != "centaur0->centaur1")
-        EXPECT_EQ(winding, 1) << "the alignment runs backwards";
+      EXPECT_EQ(winding, 1) << "the alignment runs backwards";
     }
     table << std::left << std::setw(22) << (name + (A.relaxed || B.relaxed ? " *" : (A.intrinsic || B.intrinsic ? " i" : ""))) << std::right
           << std::setw(3) << A.axes.size() << "x"

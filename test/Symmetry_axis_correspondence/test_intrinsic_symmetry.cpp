@@ -5,6 +5,7 @@
 #include <CGAL/Symmetry_axis_correspondence/Conformal_surface.h>
 #include <CGAL/Symmetry_axis_correspondence/Geodesic_distance_solver.h>
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/antisymmetric_field.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/nearest_vertex.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
 #include <CGAL/extract_symmetry_axes.h>
@@ -42,6 +43,7 @@ struct Bent_shape
 {
   Mesh mesh;
   std::vector<std::size_t> mirror;
+  std::vector<double> side; // x of vertex i before the bend: its signed distance to the plane
 };
 
 Bent_shape bent_mirror_shape(int levels, double degrees)
@@ -53,8 +55,10 @@ Bent_shape bent_mirror_shape(int levels, double degrees)
   for (auto v : straight.vertices())
     p.push_back(straight.point(v));
   const SAC::internal::Nearest_point_index<Kernel> index(p);
-  for (const Point& q : p)
+  for (const Point& q : p) {
     s.mirror.push_back(index.nearest(Point(-q.x(), q.y(), q.z())));
+    s.side.push_back(q.x());
+  }
   double ymin = 1e300, ymax = -1e300;
   for (const Point& q : p) {
     ymin = std::min(ymin, q.y());
@@ -156,6 +160,69 @@ TEST(IntrinsicSymmetry, BentMirrorShape)
   ASSERT_EQ(automatic.size(), axes.size());
   EXPECT_EQ(automatic.front().work_map, best.work_map);
   EXPECT_EQ(automatic.front().kind, SAC::Symmetry_kind::intrinsic);
+}
+
+// The sides of a reflection from its lowest antisymmetric eigenfunction (the intrinsic axis
+// curves are its zero set): of one sign on each side of the bent shape with its true mirror map,
+// still so away from where the map is made wrong (a band along the plane mapped to itself, where
+// d(v, r(v)) dips to zero across the axis, and a limb tip mapped at random), and the identity,
+// which is no reflection, fails the antisymmetry test.
+TEST(IntrinsicSymmetry, AntisymmetricFieldGivesTheSides)
+{
+  const Bent_shape shape = bent_mirror_shape(4, 12.0);
+  std::vector<Point> p;
+  for (auto v : shape.mesh.vertices())
+    p.push_back(shape.mesh.point(v));
+  const std::size_t n = p.size();
+  const double limit = SAC::internal::Intrinsic_symmetry_settings().maximum_antisymmetry;
+  // the fraction of the vertices with |side| above `margin`, outside `skip`, on the wrong side
+  auto wrong_sides = [&](const std::vector<double>& g, double margin, const std::vector<char>& skip) {
+    std::size_t plus = 0, minus = 0, counted = 0;
+    for (std::size_t v = 0; v < n; ++v) {
+      if (std::abs(shape.side[v]) <= margin || (!skip.empty() && skip[v]))
+        continue;
+      ++counted;
+      (g[v] * shape.side[v] > 0 ? plus : minus) += 1;
+    }
+    return double(std::min(plus, minus)) / double(counted);
+  };
+
+  const SAC::internal::Antisymmetric_field exact =
+    SAC::internal::antisymmetric_eigenfunction(shape.mesh, p, shape.mirror);
+  std::cout << "  true mirror: antisymmetry " << exact.antisymmetry << ", eigenvalue " << exact.eigenvalue << "\n";
+  EXPECT_LT(exact.antisymmetry, 0.1 * limit);
+  EXPECT_EQ(wrong_sides(exact.values, 0.05, {}), 0.0);
+
+  std::mt19937 gen(3);
+  std::vector<std::size_t> noisy = shape.mirror;
+  std::vector<char> patch(n, 0);
+  const Point centre = p[std::size_t(std::max_element(shape.side.begin(), shape.side.end()) - shape.side.begin())];
+  std::uniform_int_distribution<std::size_t> any(0, n - 1);
+  std::size_t band = 0, scattered = 0;
+  for (std::size_t v = 0; v < n; ++v) {
+    if (std::abs(shape.side[v]) < 0.25) {
+      noisy[v] = v;
+      ++band;
+    } else if (CGAL::squared_distance(p[v], centre) < 1.0) {
+      noisy[v] = any(gen);
+      patch[v] = 1;
+      ++scattered;
+    }
+  }
+  const SAC::internal::Antisymmetric_field f = SAC::internal::antisymmetric_eigenfunction(shape.mesh, p, noisy);
+  const double wrong = wrong_sides(f.values, 0.35, patch);
+  std::cout << "  " << band << " vertices of the band mapped to themselves, " << scattered << " of a tip at random (of "
+            << n << "): antisymmetry " << f.antisymmetry << ", wrong sides " << wrong << " beyond the band\n";
+  // the images of the scattered patch are anywhere: the penalty pulls a few of them to zero
+  EXPECT_LT(wrong, 0.005);
+  EXPECT_LT(f.antisymmetry, limit);
+
+  std::vector<std::size_t> identity(n);
+  for (std::size_t v = 0; v < n; ++v)
+    identity[v] = v;
+  const SAC::internal::Antisymmetric_field none = SAC::internal::antisymmetric_eigenfunction(shape.mesh, p, identity);
+  std::cout << "  identity: antisymmetry " << none.antisymmetry << "\n";
+  EXPECT_GT(none.antisymmetry, limit);
 }
 
 // The straight (mirror-symmetric) shape: the automatic order gives the extrinsic axis only;
@@ -342,7 +409,8 @@ TEST(IntrinsicSymmetryRealData, MirrorGroundTruth)
         << (seconds.empty() ? 0.0 : seconds.back()) << " s\n";
   std::cout << table.str();
   ASSERT_GT(all.meshes, 0u) << "no benchmark mesh found under " << dir.string();
-  // Measured (2026-12-15, 50 meshes): correspondences 0.90, meshes 0.86, on-axis 0.68. The targets
+  // Measured (2026-12-18, 50 meshes): correspondences 0.90, meshes 0.86, on-axis 0.82 (0.68 with
+  // the flood of d(v, r(v)) in place of the antisymmetric eigenfunction). The targets
   // (the paper's 91% and 83%, on-axis features on 90% of meshes) are printed; the assertions
   // guard the measured level: failures are mostly a wrong map ranked first (SCAPE mesh003,
   // SHREC'07 3, 4, 8, 14, TOSCA david1) or none of positive QAxis (SCAPE mesh004).
@@ -351,5 +419,6 @@ TEST(IntrinsicSymmetryRealData, MirrorGroundTruth)
             << (axis_rate >= 0.90 ? "met" : "not met") << ")\n";
   EXPECT_GE(corr, 0.87);
   EXPECT_GE(mesh_rate, 0.80);
-  EXPECT_GE(axis_rate, 0.60);
+  EXPECT_GE(axis_rate, 0.78);
 }
+

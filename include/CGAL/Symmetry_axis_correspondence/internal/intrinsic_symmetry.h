@@ -55,6 +55,11 @@ struct Intrinsic_symmetry_settings
   double confidence_threshold = 0.5;        // c_t of Eq. 1
   std::size_t number_of_landmarks = 64;     // landmarks of the isometric refinement
   std::size_t refinement_rounds = 2;        // rounds of the isometric refinement
+  // largest |g + g o r|^2 over |g|^2 (area-weighted) of the map's lowest antisymmetric
+  // eigenfunction g (internal/antisymmetric_field.h): at most 0.015 on the right maps of the
+  // 50 benchmark meshes (90 candidates with 75% of the mirror pairs right), 0.02 to 0.65 on
+  // 21 of their 97 wrong candidates
+  double maximum_antisymmetry = 0.02;
 };
 
 // A self-triplet hypothesis: a on the axis, b and c mirror images (work-vertex indices).
