@@ -343,16 +343,22 @@ OutputIterator intrinsic_symmetry_axes(const Work_mesh<TriangleMesh>& work, cons
   // maps, which the output keeps: QAxis rewards long loops, and the loop of a wrong map is
   // often long and winding
   std::vector<Symmetry_axis<Point>> axes;
-  for (Intrinsic_symmetry_candidate& c : candidates) {
+  // the antisymmetric eigenfunctions of the candidates are independent: in parallel (each is
+  // sequential, so the output does not depend on the number of threads)
+  std::vector<Antisymmetric_field> fields(candidates.size());
+  tbb::parallel_for(std::size_t(0), candidates.size(), [&](std::size_t k) {
+    fields[k] = antisymmetric_eigenfunction(tm, positions, candidates[k].work_map);
+  });
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    const Intrinsic_symmetry_candidate& c = candidates[k];
+    // a map that admits no antisymmetric function is no reflection
+    if (fields[k].antisymmetry > settings.maximum_antisymmetry)
+      continue;
     Symmetry_axis<Point> axis;
     axis.kind = Symmetry_kind::intrinsic;
     axis.work_map = c.work_map;
     axis.image_distance = landmark_image_distance(cs, axis.work_map, settings.number_of_landmarks);
-    // a map that admits no antisymmetric function is no reflection
-    Antisymmetric_field g = antisymmetric_eigenfunction(tm, positions, axis.work_map);
-    if (g.antisymmetry > settings.maximum_antisymmetry)
-      continue;
-    if (!extract_axis_curve(tm, positions, tree, axis, std::move(g.values)))
+    if (!extract_axis_curve(tm, positions, tree, axis, std::move(fields[k].values)))
       continue;
     axis.quality = axis.length / sqrt_area * (c.mean_confidence - settings.confidence_threshold) /
                    (1.0 - settings.confidence_threshold);
