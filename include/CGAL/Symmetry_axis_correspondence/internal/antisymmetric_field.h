@@ -43,7 +43,6 @@ struct Antisymmetric_field
 {
   std::vector<double> values; // g, M-normalised (unit area)
   double eigenvalue = 0;      // g^T K g
-  double stiffness = 0;       // g^T L g
   double antisymmetry = 0;    // |g + P g|_M^2, 0 for an exact reflection
 };
 
@@ -78,7 +77,6 @@ Antisymmetric_field antisymmetric_eigenfunction(const TriangleMesh& tm, const st
   // unit total area so that mu and the eigenvalues do not depend on the mesh's size
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(num_faces(tm) * 12 + 4 * n);
-  std::size_t stiffness_entries = 0;
   std::vector<double> mass(n, 0.0);
   double area = 0;
   for (auto f : faces(tm)) {
@@ -102,7 +100,6 @@ Antisymmetric_field antisymmetric_eigenfunction(const TriangleMesh& tm, const st
       t.emplace_back(Eigen::Index(cl), Eigen::Index(cl), w);
     }
   }
-  stiffness_entries = t.size();
   if (!(area > 0.0))
     throw std::invalid_argument("antisymmetric_eigenfunction: the mesh has no area");
   for (double& m : mass)
@@ -152,12 +149,9 @@ Antisymmetric_field antisymmetric_eigenfunction(const TriangleMesh& tm, const st
   const Eigen::MatrixXd H = X.transpose() * KX; // X is M-orthonormal: the projected problem is standard
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (H + H.transpose()));
   const Eigen::VectorXd g = X * es.eigenvectors().col(0);
-  Matrix L(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-  L.setFromTriplets(t.begin(), t.begin() + std::ptrdiff_t(stiffness_entries));
   Antisymmetric_field out;
   out.values.assign(g.data(), g.data() + g.size());
   out.eigenvalue = es.eigenvalues()[0];
-  out.stiffness = g.dot(L * g);
   for (std::size_t v = 0; v < n; ++v) {
     const double r = out.values[v] + out.values[map[v]];
     out.antisymmetry += mass[v] * r * r;
