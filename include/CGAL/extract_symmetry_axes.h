@@ -157,35 +157,8 @@ bool extract_axis_curve(const TriangleMesh& tm, const std::vector<Point>& positi
   axis.loop = extractor.boundary_loop(side);
   if (axis.loop.size() < 3)
     return false;
-  std::vector<Point> raw;
-  if (g.empty()) {
-    for (std::size_t v : axis.loop)
-      raw.push_back(positions[v]);
-  } else {
-    // each loop vertex (g > 0 but for the pinches resolved) moves to the mean of the zero
-    // crossings on its edges to the other side
-    std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> vd(positions.size());
-    const auto vim = CGAL::get_initialized_vertex_index_map(tm);
-    for (auto v : vertices(tm))
-      vd[get(vim, v)] = v;
-    for (std::size_t v : axis.loop) {
-      double x = 0, y = 0, z = 0;
-      int count = 0;
-      for (auto w : vertices_around_target(halfedge(vd[v], tm), tm)) {
-        const std::size_t wi = std::size_t(get(vim, w));
-        if (!(g[v] > 0 && g[wi] <= 0))
-          continue;
-        const double t = g[v] / (g[v] - g[wi]);
-        const Point& p = positions[v];
-        const Point& q = positions[wi];
-        x += CGAL::to_double(p.x()) + t * CGAL::to_double(q.x() - p.x());
-        y += CGAL::to_double(p.y()) + t * CGAL::to_double(q.y() - p.y());
-        z += CGAL::to_double(p.z()) + t * CGAL::to_double(q.z() - p.z());
-        ++count;
-      }
-      raw.push_back(count > 0 ? Point(x / count, y / count, z / count) : positions[v]);
-    }
-  }
+  const std::vector<Point> raw = g.empty() ? extractor.loop_points(axis.loop, positions)
+                                           : extractor.zero_crossings(axis.loop, g, positions);
   axis.polyline = smooth_closed_polyline(raw, tree, 3);
   axis.length = closed_length(axis.polyline);
   return true;
@@ -345,10 +318,10 @@ OutputIterator intrinsic_symmetry_axes(const Work_mesh<TriangleMesh>& work, cons
   std::vector<Symmetry_axis<Point>> axes;
   // the antisymmetric eigenfunctions of the candidates are independent: in parallel (each is
   // sequential, so the output does not depend on the number of threads)
+  const Antisymmetric_field_solver<TriangleMesh> field_solver(cs.solver());
   std::vector<Antisymmetric_field> fields(candidates.size());
-  tbb::parallel_for(std::size_t(0), candidates.size(), [&](std::size_t k) {
-    fields[k] = antisymmetric_eigenfunction(tm, positions, candidates[k].work_map);
-  });
+  tbb::parallel_for(std::size_t(0), candidates.size(),
+                    [&](std::size_t k) { fields[k] = field_solver.field(candidates[k].work_map); });
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     const Intrinsic_symmetry_candidate& c = candidates[k];
     // a map that admits no antisymmetric function is no reflection

@@ -187,9 +187,10 @@ TEST(IntrinsicSymmetry, AntisymmetricFieldGivesTheSides)
     return double(std::min(plus, minus)) / double(counted);
   };
 
-  const SAC::internal::Antisymmetric_field exact =
-    SAC::internal::antisymmetric_eigenfunction(shape.mesh, p, shape.mirror);
-  std::cout << "  true mirror: antisymmetry " << exact.antisymmetry << ", eigenvalue " << exact.eigenvalue << "\n";
+  const SAC::Geodesic_distance_solver<Mesh> solver(shape.mesh);
+  const SAC::internal::Antisymmetric_field_solver<Mesh> fields(solver);
+  const SAC::internal::Antisymmetric_field exact = fields.field(shape.mirror);
+  std::cout << "  true mirror: antisymmetry " << exact.antisymmetry << "\n";
   EXPECT_LT(exact.antisymmetry, 0.1 * limit);
   EXPECT_EQ(wrong_sides(exact.values, 0.05, {}), 0.0);
 
@@ -209,7 +210,7 @@ TEST(IntrinsicSymmetry, AntisymmetricFieldGivesTheSides)
       ++scattered;
     }
   }
-  const SAC::internal::Antisymmetric_field f = SAC::internal::antisymmetric_eigenfunction(shape.mesh, p, noisy);
+  const SAC::internal::Antisymmetric_field f = fields.field(noisy);
   const double wrong = wrong_sides(f.values, 0.35, patch);
   std::cout << "  " << band << " vertices of the band mapped to themselves, " << scattered << " of a tip at random (of "
             << n << "): antisymmetry " << f.antisymmetry << ", wrong sides " << wrong << " beyond the band\n";
@@ -220,7 +221,7 @@ TEST(IntrinsicSymmetry, AntisymmetricFieldGivesTheSides)
   std::vector<std::size_t> identity(n);
   for (std::size_t v = 0; v < n; ++v)
     identity[v] = v;
-  const SAC::internal::Antisymmetric_field none = SAC::internal::antisymmetric_eigenfunction(shape.mesh, p, identity);
+  const SAC::internal::Antisymmetric_field none = fields.field(identity);
   std::cout << "  identity: antisymmetry " << none.antisymmetry << "\n";
   EXPECT_GT(none.antisymmetry, limit);
 }

@@ -15,7 +15,9 @@
 // over the whole surface: a patch where r is wrong or where d(v, r(v)) dips off the axis only
 // pulls the function towards zero there, and does not reroute the boundary.
 
-#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/Symmetry_axis_correspondence/Geodesic_distance_solver.h>
+
+#include <CGAL/Weights/utils.h>
 #include <CGAL/boost/graph/iterator.h>
 
 #include <Eigen/Dense>
@@ -26,6 +28,7 @@
 #include <cmath>
 #include <cstddef>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -35,129 +38,133 @@ namespace internal {
 struct Antisymmetric_field_settings
 {
   double penalty = 1000.0;      // mu, for the mesh scaled to unit area
-  std::size_t block = 3;        // vectors of the inverse subspace iteration
+  std::size_t block = 3;        // vectors of the inverse subspace iteration (x, y, z to start)
   std::size_t iterations = 12;  // inverse iterations
 };
 
 struct Antisymmetric_field
 {
   std::vector<double> values; // g, M-normalised (unit area)
-  double eigenvalue = 0;      // g^T K g
   double antisymmetry = 0;    // |g + P g|_M^2, 0 for an exact reflection
 };
 
-// The lowest antisymmetric eigenfunction of the self-map `map` (vertex indices in the order of
-// vertices(tm)). Deterministic: one sparse factorisation and sequential solves.
-template <class TriangleMesh, class Point>
-Antisymmetric_field antisymmetric_eigenfunction(const TriangleMesh& tm, const std::vector<Point>& positions,
-                                                const std::vector<std::size_t>& map,
-                                                const Antisymmetric_field_settings& s = {})
+// The lowest antisymmetric eigenfunctions of the self-maps of one mesh. What does not depend on
+// the map is built once: the cotangent stiffness, the lumped mass (the solver's vertex areas
+// over its total area) and the M-orthonormal start block (x, y, z). Each map adds its penalty
+// and is factored on its own; field() is const and may run concurrently for several maps.
+template <class TriangleMesh>
+class Antisymmetric_field_solver
 {
   using Matrix = Eigen::SparseMatrix<double>;
-  const std::size_t n = positions.size();
-  if (map.size() != n)
-    throw std::invalid_argument("antisymmetric_eigenfunction: the map does not cover the vertices");
-  const auto vim = CGAL::get_initialized_vertex_index_map(tm);
-  std::vector<std::array<double, 3>> p(n);
-  for (std::size_t i = 0; i < n; ++i)
-    p[i] = {CGAL::to_double(positions[i].x()), CGAL::to_double(positions[i].y()), CGAL::to_double(positions[i].z())};
 
-  auto sub = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
-    return std::array<double, 3>{a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-  };
-  auto dot = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-  };
-  auto cross_norm = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
-    const double x = a[1] * b[2] - a[2] * b[1], y = a[2] * b[0] - a[0] * b[2], z = a[0] * b[1] - a[1] * b[0];
-    return std::sqrt(x * x + y * y + z * z);
-  };
-
-  // cotangent stiffness and lumped mass; the stiffness is scale-free, the mass is scaled to
-  // unit total area so that mu and the eigenvalues do not depend on the mesh's size
-  std::vector<Eigen::Triplet<double>> t;
-  t.reserve(num_faces(tm) * 12 + 4 * n);
-  std::vector<double> mass(n, 0.0);
-  double area = 0;
-  for (auto f : faces(tm)) {
-    std::array<std::size_t, 3> c;
-    int k = 0;
-    for (auto v : vertices_around_face(halfedge(f, tm), tm))
-      c[k++] = std::size_t(get(vim, v));
-    const double a2 = cross_norm(sub(p[c[1]], p[c[0]]), sub(p[c[2]], p[c[0]]));
-    area += 0.5 * a2;
-    for (int i = 0; i < 3; ++i)
-      mass[c[i]] += a2 / 6.0;
-    if (a2 <= 0.0)
-      continue;
-    for (int i = 0; i < 3; ++i) {
-      // the angle at corner i weighs the opposite edge (j, l)
-      const std::size_t ci = c[i], cj = c[(i + 1) % 3], cl = c[(i + 2) % 3];
-      const double w = 0.5 * dot(sub(p[cj], p[ci]), sub(p[cl], p[ci])) / a2;
-      t.emplace_back(Eigen::Index(cj), Eigen::Index(cl), -w);
-      t.emplace_back(Eigen::Index(cl), Eigen::Index(cj), -w);
-      t.emplace_back(Eigen::Index(cj), Eigen::Index(cj), w);
-      t.emplace_back(Eigen::Index(cl), Eigen::Index(cl), w);
+public:
+  explicit Antisymmetric_field_solver(const Geodesic_distance_solver<TriangleMesh>& solver,
+                                      const Antisymmetric_field_settings& settings = {})
+    : m_settings(settings), m_n(solver.number_of_vertices())
+  {
+    const TriangleMesh& tm = solver.triangle_mesh();
+    const auto vpm = solver.vertex_point_map();
+    const Eigen::Index n = static_cast<Eigen::Index>(m_n);
+    // stiffness: the cotangent of the angle at each corner weighs the opposite edge (scale-free)
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(num_faces(tm) * 12);
+    for (auto f : faces(tm)) {
+      std::array<std::size_t, 3> c;
+      std::array<typename boost::property_traits<std::decay_t<decltype(vpm)>>::value_type, 3> q;
+      int k = 0;
+      for (auto v : vertices_around_face(halfedge(f, tm), tm)) {
+        c[k] = solver.index(v);
+        q[k++] = get(vpm, v);
+      }
+      for (int i = 0; i < 3; ++i) {
+        const int j = (i + 1) % 3, l = (i + 2) % 3;
+        const double w = 0.5 * CGAL::to_double(CGAL::Weights::cotangent(q[j], q[i], q[l]));
+        t.emplace_back(Eigen::Index(c[j]), Eigen::Index(c[l]), -w);
+        t.emplace_back(Eigen::Index(c[l]), Eigen::Index(c[j]), -w);
+        t.emplace_back(Eigen::Index(c[j]), Eigen::Index(c[j]), w);
+        t.emplace_back(Eigen::Index(c[l]), Eigen::Index(c[l]), w);
+      }
     }
+    m_stiffness.resize(n, n);
+    m_stiffness.setFromTriplets(t.begin(), t.end());
+    // mass scaled to unit area, so that mu does not depend on the mesh's size
+    m_mass.resize(n);
+    for (Eigen::Index i = 0; i < n; ++i)
+      m_mass[i] = solver.vertex_areas()[std::size_t(i)] / solver.total_area();
+    m_start.resize(n, Eigen::Index(std::max<std::size_t>(1, m_settings.block)));
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const auto p = solver.point(std::size_t(i));
+      const std::array<double, 3> x{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+      for (Eigen::Index b = 0; b < m_start.cols(); ++b)
+        m_start(i, b) = b < 3 ? x[std::size_t(b)] : x[std::size_t(b % 3)] * x[std::size_t((b + 1) % 3)];
+    }
+    orthonormalise(m_start);
   }
-  if (!(area > 0.0))
-    throw std::invalid_argument("antisymmetric_eigenfunction: the mesh has no area");
-  for (double& m : mass)
-    m /= area;
-  // mu (I + P)^T M (I + P): for each v the term mu m_v (g_v + g_r(v))^2
-  for (std::size_t v = 0; v < n; ++v) {
-    const std::size_t w = map[v];
-    if (w >= n)
-      throw std::invalid_argument("antisymmetric_eigenfunction: an image is not a vertex");
-    const double c = s.penalty * mass[v];
-    t.emplace_back(Eigen::Index(v), Eigen::Index(v), c);
-    t.emplace_back(Eigen::Index(w), Eigen::Index(w), c);
-    t.emplace_back(Eigen::Index(v), Eigen::Index(w), c);
-    t.emplace_back(Eigen::Index(w), Eigen::Index(v), c);
-  }
-  Matrix K(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-  K.setFromTriplets(t.begin(), t.end());
-  Eigen::SimplicialLDLT<Matrix> ldlt(K);
-  if (ldlt.info() != Eigen::Success)
-    throw std::runtime_error("antisymmetric_eigenfunction: factorisation failed");
 
-  // inverse subspace iteration, M-orthonormalised, then Rayleigh-Ritz in the block
-  const Eigen::Index nb = Eigen::Index(std::max<std::size_t>(1, s.block));
-  Eigen::Map<const Eigen::VectorXd> m(mass.data(), static_cast<Eigen::Index>(n));
-  Eigen::MatrixXd X(static_cast<Eigen::Index>(n), nb);
-  // start: deterministic smooth functions of the positions (x, y, z, then products)
-  for (std::size_t i = 0; i < n; ++i)
-    for (Eigen::Index b = 0; b < nb; ++b)
-      X(Eigen::Index(i), b) = b < 3 ? p[i][std::size_t(b)] : p[i][std::size_t(b % 3)] * p[i][std::size_t((b + 1) % 3)];
-  auto orthonormalise = [&](Eigen::MatrixXd& Y) {
-    // modified Gram-Schmidt in the M inner product
+  // The field of the self-map `map` (vertex indices of the solver). Deterministic: one sparse
+  // factorisation and sequential solves.
+  Antisymmetric_field field(const std::vector<std::size_t>& map) const
+  {
+    if (map.size() != m_n)
+      throw std::invalid_argument("antisymmetric field: the map does not cover the vertices");
+    // mu (I + P)^T M (I + P): for each v the term mu m_v (g_v + g_r(v))^2
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(4 * m_n);
+    for (std::size_t v = 0; v < m_n; ++v) {
+      const std::size_t w = map[v];
+      if (w >= m_n)
+        throw std::invalid_argument("antisymmetric field: an image is not a vertex");
+      const double c = m_settings.penalty * m_mass[Eigen::Index(v)];
+      t.emplace_back(Eigen::Index(v), Eigen::Index(v), c);
+      t.emplace_back(Eigen::Index(w), Eigen::Index(w), c);
+      t.emplace_back(Eigen::Index(v), Eigen::Index(w), c);
+      t.emplace_back(Eigen::Index(w), Eigen::Index(v), c);
+    }
+    Matrix K(m_stiffness.rows(), m_stiffness.cols());
+    K.setFromTriplets(t.begin(), t.end());
+    K += m_stiffness;
+    Eigen::SimplicialLDLT<Matrix> ldlt(K);
+    if (ldlt.info() != Eigen::Success)
+      throw std::runtime_error("antisymmetric field: factorisation failed");
+    // inverse subspace iteration, then Rayleigh-Ritz in the block (X is M-orthonormal, so the
+    // projected problem is a standard one)
+    Eigen::MatrixXd X = m_start;
+    for (std::size_t it = 0; it < m_settings.iterations; ++it) {
+      const Eigen::MatrixXd MX = m_mass.asDiagonal() * X;
+      X = ldlt.solve(MX);
+      orthonormalise(X);
+    }
+    const Eigen::MatrixXd H = X.transpose() * (K * X);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (H + H.transpose()));
+    const Eigen::VectorXd g = X * es.eigenvectors().col(0);
+    Antisymmetric_field out;
+    out.values.assign(g.data(), g.data() + g.size());
+    for (std::size_t v = 0; v < m_n; ++v) {
+      const double r = out.values[v] + out.values[map[v]];
+      out.antisymmetry += m_mass[Eigen::Index(v)] * r * r;
+    }
+    return out;
+  }
+
+private:
+  // modified Gram-Schmidt in the M inner product
+  void orthonormalise(Eigen::MatrixXd& Y) const
+  {
     for (Eigen::Index b = 0; b < Y.cols(); ++b) {
       for (Eigen::Index c = 0; c < b; ++c)
-        Y.col(b) -= (Y.col(c).cwiseProduct(m)).dot(Y.col(b)) * Y.col(c);
-      const double nrm = std::sqrt((Y.col(b).cwiseProduct(m)).dot(Y.col(b)));
+        Y.col(b) -= (Y.col(c).cwiseProduct(m_mass)).dot(Y.col(b)) * Y.col(c);
+      const double nrm = std::sqrt((Y.col(b).cwiseProduct(m_mass)).dot(Y.col(b)));
       if (nrm > 0)
         Y.col(b) /= nrm;
     }
-  };
-  orthonormalise(X);
-  for (std::size_t it = 0; it < s.iterations; ++it) {
-    Eigen::MatrixXd MX = m.asDiagonal() * X;
-    X = ldlt.solve(MX);
-    orthonormalise(X);
   }
-  const Eigen::MatrixXd KX = K * X;
-  const Eigen::MatrixXd H = X.transpose() * KX; // X is M-orthonormal: the projected problem is standard
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (H + H.transpose()));
-  const Eigen::VectorXd g = X * es.eigenvectors().col(0);
-  Antisymmetric_field out;
-  out.values.assign(g.data(), g.data() + g.size());
-  out.eigenvalue = es.eigenvalues()[0];
-  for (std::size_t v = 0; v < n; ++v) {
-    const double r = out.values[v] + out.values[map[v]];
-    out.antisymmetry += mass[v] * r * r;
-  }
-  return out;
-}
+
+  Antisymmetric_field_settings m_settings;
+  std::size_t m_n;
+  Matrix m_stiffness;
+  Eigen::VectorXd m_mass;
+  Eigen::MatrixXd m_start;
+};
 
 } // namespace internal
 } // namespace Symmetry_axis_correspondence

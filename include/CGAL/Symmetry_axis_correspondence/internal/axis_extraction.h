@@ -128,6 +128,44 @@ public:
     return best;
   }
 
+  // The points of `loop`: its vertices' positions.
+  template <class Point>
+  std::vector<Point> loop_points(const std::vector<std::size_t>& loop, const std::vector<Point>& positions) const
+  {
+    std::vector<Point> out;
+    for (std::size_t v : loop)
+      out.push_back(positions[v]);
+    return out;
+  }
+
+  // The points of `loop`, a boundary of the side g > 0: each vertex moved to the mean of the
+  // zero crossings of g (linear along the edges) towards its neighbours with g <= 0; a vertex
+  // with none (a resolved pinch) stays where it is.
+  template <class Point>
+  std::vector<Point> zero_crossings(const std::vector<std::size_t>& loop, const std::vector<double>& g,
+                                    const std::vector<Point>& positions) const
+  {
+    std::vector<Point> out;
+    for (std::size_t v : loop) {
+      double x = 0, y = 0, z = 0;
+      int count = 0;
+      for (vertex_descriptor w : vertices_around_target(halfedge(m_vertex[v], m_tm), m_tm)) {
+        const std::size_t wi = std::size_t(get(m_vid, w));
+        if (!(g[v] > 0 && g[wi] <= 0))
+          continue;
+        const double t = g[v] / (g[v] - g[wi]);
+        const Point& p = positions[v];
+        const Point& q = positions[wi];
+        x += CGAL::to_double(p.x()) + t * CGAL::to_double(q.x() - p.x());
+        y += CGAL::to_double(p.y()) + t * CGAL::to_double(q.y() - p.y());
+        z += CGAL::to_double(p.z()) + t * CGAL::to_double(q.z() - p.z());
+        ++count;
+      }
+      out.push_back(count > 0 ? Point(x / count, y / count, z / count) : positions[v]);
+    }
+    return out;
+  }
+
 private:
   bool in(face_descriptor f, const std::vector<char>& inside) const
   {
