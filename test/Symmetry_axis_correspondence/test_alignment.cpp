@@ -602,11 +602,13 @@ TEST(AlignmentRealData, OnAxisGroundTruthFeatures)
     // its 28 mirror pairs right); its zero set is a long loop of QAxis 1.54 that wins over the
     // right map's (0.88); the flood of d(v, r(v)) used to close a shorter loop on it (0.075 then,
     // while mesh006, mesh007, cat1 and centaur1 were at 0.28, 0.77, 0.22 and 0.62 backwards).
-    // dog0->dog1 misses by one feature. Their measured errors are regression ceilings; every
+    // dog0->dog1 misses by one feature. cat0->cat2 went from 0.361 to 0.348 on 2026-12-21, when
+    // the self-triplets took their mirror pairs among the features dominating 0.13 sqrt(area).
+    // Their measured errors are regression ceilings; every
     // other pair must meet the floor, and all must run forwards.
     static const std::map<std::string, double> known_shortfalls = {
       {"mesh000->mesh003", 0.534}, {"mesh000->mesh006", 0.053}, {"mesh000->mesh007", 0.130},
-      {"cat0->cat2", 0.362},       {"dog0->dog1", 0.068},       {"centaur0->centaur1", 0.147}};
+      {"cat0->cat2", 0.348},       {"dog0->dog1", 0.068},       {"centaur0->centaur1", 0.147}};
     const auto known = known_shortfalls.find(name);
     if (known == known_shortfalls.end()) {
       EXPECT_LE(worst, 0.05) << details.str();

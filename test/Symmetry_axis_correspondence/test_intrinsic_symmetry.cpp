@@ -410,16 +410,19 @@ TEST(IntrinsicSymmetryRealData, MirrorGroundTruth)
         << (seconds.empty() ? 0.0 : seconds.back()) << " s\n";
   std::cout << table.str();
   ASSERT_GT(all.meshes, 0u) << "no benchmark mesh found under " << dir.string();
-  // Measured (2026-12-18, 50 meshes): correspondences 0.90, meshes 0.86, on-axis 0.82 (0.68 with
-  // the flood of d(v, r(v)) in place of the antisymmetric eigenfunction). The issue's targets
-  // (the paper's 91% and 83%, on-axis features on 90% of meshes) are printed; the assertions
-  // guard the measured level: failures are mostly a wrong map ranked first (SCAPE mesh003,
-  // SHREC'07 3, 4, 8, 14, TOSCA david1) or none of positive QAxis (SCAPE mesh004).
+  // Measured (2026-12-21, 50 meshes): correspondences 0.912, meshes 0.88, on-axis 0.88 (0.900,
+  // 0.86 and 0.82 with the mirror feature pairs taken among all the conformal analysis'
+  // features rather than those dominating 0.13 sqrt(area); on-axis 0.68 with the flood of
+  // d(v, r(v)) in place of the antisymmetric eigenfunction). The issue's targets (the paper's
+  // 91% and 83%, on-axis features on 90% of meshes) are printed; the assertions guard the
+  // measured level: the failures are wrong maps ranked first (SHREC'07 4, 8, 14), none of
+  // positive QAxis (SCAPE mesh004), and loops that miss one feature (wolf2's tail tip, where
+  // the eigenfunction is nearly zero; SHREC'07 19, where the map is off at the feature).
   std::cout << "issue 5 targets: correspondences >= 0.91 (" << (corr >= 0.91 ? "met" : "not met")
             << "), meshes >= 0.83 (" << (mesh_rate >= 0.83 ? "met" : "not met") << "), on-axis >= 0.90 ("
             << (axis_rate >= 0.90 ? "met" : "not met") << ")\n";
-  EXPECT_GE(corr, 0.87);
-  EXPECT_GE(mesh_rate, 0.80);
-  EXPECT_GE(axis_rate, 0.78);
+  EXPECT_GE(corr, 0.90);
+  EXPECT_GE(mesh_rate, 0.86);
+  EXPECT_GE(axis_rate, 0.86);
 }
 

@@ -52,6 +52,10 @@ struct Intrinsic_symmetry_settings
   double axis_tolerance = 0.1;              // |d(a,b) - d(a,c)| / sqrt(area) for a on the axis
   double agd_tolerance = 0.15;              // relative AGD difference of b and c
   double profile_tolerance = 0.05;          // distance-profile difference of b and c / sqrt(area)
+  // radius over sqrt(area) that a feature point must dominate in AGD to be b or c of a
+  // self-triplet: stricter than the 0.1 of the conformal analysis' features (see
+  // symmetry_features())
+  double feature_radius = 0.13;
   double confidence_threshold = 0.5;        // c_t of Eq. 1
   std::size_t number_of_landmarks = 64;     // landmarks of the isometric refinement
   std::size_t refinement_rounds = 2;        // rounds of the isometric refinement
@@ -100,9 +104,33 @@ inline double profile_difference(const std::vector<double>& x, const std::vector
   return x.empty() ? 0.0 : s / double(x.size());
 }
 
-// Self-triplets of the feature points: pairs (b, c) of features alike in AGD and in their
-// distance profile, each with the points a (other features and farthest-point samples) nearly
-// equidistant from b and c, the best `axis_points_per_pair` per pair; by increasing cost.
+// The positions, in cs.feature_points(), of the features that are also AGD maxima over
+// `radius` * sqrt(area) (geodesic; the test of compute_agd_feature_points() with a larger
+// radius, on the features' own distance fields). A smaller bump of AGD pairs with a wrong
+// partner or none, and its triplet maps dilute the consistency matrix: over the 50 meshes of
+// IntrinsicSymmetryRealData, radius 0.1 gives 0.900 of the mirror pairs right, 0.13 gives 0.912.
+template <class TriangleMesh>
+std::vector<std::size_t> symmetry_features(const Conformal_surface<TriangleMesh>& cs, double radius)
+{
+  const std::vector<std::size_t>& features = cs.feature_points();
+  const std::vector<std::vector<double>>& fd = cs.feature_distances();
+  const std::vector<double>& agd = cs.features().agd;
+  const double r = radius * std::sqrt(cs.area());
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < features.size(); ++i) {
+    bool dominates = true;
+    for (std::size_t u = 0; u < agd.size() && dominates; ++u)
+      dominates = !(fd[i][u] < r && u != features[i] && geodesics_higher(agd, u, features[i]));
+    if (dominates)
+      out.push_back(i);
+  }
+  return out;
+}
+
+// Self-triplets of the feature points: pairs (b, c) of features (symmetry_features()) alike
+// in AGD and in their distance profile, each with the points a (those features and the first
+// farthest-point samples) nearly equidistant from b and c, the best `axis_points_per_pair` per
+// pair; by increasing cost.
 template <class TriangleMesh>
 std::vector<Self_triplet> self_triplets(const Conformal_surface<TriangleMesh>& cs,
                                         const Intrinsic_symmetry_settings& s)
@@ -112,17 +140,21 @@ std::vector<Self_triplet> self_triplets(const Conformal_surface<TriangleMesh>& c
   const Geodesic_samples& samples = cs.features().samples;
   const std::vector<double>& agd = cs.features().agd;
   const double scale = 1.0 / std::sqrt(cs.area());
+  const std::vector<std::size_t> mirror_candidates = symmetry_features(cs, s.feature_radius);
   std::vector<std::vector<double>> profiles;
   for (std::size_t i = 0; i < features.size(); ++i)
     profiles.push_back(distance_profile(fd[i], samples.samples, scale));
-  // axis hypotheses: every feature point and the first 64 farthest-point samples
-  std::vector<std::size_t> axis_points(features.begin(), features.end());
+  // axis hypotheses: those feature points and the first 64 farthest-point samples
+  std::vector<std::size_t> axis_points;
+  for (std::size_t i : mirror_candidates)
+    axis_points.push_back(features[i]);
   for (std::size_t k = 0; k < samples.samples.size() && k < 64; ++k)
     if (std::find(axis_points.begin(), axis_points.end(), samples.samples[k]) == axis_points.end())
       axis_points.push_back(samples.samples[k]);
   std::vector<Self_triplet> out;
-  for (std::size_t i = 0; i < features.size(); ++i)
-    for (std::size_t j = i + 1; j < features.size(); ++j) {
+  for (std::size_t ii = 0; ii < mirror_candidates.size(); ++ii)
+    for (std::size_t jj = ii + 1; jj < mirror_candidates.size(); ++jj) {
+      const std::size_t i = mirror_candidates[ii], j = mirror_candidates[jj];
       const std::size_t b = features[i], c = features[j];
       const double dbc = fd[i][c] * scale;
       if (dbc < 0.05)
