@@ -355,9 +355,9 @@ TEST(SurfaceCorrespondenceRealData, BaselinePairs)
   const std::map<std::string, Pair_figures> below = {};
   // Issue 7 also asks for no less than the package's own BIM mode (blended_intrinsic_map() on
   // the same work meshes and analyses, `symaxis map --method bim`) on every pair, within the
-  // tolerance of the floors above. Where the fallback keeps the BIM map the two are the same
-  // map; where it keeps the symmetry-axis map on a near tie of the confidences, the BIM map can
-  // be the better one. Pairs where the method is below its BIM mode, with the figures measured
+  // tolerance of the floors above. Where the fallback keeps the BIM map the two must be the
+  // same map (asserted exactly); where it keeps the symmetry-axis map on a near tie of the
+  // confidences, the BIM map can be the better one. Pairs where the method is below its BIM mode, with the figures measured
   // (2026-12-21), asserted as regression floors 0.02 below: on shrec07_human_1_5 the
   // symmetry-axis map is kept on confidence 0.68996 against 0.68932, and is 0.444 within 0.05
   // where the BIM map is 0.472.
@@ -403,7 +403,12 @@ TEST(SurfaceCorrespondenceRealData, BaselinePairs)
     std::cout << "    BIM mode: <=0.05 " << sbim.fraction_below(0.05) << "  <=0.25 " << sbim.fraction_below(0.25)
               << "  mean " << sbim.mean;
     const auto known = below_bim_mode.find(p.name);
-    if (known == below_bim_mode.end()) {
+    if (r.method == SAC::Correspondence_method::blended_intrinsic_maps) {
+      // the fallback's BIM map must be the BIM mode's map
+      std::cout << "\n";
+      EXPECT_EQ(s.fraction_below(0.05), sbim.fraction_below(0.05)) << p.name << ": fallback differs from the BIM mode";
+      EXPECT_EQ(s.mean, sbim.mean) << p.name << ": fallback differs from the BIM mode";
+    } else if (known == below_bim_mode.end()) {
       std::cout << "\n";
       EXPECT_GE(s.fraction_below(0.05), sbim.fraction_below(0.05) - 0.01) << p.name << ": below the BIM mode";
       EXPECT_GE(s.fraction_below(0.25), sbim.fraction_below(0.25) - 0.01) << p.name << ": below the BIM mode";

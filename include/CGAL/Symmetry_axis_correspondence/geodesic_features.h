@@ -357,15 +357,8 @@ std::vector<std::size_t> compute_agd_feature_points(const Solver& solver, const 
     const std::vector<std::size_t> group(candidates.begin() + first, candidates.begin() + last);
     const std::vector<std::vector<double>> fields = solver.distances_from_many_indices(group);
     for (std::size_t k = 0; k < group.size() && features.size() < max_features; ++k) {
-      const std::size_t c = group[k];
-      bool dominates = true;
-      for (std::size_t u = 0; u < n; ++u)
-        if (fields[k][u] < radius && u != c && internal::geodesics_higher(agd, u, c)) {
-          dominates = false;
-          break;
-        }
-      if (dominates)
-        features.push_back(c);
+      if (internal::geodesics_dominates(agd, fields[k], group[k], radius))
+        features.push_back(group[k]);
     }
   }
   return features;

@@ -24,6 +24,17 @@ inline bool geodesics_higher(const std::vector<double>& value, std::size_t a, st
   return value[a] > value[b] || (value[a] == value[b] && a < b);
 }
 
+// Whether vertex c is the highest of `value` among the vertices u with distance[u] < radius
+// (`distance`: the geodesic field from c): the test a feature point of the AGD passes.
+inline bool geodesics_dominates(const std::vector<double>& value, const std::vector<double>& distance,
+                                std::size_t c, double radius)
+{
+  for (std::size_t u = 0; u < value.size(); ++u)
+    if (distance[u] < radius && u != c && geodesics_higher(value, u, c))
+      return false;
+  return true;
+}
+
 // Vertex adjacency (by vertex index) of the edges of a face graph, sorted and without duplicates.
 template <class Solver>
 std::vector<std::vector<std::size_t>> geodesics_vertex_adjacency(const Solver& solver)

@@ -52,7 +52,7 @@ struct Intrinsic_symmetry_settings
   double axis_tolerance = 0.1;              // |d(a,b) - d(a,c)| / sqrt(area) for a on the axis
   double agd_tolerance = 0.15;              // relative AGD difference of b and c
   double profile_tolerance = 0.05;          // distance-profile difference of b and c / sqrt(area)
-  // radius over sqrt(area) that a feature point must dominate in AGD to be b or c of a
+  // radius over sqrt(area) that a feature point must dominate in AGD to be a, b or c of a
   // self-triplet: stricter than the 0.1 of the conformal analysis' features (see
   // symmetry_features())
   double feature_radius = 0.13;
@@ -105,8 +105,8 @@ inline double profile_difference(const std::vector<double>& x, const std::vector
 }
 
 // The positions, in cs.feature_points(), of the features that are also AGD maxima over
-// `radius` * sqrt(area) (geodesic; the test of compute_agd_feature_points() with a larger
-// radius, on the features' own distance fields). A smaller bump of AGD pairs with a wrong
+// `radius` * sqrt(area) (geodesic; the test of compute_agd_feature_points(),
+// geodesics_dominates(), with a larger radius, on the features' own distance fields). A smaller bump of AGD pairs with a wrong
 // partner or none, and its triplet maps dilute the consistency matrix: over the 50 meshes of
 // IntrinsicSymmetryRealData, radius 0.1 gives 0.900 of the mirror pairs right, 0.13 gives 0.912.
 template <class TriangleMesh>
@@ -114,16 +114,11 @@ std::vector<std::size_t> symmetry_features(const Conformal_surface<TriangleMesh>
 {
   const std::vector<std::size_t>& features = cs.feature_points();
   const std::vector<std::vector<double>>& fd = cs.feature_distances();
-  const std::vector<double>& agd = cs.features().agd;
   const double r = radius * std::sqrt(cs.area());
   std::vector<std::size_t> out;
-  for (std::size_t i = 0; i < features.size(); ++i) {
-    bool dominates = true;
-    for (std::size_t u = 0; u < agd.size() && dominates; ++u)
-      dominates = !(fd[i][u] < r && u != features[i] && geodesics_higher(agd, u, features[i]));
-    if (dominates)
+  for (std::size_t i = 0; i < features.size(); ++i)
+    if (geodesics_dominates(cs.features().agd, fd[i], features[i], r))
       out.push_back(i);
-  }
   return out;
 }
 
@@ -141,9 +136,9 @@ std::vector<Self_triplet> self_triplets(const Conformal_surface<TriangleMesh>& c
   const std::vector<double>& agd = cs.features().agd;
   const double scale = 1.0 / std::sqrt(cs.area());
   const std::vector<std::size_t> mirror_candidates = symmetry_features(cs, s.feature_radius);
-  std::vector<std::vector<double>> profiles;
-  for (std::size_t i = 0; i < features.size(); ++i)
-    profiles.push_back(distance_profile(fd[i], samples.samples, scale));
+  std::vector<std::vector<double>> profiles(features.size()); // of the mirror candidates only
+  for (std::size_t i : mirror_candidates)
+    profiles[i] = distance_profile(fd[i], samples.samples, scale);
   // axis hypotheses: those feature points and the first 64 farthest-point samples
   std::vector<std::size_t> axis_points;
   for (std::size_t i : mirror_candidates)
