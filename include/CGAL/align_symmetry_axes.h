@@ -106,8 +106,11 @@ void carry_pairs_to_input(const Work_mesh<TriangleMesh>& w1, const Work_mesh<Tri
 /// descriptors; gap cost `gap_cost`; a one-to-many stretch costs the smaller of the two per
 /// extra sample). The alignment of largest Q = QAxis(A) QAxis(B) / (D + 1e-9) is kept (ties: the
 /// first in the order axis of mesh 1, axis of mesh 2, forwards before backwards, smaller start).
-/// It runs in O(K1 K2 N^3) time: the start points are computed sixteen at a time by a
-/// vectorisable kernel, in parallel over pairs, directions and start blocks; each warping is
+/// By default (`Cyclic_alignment::divide_and_conquer`) the costs of all start points of a pair
+/// of axes come from Maes' divide and conquer in O(N^2 log N) time, in parallel over pairs and
+/// directions; `Cyclic_alignment::every_start` warps every start point, sixteen at a time by a
+/// vectorisable kernel, in O(N^3), in parallel over pairs, directions and start blocks. Both
+/// give the same floating-point cost for every start, hence the same alignment. Each warping is
 /// sequential, so the result is identical for any number of threads. Its path is converted to
 /// one-to-one sample pairs (each one-to-many run replaced by its middle sample) and to work-mesh
 /// vertex pairs (the nearest vertex of each sample; a pair whose vertex on either side already
@@ -123,6 +126,11 @@ void carry_pairs_to_input(const Work_mesh<TriangleMesh>& w1, const Work_mesh<Tri
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{0.5}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{cyclic_alignment}
+///     \cgalParamDescription{how the start points of each cyclic alignment are searched (same result)}
+///     \cgalParamType{`Cyclic_alignment`}
+///     \cgalParamDefault{`Cyclic_alignment::divide_and_conquer`}
+///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 /// \pre both have at least one axis of at least one sample.
 /// \returns the best alignment, with its candidates and vertex pairs (`input_vertex_pairs` empty)
@@ -135,6 +143,8 @@ Axis_alignment align_symmetry_axes(const Axis_descriptors<Point>& d1, const Axis
   constexpr std::size_t D = Axis_descriptors<Point>::dimension;
   constexpr std::size_t L = internal::dtw_lanes;
   const double gap = choose_parameter(get_parameter(np, internal_np::gap_cost), 0.5);
+  const Cyclic_alignment algorithm =
+    choose_parameter(get_parameter(np, internal_np::cyclic_alignment), Cyclic_alignment::divide_and_conquer);
   const double epsilon = 1e-9;
   if (d1.axes.empty() || d2.axes.empty())
     throw std::invalid_argument("align_symmetry_axes: a mesh has no axis");
@@ -177,20 +187,26 @@ Axis_alignment align_symmetry_axes(const Axis_descriptors<Point>& d1, const Axis
   result.timings.emplace_back("cost matrices", timer.time());
   timer.reset();
 
-  // every start of every job, dtw_lanes starts per task
-  std::vector<std::size_t> first_task(jobs.size() + 1, 0);
-  for (std::size_t q = 0; q < jobs.size(); ++q)
-    first_task[q + 1] = first_task[q] + (costs[q].nb + L - 1) / L;
+  // the cost of every start of every job
   std::vector<std::vector<double>> totals(jobs.size());
-  for (std::size_t q = 0; q < jobs.size(); ++q)
-    totals[q].resize(first_task[q + 1] * L - first_task[q] * L);
-  tbb::parallel_for(std::size_t(0), first_task.back(), [&](std::size_t t) {
-    const std::size_t q = std::size_t(std::upper_bound(first_task.begin(), first_task.end(), t) -
-                                      first_task.begin()) - 1;
-    const std::size_t block = t - first_task[q];
-    thread_local std::vector<float> buffer;
-    internal::dtw_lane_block(costs[q], block * L, gap, totals[q].data() + block * L, buffer);
-  });
+  if (algorithm == Cyclic_alignment::divide_and_conquer) {
+    tbb::parallel_for(std::size_t(0), jobs.size(),
+                      [&](std::size_t q) { internal::dtw_all_rotations(costs[q], gap, totals[q]); });
+  } else {
+    // dtw_lanes starts per task
+    std::vector<std::size_t> first_task(jobs.size() + 1, 0);
+    for (std::size_t q = 0; q < jobs.size(); ++q)
+      first_task[q + 1] = first_task[q] + (costs[q].nb + L - 1) / L;
+    for (std::size_t q = 0; q < jobs.size(); ++q)
+      totals[q].resize(first_task[q + 1] * L - first_task[q] * L);
+    tbb::parallel_for(std::size_t(0), first_task.back(), [&](std::size_t t) {
+      const std::size_t q = std::size_t(std::upper_bound(first_task.begin(), first_task.end(), t) -
+                                        first_task.begin()) - 1;
+      const std::size_t block = t - first_task[q];
+      thread_local std::vector<float> buffer;
+      internal::dtw_lane_block(costs[q], block * L, gap, totals[q].data() + block * L, buffer);
+    });
+  }
   result.timings.emplace_back("warping", timer.time());
   timer.reset();
 
@@ -293,6 +309,11 @@ Axis_alignment align_symmetry_axes(const Axis_descriptors<Point>& d1, const Axis
 ///     \cgalParamDescription{the cost of an unmatched sample}
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{0.5}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{cyclic_alignment}
+///     \cgalParamDescription{see the overload taking descriptors}
+///     \cgalParamType{`Cyclic_alignment`}
+///     \cgalParamDefault{`Cyclic_alignment::divide_and_conquer`}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 /// \returns the alignment, with `input_vertex_pairs` empty.

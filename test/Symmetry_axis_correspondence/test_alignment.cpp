@@ -94,6 +94,20 @@ double reference_dtw(const std::vector<double>& g, std::size_t na, std::size_t n
   return d[na][nb];
 }
 
+// Two alignments of the same descriptors by the two searches of the start points: the same
+// choice, path and cost, and the same best start and cost for every candidate.
+void expect_same_alignment(const SAC::Axis_alignment& x, const SAC::Axis_alignment& y)
+{
+  EXPECT_EQ(x.cost, y.cost);
+  EXPECT_EQ(x.start, y.start);
+  EXPECT_EQ(x.sample_pairs, y.sample_pairs);
+  ASSERT_EQ(x.candidates.size(), y.candidates.size());
+  for (std::size_t k = 0; k < x.candidates.size(); ++k) {
+    EXPECT_EQ(x.candidates[k].cost, y.candidates[k].cost);
+    EXPECT_EQ(x.candidates[k].start, y.candidates[k].start);
+  }
+}
+
 } // namespace
 
 TEST(AlignmentDtw, LaneKernelAgreesWithPlainRecurrence)
@@ -135,6 +149,52 @@ TEST(AlignmentDtw, LaneKernelAgreesWithPlainRecurrence)
       }
     }
   }
+}
+
+// Maes' divide and conquer gives every rotation's cost, bit for bit that of the lane kernel:
+// random costs (unstructured), the distances between two smooth periodic descriptor strings
+// (the real case: long valleys of nearly equal cost), and constant costs (every path ties).
+TEST(AlignmentDtw, DivideAndConquerEqualsEveryRotation)
+{
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> u(0.0, 1.2);
+  std::size_t compared = 0;
+  for (int kind = 0; kind < 3; ++kind)
+    for (const auto& size : std::vector<std::pair<std::size_t, std::size_t>>{
+           {1, 1}, {1, 7}, {7, 1}, {13, 19}, {30, 30}, {41, 27}, {64, 100}, {200, 200}})
+      for (double gap : {0.25, 0.5, 1.5}) {
+        const std::size_t na = size.first, nb = size.second;
+        SAC::internal::Doubled_costs c(na, nb);
+        const double pa = u(gen) * 6.28, pb = u(gen) * 6.28;
+        for (std::size_t i = 0; i < na; ++i)
+          for (std::size_t m = 0; m < nb; ++m) {
+            double v = 0.7;
+            if (kind == 0)
+              v = u(gen);
+            else if (kind == 1) {
+              // |x_i - y_m| for 2-D descriptors on closed curves of different phase
+              const double ta = 6.283185307 * double(i) / double(na) + pa;
+              const double tb = 6.283185307 * double(m) / double(nb) + pb;
+              v = std::hypot(std::cos(ta) - std::cos(tb), std::sin(2 * ta) - 0.9 * std::sin(2 * tb));
+            }
+            c.values[i * c.width + m] = float(v);
+          }
+        c.wrap();
+        std::vector<double> totals;
+        SAC::internal::dtw_all_rotations(c, gap, totals);
+        ASSERT_EQ(totals.size(), nb);
+        std::vector<float> buffer;
+        std::vector<double> lanes(SAC::internal::dtw_lanes);
+        for (std::size_t s0 = 0; s0 < nb; s0 += SAC::internal::dtw_lanes) {
+          SAC::internal::dtw_lane_block(c, s0, gap, lanes.data(), buffer);
+          for (std::size_t k = 0; k < SAC::internal::dtw_lanes && s0 + k < nb; ++k) {
+            EXPECT_EQ(totals[s0 + k], lanes[k]) << "kind " << kind << ", " << na << "x" << nb << ", gap " << gap
+                                                << ", rotation " << s0 + k;
+            ++compared;
+          }
+        }
+      }
+  EXPECT_GT(compared, 1000u);
 }
 
 TEST(AlignmentDtw, RecoversShiftAndReversalExactly)
@@ -218,6 +278,9 @@ TEST(AlignmentDtw, ChoosesTheBestPairOfAxesAndIsThreadIndependent)
   ASSERT_EQ(one.candidates.size(), two.candidates.size());
   for (std::size_t k = 0; k < one.candidates.size(); ++k)
     EXPECT_EQ(one.candidates[k].cost, two.candidates[k].cost);
+  // the vectorised search of every start gives the same alignment as the divide and conquer
+  expect_same_alignment(
+    SAC::align_symmetry_axes(d1, d2, SAC::parameters::cyclic_alignment(SAC::Cyclic_alignment::every_start)), one);
 }
 
 TEST(AlignmentDescriptors, EquatorOfASphere)
@@ -514,6 +577,10 @@ TEST(AlignmentRealData, OnAxisGroundTruthFeatures)
     timer.start();
     const SAC::Axis_alignment al = SAC::align_symmetry_axes(A.descriptors, B.descriptors);
     const double align_seconds = timer.time();
+    // on real descriptors too, both searches of the start points give every candidate's cost
+    expect_same_alignment(SAC::align_symmetry_axes(A.descriptors, B.descriptors,
+                                                   SAC::parameters::cyclic_alignment(SAC::Cyclic_alignment::every_start)),
+                          al);
     // diagnostics of a failure: the largest feature error of the best alignment of each pair of
     // axes and direction alone (was another choice right?)
     auto worst_error = [&](const SAC::Axis_alignment& x, const Descriptors& da, const Descriptors& db) {

@@ -196,12 +196,13 @@ int main(int argc, char** argv)
             << (threads > 0 ? std::to_string(threads) : std::string("default")) << ", median of " << runs << " runs\n";
   std::cout << "per-mesh stages (work mesh, axes, heat factorisation, 256 FPS), not in the figures below: "
             << std::fixed << std::setprecision(2) << a->seconds << " s and " << b->seconds << " s\n\n";
-  std::cout << "| K axes per mesh | N samples | descriptors, both meshes (s) | alignment (s) | total (s) |\n"
-            << "|---:|---:|---:|---:|---:|\n";
+  std::cout << "| K axes per mesh | N samples | descriptors, both meshes (s) | alignment (s) | total (s) |"
+               " alignment, every start (s) | ratio |\n"
+            << "|---:|---:|---:|---:|---:|---:|---:|\n";
   for (std::size_t n : {100, 200, 400})
     for (std::size_t k = 1; k <= 5; ++k) {
       const std::vector<Axis> ka = copies(a->axes.front(), k), kb = copies(b->axes.front(), k);
-      std::vector<double> td, ta, tt;
+      std::vector<double> td, ta, tt, te;
       for (int r = 0; r < runs; ++r) {
         CGAL::Real_timer t;
         t.start();
@@ -211,14 +212,21 @@ int main(int argc, char** argv)
         const double t1 = t.time();
         const SAC::Axis_alignment al = SAC::align_symmetry_axes(da, db);
         const double t2 = t.time();
+        const SAC::Axis_alignment every =
+          SAC::align_symmetry_axes(da, db, SAC::parameters::cyclic_alignment(SAC::Cyclic_alignment::every_start));
+        const double t3 = t.time();
         td.push_back(t1);
         ta.push_back(t2 - t1);
         tt.push_back(t2);
+        te.push_back(t3 - t2);
         if (al.sample_pairs.empty())
           std::cerr << "warning: empty alignment\n";
+        if (every.cost != al.cost || every.start != al.start)
+          std::cerr << "warning: the two searches of the start points disagree\n";
       }
       std::cout << "| " << k << " | " << n << " | " << std::setprecision(4) << median(td) << " | " << median(ta)
-                << " | " << median(tt) << " |\n";
+                << " | " << median(tt) << " | " << median(te) << " | " << std::setprecision(2)
+                << median(te) / median(ta) << " |\n";
     }
   return 0;
 }

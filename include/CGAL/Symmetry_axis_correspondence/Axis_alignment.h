@@ -13,6 +13,19 @@ namespace CGAL {
 namespace Symmetry_axis_correspondence {
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief How `align_symmetry_axes()` finds the best start point of each cyclic alignment
+/// (named parameter `cyclic_alignment`). Both give the same cost for every start point (the same
+/// floating-point values) and hence the same alignment.
+enum class Cyclic_alignment {
+  /// Maes' divide and conquer (1990): the optimal paths of different start points do not cross,
+  /// so each start is solved between the paths of two others, O(N^2 log N) per pair of axes
+  divide_and_conquer,
+  /// the dynamic time warping of every start point, sixteen at a time by a vectorised kernel,
+  /// O(N^3) per pair of axes (the paper's algorithm)
+  every_start
+};
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief The result of `align_symmetry_axes()`: the chosen pair of axes and the optimal cyclic
 /// alignment of their samples, as sample pairs and as one-to-one vertex pairs.
 ///

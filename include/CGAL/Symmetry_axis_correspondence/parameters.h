@@ -103,6 +103,12 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(surface_curvature_weight)
 /// Cost of leaving an axis sample unmatched in the axis alignment (default 0.5, the paper's).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(gap_cost)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// How the axis alignment searches the start points of each cyclic alignment, a
+/// `Cyclic_alignment` (default `Cyclic_alignment::divide_and_conquer`; both give the same
+/// alignment).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(cyclic_alignment)
 
 } // namespace Symmetry_axis_correspondence
 } // namespace CGAL

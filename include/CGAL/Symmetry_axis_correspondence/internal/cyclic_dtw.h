@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -156,6 +157,141 @@ inline double dtw_traceback(const Doubled_costs& c, std::size_t s, double gap_co
   }
   std::reverse(path.begin(), path.end());
   return d[na * w + nb];
+}
+
+// The recurrence above restricted, for rotation s, to the cells of row i (0 .. na) whose
+// absolute column s + j of the doubled matrix lies in [lo[i], hi[i]] (cells outside are +inf).
+// Returns D(na, nb) and writes the row bounds, in absolute columns, of the optimal path that
+// dtw_traceback() would pick among the allowed cells (diagonal first, then up, then left).
+// `lo` and `hi` must be non-decreasing (the bounds of monotone paths). `table` is scratch space
+// of (na + 1) (nb + 2) floats: only the allowed cells and the ones just outside them, set to
+// +inf, are written and read, so the work is proportional to the region's area.
+inline float dtw_restricted(const Doubled_costs& c, std::size_t s, float gap, const std::vector<std::size_t>& lo,
+                            const std::vector<std::size_t>& hi, std::vector<float>& table,
+                            std::vector<std::size_t>& path_lo, std::vector<std::size_t>& path_hi)
+{
+  const std::size_t na = c.na, nb = c.nb, w = nb + 2;
+  const float inf = std::numeric_limits<float>::infinity();
+  table.resize((na + 1) * w);
+  // row i, relative column j (-1 .. nb) is table[i * w + j + 1]
+  auto row = [&](std::size_t i) { return table.data() + i * w + 1; };
+  std::vector<std::size_t>& first = path_lo; // reused as scratch before the traceback
+  std::vector<std::size_t>& last = path_hi;
+  first.resize(na + 1);
+  last.resize(na + 1);
+  for (std::size_t i = 0; i <= na; ++i) {
+    first[i] = (std::max)(lo[i], s) - s;
+    last[i] = (std::min)(hi[i], s + nb) - s;
+  }
+  // the cells next to the region that the recurrence and the traceback read: left of each row
+  // (before the row is computed), and right of each row up to the next row's end
+  auto fence = [&](std::size_t i) {
+    float* r = row(i);
+    const std::size_t end = i < na ? (std::max)(last[i], last[i + 1]) : last[i];
+    for (std::size_t j = last[i] + 1; j <= end && j <= nb; ++j)
+      r[j] = inf;
+  };
+  for (std::size_t i = 0; i <= na; ++i)
+    row(i)[std::ptrdiff_t(first[i]) - 1] = inf;
+  {
+    float* r = row(0);
+    for (std::size_t j = first[0]; j <= last[0]; ++j)
+      r[j] = float(j) * gap;
+    fence(0);
+  }
+  for (std::size_t i = 1; i <= na; ++i) {
+    const float* p = row(i - 1);
+    float* r = row(i);
+    const float* g = c.values.data() + (i - 1) * c.width + s; // g[j - 1] = cost of (i - 1, j - 1)
+    std::size_t j = first[i];
+    if (j == 0) {
+      r[0] = float(i) * gap;
+      j = 1;
+    }
+    for (; j <= last[i]; ++j) {
+      const float gk = g[j - 1];
+      const float m = gk < gap ? gk : gap;
+      const float a = p[j - 1] + gk;
+      const float up = p[j], left = r[j - 1];
+      const float b = (up < left ? up : left) + m;
+      r[j] = a < b ? a : b;
+    }
+    fence(i);
+  }
+  const float total = row(na)[nb];
+  std::vector<std::size_t> plo(na + 1, s + nb), phi(na + 1, s);
+  std::size_t i = na, j = nb;
+  auto visit = [&]() {
+    plo[i] = (std::min)(plo[i], s + j);
+    phi[i] = (std::max)(phi[i], s + j);
+  };
+  visit();
+  while (i > 0 || j > 0) {
+    if (i == 0) {
+      --j;
+    } else if (j == 0) {
+      --i;
+    } else {
+      const float gk = c.at(i - 1, j - 1, s);
+      const float m = gk < gap ? gk : gap;
+      const float here = row(i)[j];
+      const float up = row(i - 1)[j], left = row(i)[j - 1];
+      if (row(i - 1)[j - 1] + gk == here) {
+        --i;
+        --j;
+      } else if (up <= left && up + m == here) {
+        --i;
+      } else {
+        --j;
+      }
+    }
+    visit();
+  }
+  path_lo.swap(plo);
+  path_hi.swap(phi);
+  return total;
+}
+
+// D(na, nb) of every rotation of B, by the divide and conquer of Maes (1990): optimal paths of
+// different rotations do not cross in the doubled matrix, so the path of rotation m lies
+// between those of rotations l < m < r, and each level of the recursion fills about one
+// doubled matrix: O(na nb log nb) cells instead of the O(na nb^2) of the lane kernel. Totals
+// are those of the recurrence (dtw_lane_block()'s values wherever an optimal path of the float
+// sums lies in the region, which the non-crossing argument gives up to rounding in near-ties).
+inline void dtw_all_rotations(const Doubled_costs& c, double gap_cost, std::vector<double>& totals)
+{
+  const std::size_t na = c.na, nb = c.nb;
+  const float gap = float(gap_cost);
+  totals.assign(nb, 0.0);
+  std::vector<float> table;
+  std::vector<std::size_t> open_lo(na + 1, 0), open_hi(na + 1, 2 * nb);
+  std::vector<std::size_t> lo0, hi0;
+  totals[0] = double(dtw_restricted(c, 0, gap, open_lo, open_hi, table, lo0, hi0));
+  if (nb < 2)
+    return;
+  // the path of rotation nb is that of rotation 0 moved by nb (the costs are periodic): its
+  // right bound closes the first band
+  std::vector<std::size_t> hin(hi0);
+  for (std::size_t& x : hin)
+    x += nb;
+  struct Range
+  {
+    std::size_t l, r;
+    std::vector<std::size_t> l_lo, r_hi; // left bound of l's path, right bound of r's
+  };
+  std::vector<Range> stack;
+  stack.push_back({0, nb, lo0, hin});
+  std::vector<std::size_t> plo, phi;
+  while (!stack.empty()) {
+    Range g = std::move(stack.back());
+    stack.pop_back();
+    if (g.r - g.l < 2)
+      continue;
+    const std::size_t m = (g.l + g.r) / 2;
+    totals[m] = double(dtw_restricted(c, m, gap, g.l_lo, g.r_hi, table, plo, phi));
+    stack.push_back({m, g.r, plo, std::move(g.r_hi)});
+    stack.push_back({g.l, m, std::move(g.l_lo), phi});
+  }
 }
 
 } // namespace internal
