@@ -416,8 +416,8 @@ TEST(IntrinsicSymmetryRealData, MirrorGroundTruth)
   // d(v, r(v)) in place of the antisymmetric eigenfunction). The issue's targets (the paper's
   // 91% and 83%, on-axis features on 90% of meshes) are printed; the assertions guard the
   // measured level: the failures are wrong maps ranked first (SHREC'07 4, 8, 14), none of
-  // positive QAxis (SCAPE mesh004), and loops that miss one feature (wolf2's tail tip, where
-  // the eigenfunction is nearly zero; SHREC'07 19, where the map is off at the feature).
+  // positive QAxis (SCAPE mesh004), and maps off at one on-axis feature (wolf2's snout tip,
+  // sent at least 0.10 sqrt(area) away; SHREC'07 19's crotch, 0.46).
   std::cout << "issue 5 targets: correspondences >= 0.91 (" << (corr >= 0.91 ? "met" : "not met")
             << "), meshes >= 0.83 (" << (mesh_rate >= 0.83 ? "met" : "not met") << "), on-axis >= 0.90 ("
             << (axis_rate >= 0.90 ? "met" : "not met") << ")\n";

@@ -197,12 +197,19 @@ int main(int argc, char** argv)
   std::cout << "per-mesh stages (work mesh, axes, heat factorisation, 256 FPS), not in the figures below: "
             << std::fixed << std::setprecision(2) << a->seconds << " s and " << b->seconds << " s\n\n";
   std::cout << "| K axes per mesh | N samples | descriptors, both meshes (s) | alignment (s) | total (s) |"
-               " alignment, every start (s) | ratio |\n"
-            << "|---:|---:|---:|---:|---:|---:|---:|\n";
+               " alignment, every start (s) | ratio | warping (s) | warping, every start (s) | ratio |\n"
+            << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (std::size_t n : {100, 200, 400})
     for (std::size_t k = 1; k <= 5; ++k) {
       const std::vector<Axis> ka = copies(a->axes.front(), k), kb = copies(b->axes.front(), k);
-      std::vector<double> td, ta, tt, te;
+      std::vector<double> td, ta, tt, te, tw, twe;
+      // the "warping" step of an alignment's timings: the search of the start points alone
+      auto warping = [](const SAC::Axis_alignment& x) {
+        for (const auto& st : x.timings)
+          if (st.first == "warping")
+            return st.second;
+        return 0.0;
+      };
       for (int r = 0; r < runs; ++r) {
         CGAL::Real_timer t;
         t.start();
@@ -219,6 +226,8 @@ int main(int argc, char** argv)
         ta.push_back(t2 - t1);
         tt.push_back(t2);
         te.push_back(t3 - t2);
+        tw.push_back(warping(al));
+        twe.push_back(warping(every));
         if (al.sample_pairs.empty())
           std::cerr << "warning: empty alignment\n";
         if (every.cost != al.cost || every.start != al.start)
@@ -226,7 +235,8 @@ int main(int argc, char** argv)
       }
       std::cout << "| " << k << " | " << n << " | " << std::setprecision(4) << median(td) << " | " << median(ta)
                 << " | " << median(tt) << " | " << median(te) << " | " << std::setprecision(2)
-                << median(te) / median(ta) << " |\n";
+                << median(te) / median(ta) << " | " << std::setprecision(4) << median(tw) << " | " << median(twe)
+                << " | " << std::setprecision(2) << median(twe) / median(tw) << " |\n";
     }
   return 0;
 }

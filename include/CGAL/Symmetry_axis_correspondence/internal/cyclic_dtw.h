@@ -99,6 +99,28 @@ inline void dtw_lane_block(const Doubled_costs& c, std::size_t s0, double gap_co
     result[k] = prev[nb * L + k];
 }
 
+// One cell of the recurrence, in the lane kernel's order of operations (so that the values are
+// bit-identical): diagonal, up and left neighbours, the cost g of the cell.
+inline float dtw_cell(float diag, float up, float left, float g, float gap)
+{
+  const float m = g < gap ? g : gap;
+  const float a = diag + g;
+  const float b = (up < left ? up : left) + m;
+  return a < b ? a : b;
+}
+
+// The step back from a cell of value `here` on an optimal path: 0 diagonal, 1 up, 2 left
+// (diagonal first, then up, then left).
+inline int dtw_back_step(float here, float diag, float up, float left, float g, float gap)
+{
+  const float m = g < gap ? g : gap;
+  if (diag + g == here)
+    return 0;
+  if (up <= left && up + m == here)
+    return 1;
+  return 2;
+}
+
 // One step of an optimal alignment path: (i, j) 0-based positions in A and in the rotated B,
 // and whether the step pairs them (true) or leaves one of them unmatched (a gap).
 struct Dtw_step
@@ -119,14 +141,9 @@ inline double dtw_traceback(const Doubled_costs& c, std::size_t s, double gap_co
     d[j] = float(j) * gap;
   for (std::size_t i = 1; i <= na; ++i) {
     d[i * w] = float(i) * gap;
-    for (std::size_t j = 1; j <= nb; ++j) {
-      const float gk = c.at(i - 1, j - 1, s);
-      const float m = gk < gap ? gk : gap;
-      const float a = d[(i - 1) * w + j - 1] + gk;
-      const float up = d[(i - 1) * w + j], left = d[i * w + j - 1];
-      const float b = (up < left ? up : left) + m;
-      d[i * w + j] = a < b ? a : b;
-    }
+    for (std::size_t j = 1; j <= nb; ++j)
+      d[i * w + j] =
+        dtw_cell(d[(i - 1) * w + j - 1], d[(i - 1) * w + j], d[i * w + j - 1], c.at(i - 1, j - 1, s), gap);
   }
   path.clear();
   std::size_t i = na, j = nb;
@@ -140,20 +157,14 @@ inline double dtw_traceback(const Doubled_costs& c, std::size_t s, double gap_co
       continue;
     }
     const float gk = c.at(i - 1, j - 1, s);
-    const float m = gk < gap ? gk : gap;
-    const float here = d[i * w + j];
-    const float up = d[(i - 1) * w + j], left = d[i * w + j - 1];
-    if (d[(i - 1) * w + j - 1] + gk == here) {
-      path.push_back({i - 1, j - 1, true});
+    const int step =
+      dtw_back_step(d[i * w + j], d[(i - 1) * w + j - 1], d[(i - 1) * w + j], d[i * w + j - 1], gk, gap);
+    // a gap step: a_i paired again with b_j (a one-to-many run), or left out
+    path.push_back({i - 1, j - 1, step == 0 || gk <= gap});
+    if (step != 2)
       --i;
+    if (step != 1)
       --j;
-    } else if (up <= left && up + m == here) {
-      path.push_back({i - 1, j - 1, gk <= gap}); // a_i paired again with b_j, or left out
-      --i;
-    } else {
-      path.push_back({i - 1, j - 1, gk <= gap});
-      --j;
-    }
   }
   std::reverse(path.begin(), path.end());
   return d[na * w + nb];
@@ -175,10 +186,7 @@ inline float dtw_restricted(const Doubled_costs& c, std::size_t s, float gap, co
   table.resize((na + 1) * w);
   // row i, relative column j (-1 .. nb) is table[i * w + j + 1]
   auto row = [&](std::size_t i) { return table.data() + i * w + 1; };
-  std::vector<std::size_t>& first = path_lo; // reused as scratch before the traceback
-  std::vector<std::size_t>& last = path_hi;
-  first.resize(na + 1);
-  last.resize(na + 1);
+  std::vector<std::size_t> first(na + 1), last(na + 1);
   for (std::size_t i = 0; i <= na; ++i) {
     first[i] = (std::max)(lo[i], s) - s;
     last[i] = (std::min)(hi[i], s + nb) - s;
@@ -208,22 +216,16 @@ inline float dtw_restricted(const Doubled_costs& c, std::size_t s, float gap, co
       r[0] = float(i) * gap;
       j = 1;
     }
-    for (; j <= last[i]; ++j) {
-      const float gk = g[j - 1];
-      const float m = gk < gap ? gk : gap;
-      const float a = p[j - 1] + gk;
-      const float up = p[j], left = r[j - 1];
-      const float b = (up < left ? up : left) + m;
-      r[j] = a < b ? a : b;
-    }
+    for (; j <= last[i]; ++j)
+      r[j] = dtw_cell(p[j - 1], p[j], r[j - 1], g[j - 1], gap);
     fence(i);
   }
-  const float total = row(na)[nb];
-  std::vector<std::size_t> plo(na + 1, s + nb), phi(na + 1, s);
+  path_lo.assign(na + 1, s + nb);
+  path_hi.assign(na + 1, s);
   std::size_t i = na, j = nb;
   auto visit = [&]() {
-    plo[i] = (std::min)(plo[i], s + j);
-    phi[i] = (std::max)(phi[i], s + j);
+    path_lo[i] = (std::min)(path_lo[i], s + j);
+    path_hi[i] = (std::max)(path_hi[i], s + j);
   };
   visit();
   while (i > 0 || j > 0) {
@@ -232,24 +234,16 @@ inline float dtw_restricted(const Doubled_costs& c, std::size_t s, float gap, co
     } else if (j == 0) {
       --i;
     } else {
-      const float gk = c.at(i - 1, j - 1, s);
-      const float m = gk < gap ? gk : gap;
-      const float here = row(i)[j];
-      const float up = row(i - 1)[j], left = row(i)[j - 1];
-      if (row(i - 1)[j - 1] + gk == here) {
+      const int step = dtw_back_step(row(i)[j], row(i - 1)[j - 1], row(i - 1)[j], row(i)[j - 1],
+                                     c.at(i - 1, j - 1, s), gap);
+      if (step != 2)
         --i;
+      if (step != 1)
         --j;
-      } else if (up <= left && up + m == here) {
-        --i;
-      } else {
-        --j;
-      }
     }
     visit();
   }
-  path_lo.swap(plo);
-  path_hi.swap(phi);
-  return total;
+  return row(na)[nb];
 }
 
 // D(na, nb) of every rotation of B, by the divide and conquer of Maes (1990): optimal paths of
