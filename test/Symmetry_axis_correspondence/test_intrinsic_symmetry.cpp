@@ -410,19 +410,21 @@ TEST(IntrinsicSymmetryRealData, MirrorGroundTruth)
         << (seconds.empty() ? 0.0 : seconds.back()) << " s\n";
   std::cout << table.str();
   ASSERT_GT(all.meshes, 0u) << "no benchmark mesh found under " << dir.string();
-  // Measured (2026-12-21, 50 meshes): correspondences 0.912, meshes 0.88, on-axis 0.88 (0.900,
-  // 0.86 and 0.82 with the mirror feature pairs taken among all the conformal analysis'
-  // features rather than those dominating 0.13 sqrt(area); on-axis 0.68 with the flood of
-  // d(v, r(v)) in place of the antisymmetric eigenfunction). The issue's targets (the paper's
-  // 91% and 83%, on-axis features on 90% of meshes) are printed; the assertions guard the
-  // measured level: the failures are wrong maps ranked first (SHREC'07 4, 8, 14), none of
-  // positive QAxis (SCAPE mesh004), and maps off at one on-axis feature (wolf2's snout tip,
-  // sent at least 0.10 sqrt(area) away; SHREC'07 19's crotch, 0.46).
+  // Measured (2026-12-22, 50 meshes): correspondences 0.923, meshes 0.88, on-axis 0.92 (0.912,
+  // 0.88 and 0.88 with the axes ordered by mean confidence rather than QAxis: SHREC'07 4 and 14
+  // had a wrong map first; 0.900, 0.86 and 0.82 with the mirror feature pairs taken among all
+  // the conformal analysis' features rather than those dominating 0.13 sqrt(area); on-axis 0.68
+  // with the flood of d(v, r(v)) in place of the antisymmetric eigenfunction). The assertions
+  // are the issue's targets (the paper's 91% and 83%, on-axis features on 90% of meshes; the
+  // mesh rate at the measured level less one mesh). The failures: wrong maps ranked first
+  // (mesh003, david1, SHREC'07 4, 8, 14 for the pairs; SHREC'07 8 for the on-axis features),
+  // none of positive QAxis (SCAPE mesh004), and maps off at one on-axis feature (wolf2's snout
+  // tip, sent at least 0.10 sqrt(area) away; SHREC'07 19's crotch, 0.46).
   std::cout << "issue 5 targets: correspondences >= 0.91 (" << (corr >= 0.91 ? "met" : "not met")
             << "), meshes >= 0.83 (" << (mesh_rate >= 0.83 ? "met" : "not met") << "), on-axis >= 0.90 ("
             << (axis_rate >= 0.90 ? "met" : "not met") << ")\n";
-  EXPECT_GE(corr, 0.90);
+  EXPECT_GE(corr, 0.91);
   EXPECT_GE(mesh_rate, 0.86);
-  EXPECT_GE(axis_rate, 0.86);
+  EXPECT_GE(axis_rate, 0.90);
 }
 
