@@ -138,9 +138,11 @@ TEST(IntrinsicSymmetry, BentMirrorShape)
   ASSERT_EQ(best.input_map.size(), num_vertices(shape.mesh));
   EXPECT_GE(best.loop.size(), 3u);
   EXPECT_GT(best.quality, 0.0);
-  for (const Axis& a : axes) {
-    EXPECT_GE(a.quality, 0.0); // negative QAxis is dropped
-    EXPECT_EQ(a.kind, SAC::Symmetry_kind::intrinsic);
+  for (std::size_t k = 0; k < axes.size(); ++k) {
+    EXPECT_GE(axes[k].quality, 0.0); // negative QAxis is dropped
+    EXPECT_EQ(axes[k].kind, SAC::Symmetry_kind::intrinsic);
+    if (k > 0)
+      EXPECT_GE(axes[k - 1].quality, axes[k].quality) << "the axes come by decreasing QAxis";
   }
   const std::vector<double> e = map_errors(shape.mesh, best.input_map, shape.mirror, 50);
   std::vector<double> sorted = e;
@@ -366,6 +368,8 @@ TEST(IntrinsicSymmetryRealData, MirrorGroundTruth)
       table.str("");
       continue;
     }
+    for (std::size_t k = 1; k < axes.size(); ++k)
+      EXPECT_GE(axes[k - 1].quality, axes[k].quality) << "the axes come by decreasing QAxis";
     const Axis& best = axes.front();
     const SAC::internal::Symmetry_evaluation e =
       SAC::internal::evaluate_symmetry(work, surface.solver(), best.input_map, best.loop, gt);
