@@ -18,6 +18,9 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace symaxis {
 
@@ -148,6 +151,13 @@ inline int run_eval(const std::vector<std::string>& argv_in)
     gt = SAC::evenly_chosen_pairs(gt, 400);
   else if (pairs_option == "400-truncated")
     gt = SAC::evenly_chosen_pairs(gt, 400, SAC::Index_rounding::truncated);
+  // the evaluated pairs in input vertex ids, for errors.csv (to_mesh_vertices() drops the pairs
+  // whose points no face uses, in order)
+  std::vector<std::pair<std::size_t, std::size_t>> evaluated_pairs;
+  for (const SAC::Ground_truth_pair& p : gt.pairs)
+    if (sr.input_vertex_to_mesh_vertex.at(p.source) != SAC::Input_report::no_vertex &&
+        tr.input_vertex_to_mesh_vertex.at(p.target) != SAC::Input_report::no_vertex)
+      evaluated_pairs.emplace_back(p.source, p.target);
   std::size_t dropped = 0;
   gt = SAC::to_mesh_vertices(gt, sr.input_vertex_to_mesh_vertex, tr.input_vertex_to_mesh_vertex, &dropped);
 
@@ -212,8 +222,20 @@ inline int run_eval(const std::vector<std::string>& argv_in)
       std::ofstream csv((dir / "curve_flip_tolerant.csv").string());
       SAC::write_error_curve_csv(csv, flip_summary);
     }
+    {
+      if (evaluated_pairs.size() != errors.errors.size())
+        throw std::logic_error("symaxis eval: the evaluated pairs and their errors differ in number");
+      std::ofstream csv((dir / "errors.csv").string());
+      csv << "source,target,error" << (flip ? ",flip_tolerant_error" : "") << "\n" << std::setprecision(9);
+      for (std::size_t k = 0; k < evaluated_pairs.size(); ++k) {
+        csv << evaluated_pairs[k].first << "," << evaluated_pairs[k].second << "," << errors.errors[k];
+        if (flip)
+          csv << "," << errors.flip_tolerant_errors[k];
+        csv << "\n";
+      }
+    }
     std::cout << "wrote " << (dir / "eval.json").string() << ", curve.csv"
-              << (flip ? ", curve_flip_tolerant.csv" : "") << "\n";
+              << (flip ? ", curve_flip_tolerant.csv" : "") << ", errors.csv\n";
   }
   return exit_ok;
 }
