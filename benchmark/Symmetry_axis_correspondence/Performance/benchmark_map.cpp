@@ -4,7 +4,9 @@
 //   Pair 1: SCAPE mesh000 -> mesh001, from scratch (both analyses, at once, then alignment and
 //   extrapolation).
 //   Pair 2: mesh000 -> mesh002, from scratch, and with mesh000's analysis reused from pair 1
-//   (only mesh002 is analysed): the ratio is what the reuse saves.
+//   (only mesh002 is analysed): the ratio is what the reuse saves. Its parts are printed too:
+//   mesh002's analysis alone and the pairwise stages; the from-scratch run overlaps the two
+//   analyses, so the reuse saves at most what the overlap of mesh000's analysis costs.
 //   DIR defaults to $SYMAXIS_DATA_DIR, else the folder configured in CMake. Each figure is the
 //   median of R runs (default 5); the per-stage times are those of the median run of pair 1.
 //   Peak memory is the process's (ru_maxrss) at the end.
@@ -71,7 +73,7 @@ int main(int argc, char** argv)
   SAC::read_input((scape / "mesh001.off").string(), m1);
   SAC::read_input((scape / "mesh002.off").string(), m2);
 
-  std::vector<double> first, second, second_fresh, analysis;
+  std::vector<double> first, second, second_fresh, analysis, second_analysis;
   std::vector<std::vector<std::pair<std::string, double>>> stages;
   for (int r = 0; r < runs; ++r) {
     CGAL::Real_timer t;
@@ -92,6 +94,7 @@ int main(int argc, char** argv)
     stages.push_back(s);
     t.reset();
     const SAC::Surface_analysis<Mesh> a2(m2);
+    second_analysis.push_back(t.time());
     const SAC::Surface_correspondence<Mesh> c2 = SAC::find_surface_correspondence(a0, a2);
     second.push_back(t.time());
     t.reset();
@@ -102,6 +105,9 @@ int main(int argc, char** argv)
   for (std::size_t k = 0; k < order.size(); ++k)
     order[k] = k;
   std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return first[x] < first[y]; });
+  std::vector<double> pairwise(second.size());
+  for (std::size_t k = 0; k < second.size(); ++k)
+    pairwise[k] = second[k] - second_analysis[k];
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
   std::cout << std::fixed << std::setprecision(2) << "symmetry-axis method, SCAPE, median of " << runs << " runs"
@@ -110,8 +116,10 @@ int main(int argc, char** argv)
             << " s)\n"
             << "  mesh000 -> mesh002 from scratch: " << median(second_fresh)
             << " s; with mesh000's analysis reused: " << median(second) << " s (" << std::setprecision(0)
-            << 100.0 * (1.0 - median(second) / median(second_fresh)) << "% faster)\n"
-            << "  peak memory " << double(ru.ru_maxrss) / 1024.0 << " MB\n  stages of the median run:";
+            << 100.0 * (1.0 - median(second) / median(second_fresh)) << "% faster; " << std::setprecision(2)
+            << "mesh002's analysis alone " << median(second_analysis) << " s, the pairwise stages "
+            << median(pairwise) << " s)\n"
+            << std::setprecision(0) << "  peak memory " << double(ru.ru_maxrss) / 1024.0 << " MB\n  stages of the median run:";
   std::cout << std::setprecision(3);
   for (const auto& x : stages[order[order.size() / 2]])
     std::cout << "\n    " << x.first << " " << x.second;
