@@ -171,12 +171,15 @@ TEST(EvaluationGroundTruth, ReadersAndTheirErrors)
   // file ids -> mesh ids: a pair on a point no face uses is dropped
   const std::size_t none = SAC::Input_report::no_vertex;
   std::size_t dropped = 0;
+  std::vector<std::size_t> kept{7};
   const SAC::Ground_truth m =
-    SAC::to_mesh_vertices(SAC::identity_ground_truth(3), {0, none, 1}, {2, 1, 0}, &dropped);
+    SAC::to_mesh_vertices(SAC::identity_ground_truth(3), {0, none, 1}, {2, 1, 0}, &dropped, &kept);
   EXPECT_EQ(dropped, 1u);
   ASSERT_EQ(m.size(), 2u);
   EXPECT_EQ(m.pairs[1].source, 1u);
   EXPECT_EQ(m.pairs[1].target, 0u);
+  // the pairs kept are the first and the third of the input
+  EXPECT_EQ(kept, (std::vector<std::size_t>{0, 2}));
 }
 
 TEST(EvaluationGroundTruth, SummaryAndCurve)

@@ -18,8 +18,6 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
-#include <stdexcept>
-#include <utility>
 #include <vector>
 
 namespace symaxis {
@@ -151,15 +149,12 @@ inline int run_eval(const std::vector<std::string>& argv_in)
     gt = SAC::evenly_chosen_pairs(gt, 400);
   else if (pairs_option == "400-truncated")
     gt = SAC::evenly_chosen_pairs(gt, 400, SAC::Index_rounding::truncated);
-  // the evaluated pairs in input vertex ids, for errors.csv (to_mesh_vertices() drops the pairs
-  // whose points no face uses, in order)
-  std::vector<std::pair<std::size_t, std::size_t>> evaluated_pairs;
-  for (const SAC::Ground_truth_pair& p : gt.pairs)
-    if (sr.input_vertex_to_mesh_vertex.at(p.source) != SAC::Input_report::no_vertex &&
-        tr.input_vertex_to_mesh_vertex.at(p.target) != SAC::Input_report::no_vertex)
-      evaluated_pairs.emplace_back(p.source, p.target);
+  // the chosen pairs in file vertex ids, and which of them are evaluated, for errors.csv
+  const SAC::Ground_truth chosen = gt;
+  std::vector<std::size_t> kept;
   std::size_t dropped = 0;
-  gt = SAC::to_mesh_vertices(gt, sr.input_vertex_to_mesh_vertex, tr.input_vertex_to_mesh_vertex, &dropped);
+  gt = SAC::to_mesh_vertices(chosen, sr.input_vertex_to_mesh_vertex, tr.input_vertex_to_mesh_vertex, &dropped,
+                             &kept);
 
   const SAC::Surface_map<Mesh> map = read_map_file(map_file, source, target, sr, tr);
   const double read_seconds = timer.time();
@@ -223,12 +218,11 @@ inline int run_eval(const std::vector<std::string>& argv_in)
       SAC::write_error_curve_csv(csv, flip_summary);
     }
     {
-      if (evaluated_pairs.size() != errors.errors.size())
-        throw std::logic_error("symaxis eval: the evaluated pairs and their errors differ in number");
       std::ofstream csv((dir / "errors.csv").string());
       csv << "source,target,error" << (flip ? ",flip_tolerant_error" : "") << "\n" << std::setprecision(9);
-      for (std::size_t k = 0; k < evaluated_pairs.size(); ++k) {
-        csv << evaluated_pairs[k].first << "," << evaluated_pairs[k].second << "," << errors.errors[k];
+      for (std::size_t k = 0; k < kept.size(); ++k) {
+        const SAC::Ground_truth_pair& p = chosen.pairs[kept[k]];
+        csv << p.source << "," << p.target << "," << errors.errors[k];
         if (flip)
           csv << "," << errors.flip_tolerant_errors[k];
         csv << "\n";

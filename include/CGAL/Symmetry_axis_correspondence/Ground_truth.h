@@ -337,18 +337,22 @@ inline Ground_truth evenly_chosen_pairs(const Ground_truth& gt, std::size_t m = 
 /// \param dropped if not null, receives the number of pairs dropped because their source or
 ///        target point is used by no face (`Input_report::no_vertex`); an unused mirror point
 ///        makes the mirror unknown
+/// \param kept if not null, receives for each pair of the result its index in `gt`
 /// \pre every index of `gt` is below the size of the corresponding vector
 /// \returns the pairs on the mesh vertices
 inline Ground_truth to_mesh_vertices(const Ground_truth& gt,
                                      const std::vector<std::size_t>& source_input_to_mesh,
                                      const std::vector<std::size_t>& target_input_to_mesh,
-                                     std::size_t* dropped = nullptr)
+                                     std::size_t* dropped = nullptr, std::vector<std::size_t>* kept = nullptr)
 {
+  if (kept != nullptr)
+    kept->clear();
   const std::size_t none = std::numeric_limits<std::size_t>::max(); // == Input_report::no_vertex
   Ground_truth out;
   out.description = gt.description;
   std::size_t lost = 0;
-  for (const Ground_truth_pair& p : gt.pairs) {
+  for (std::size_t k = 0; k < gt.pairs.size(); ++k) {
+    const Ground_truth_pair& p = gt.pairs[k];
     Ground_truth_pair q;
     q.source = source_input_to_mesh.at(p.source);
     q.target = target_input_to_mesh.at(p.target);
@@ -359,6 +363,8 @@ inline Ground_truth to_mesh_vertices(const Ground_truth& gt,
     q.mirror = p.mirror == Ground_truth_pair::no_vertex ? Ground_truth_pair::no_vertex
                                                        : target_input_to_mesh.at(p.mirror);
     out.pairs.push_back(q);
+    if (kept != nullptr)
+      kept->push_back(k);
   }
   if (dropped != nullptr)
     *dropped = lost;

@@ -283,8 +283,9 @@ inline void dtw_all_rotations(const Doubled_costs& c, double gap_cost, std::vect
       continue;
     const std::size_t m = (g.l + g.r) / 2;
     totals[m] = double(dtw_restricted(c, m, gap, g.l_lo, g.r_hi, table, plo, phi));
-    stack.push_back({m, g.r, plo, std::move(g.r_hi)});
-    stack.push_back({g.l, m, std::move(g.l_lo), phi});
+    // dtw_restricted() assigns plo and phi afresh: they can be moved out
+    stack.push_back({m, g.r, std::move(plo), std::move(g.r_hi)});
+    stack.push_back({g.l, m, std::move(g.l_lo), std::move(phi)});
   }
 }
 
