@@ -104,8 +104,15 @@ void carry_pairs_to_input(const Work_mesh<TriangleMesh>& w1, const Work_mesh<Tri
 /// B and every start point on B, the dynamic time warping of Eq. 5 of the paper computes the
 /// edit distance D between the descriptor strings (substitution cost: the L2 distance of the
 /// descriptors; gap cost `gap_cost`; a one-to-many stretch costs the smaller of the two per
-/// extra sample). The alignment of largest Q = QAxis(A) QAxis(B) / (D + 1e-9) is kept (ties: the
-/// first in the order axis of mesh 1, axis of mesh 2, forwards before backwards, smaller start).
+/// extra sample). The alignment of largest Q = (QAxis(A) QAxis(B))^a / (D + 1e-9) is kept (ties:
+/// the first in the order axis of mesh 1, axis of mesh 2, forwards before backwards, smaller
+/// start), with a = `axis_quality_exponent`, 1/2 by default: the geometric mean of the two QAxis
+/// over D. The paper's Q (a = 1) weighs the axes' QAxis as much as the alignment's evidence, and
+/// an intrinsic self-map gone wrong can have a long zero set of large QAxis: on SCAPE mesh003
+/// (the first axis 1.54, a wrong map; the right one 0.88) it picks the wrong axis against each of
+/// the three SCAPE meshes tried (0.53 sqrt(area) from the true partners against 0.04 for the right axis);
+/// a = 1/2 and 1/4 pick the right one and change no other choice among 41 benchmark pairs, a = 0
+/// (the cost alone) picks wrong axes on cat1 and cat2.
 /// By default (`Cyclic_alignment::divide_and_conquer`) the costs of all start points of a pair
 /// of axes come from Maes' divide and conquer in O(N^2 log N) time, in parallel over pairs and
 /// directions; `Cyclic_alignment::every_start` warps every start point, sixteen at a time by a
@@ -123,6 +130,11 @@ void carry_pairs_to_input(const Work_mesh<TriangleMesh>& w1, const Work_mesh<Tri
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{gap_cost}
 ///     \cgalParamDescription{the cost of an unmatched sample}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.5}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{axis_quality_exponent}
+///     \cgalParamDescription{the exponent a of the product of the two QAxis in Q (1: the paper's Q)}
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{0.5}
 ///   \cgalParamNEnd
@@ -145,7 +157,10 @@ Axis_alignment align_symmetry_axes(const Axis_descriptors<Point>& d1, const Axis
   const double gap = choose_parameter(get_parameter(np, internal_np::gap_cost), 0.5);
   const Cyclic_alignment algorithm =
     choose_parameter(get_parameter(np, internal_np::cyclic_alignment), Cyclic_alignment::divide_and_conquer);
+  const double quality_exponent = choose_parameter(get_parameter(np, internal_np::axis_quality_exponent), 0.5);
   const double epsilon = 1e-9;
+  if (!(quality_exponent >= 0.0) || !std::isfinite(quality_exponent))
+    throw std::invalid_argument("align_symmetry_axes: axis_quality_exponent must be finite and non-negative");
   if (d1.axes.empty() || d2.axes.empty())
     throw std::invalid_argument("align_symmetry_axes: a mesh has no axis");
 
@@ -219,7 +234,8 @@ Axis_alignment align_symmetry_axes(const Axis_descriptors<Point>& d1, const Axis
       if (totals[q][s] < totals[q][s_best])
         s_best = s;
     const double cost = totals[q][s_best];
-    const double score = d1.axes[jobs[q].a1].quality * d2.axes[jobs[q].a2].quality / (cost + epsilon);
+    const double score =
+      std::pow(d1.axes[jobs[q].a1].quality * d2.axes[jobs[q].a2].quality, quality_exponent) / (cost + epsilon);
     result.candidates.push_back({jobs[q].a1, jobs[q].a2, jobs[q].reversed,
                                  internal::rotated_index(0, s_best, jobs[q].reversed, costs[q].nb),
                                  cost, score});
@@ -304,6 +320,11 @@ Axis_alignment align_symmetry_axes(const Axis_descriptors<Point>& d1, const Axis
 ///     \cgalParamDescription{see `compute_axis_descriptors()`}
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{1}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{axis_quality_exponent}
+///     \cgalParamDescription{see `align_symmetry_axes()` on descriptors}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.5}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{gap_cost}
 ///     \cgalParamDescription{the cost of an unmatched sample}

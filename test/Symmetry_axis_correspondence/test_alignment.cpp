@@ -283,6 +283,41 @@ TEST(AlignmentDtw, ChoosesTheBestPairOfAxesAndIsThreadIndependent)
     SAC::align_symmetry_axes(d1, d2, SAC::parameters::cyclic_alignment(SAC::Cyclic_alignment::every_start)), one);
 }
 
+// Q = (QAxis QAxis)^a / (D + eps): a second-mesh axis of large QAxis and a poor match against
+// one of QAxis 1 and a close match. Its QAxis q is set between the cost ratio r = D0/D1 and r^2,
+// so that the paper's a = 1 prefers it and the default a = 1/2 prefers the close match.
+TEST(AlignmentDtw, QualityExponentWeighsTheAxesAgainstTheCost)
+{
+  std::mt19937 gen(5);
+  const std::size_t n = 80;
+  Descriptors d1, d2;
+  d1.axes.push_back(random_axis(n, gen));
+  std::vector<std::size_t> origin(n);
+  for (std::size_t j = 0; j < n; ++j)
+    origin[j] = (j + 11) % n;
+  d2.axes.push_back(remapped(d1.axes[0], origin, 0.6, gen)); // the poor match
+  d2.axes.push_back(remapped(d1.axes[0], origin, 0.1, gen)); // the close match
+  const SAC::Axis_alignment costs = SAC::align_symmetry_axes(d1, d2);
+  double c0 = 1e300, c1 = 1e300;
+  for (const auto& c : costs.candidates)
+    (c.axis_2 == 0 ? c0 : c1) = std::min(c.axis_2 == 0 ? c0 : c1, c.cost);
+  ASSERT_GT(c0, 1.2 * c1) << "the noisier copy must cost more";
+  const double r = c0 / c1;
+  d2.axes[0].quality = std::pow(r, 1.5);
+  const SAC::Axis_alignment paper = SAC::align_symmetry_axes(d1, d2, SAC::parameters::axis_quality_exponent(1.0));
+  const SAC::Axis_alignment mean = SAC::align_symmetry_axes(d1, d2);
+  const SAC::Axis_alignment half = SAC::align_symmetry_axes(d1, d2, SAC::parameters::axis_quality_exponent(0.5));
+  EXPECT_EQ(paper.axis_2, 0u);
+  EXPECT_EQ(mean.axis_2, 1u);
+  EXPECT_EQ(half.axis_2, 1u);
+  EXPECT_EQ(mean.start, n - 11); // B's sample j is A's j + 11: A's 0 is B's n - 11
+  EXPECT_NEAR(paper.score, d2.axes[0].quality / (paper.cost + 1e-9), 1e-12 * paper.score);
+  EXPECT_NEAR(mean.score, 1.0 / (mean.cost + 1e-9), 1e-12 * mean.score);
+  // the cost alone (a = 0) also takes the close match; a negative exponent is refused
+  EXPECT_EQ(SAC::align_symmetry_axes(d1, d2, SAC::parameters::axis_quality_exponent(0.0)).axis_2, 1u);
+  EXPECT_THROW(SAC::align_symmetry_axes(d1, d2, SAC::parameters::axis_quality_exponent(-1.0)), std::invalid_argument);
+}
+
 TEST(AlignmentDescriptors, EquatorOfASphere)
 {
   // the equator of a sphere as an axis (a polyline near the surface; its loop is left to the
@@ -520,6 +555,7 @@ struct Real_pair
   std::string a, b;      // mesh files under the data folder
   std::string features;  // .pid
   std::string symmetry;  // .sym.info
+  bool held_out = false; // not one of the issue's pairs: counted, not asserted one by one
 };
 
 } // namespace
@@ -538,9 +574,24 @@ TEST(AlignmentRealData, OnAxisGroundTruthFeatures)
                                                                {"horse", "0", "5"}, {"wolf", "0", "1"}, {"centaur", "0", "1"}})
     pairs.push_back({t + "Meshes/" + c[0] + c[1] + ".off", t + "Meshes/" + c[0] + c[2] + ".off",
                      t + "Corrs/" + c[0] + ".pid", t + "Corrs/" + c[0] + ".sym.info"});
+  // Held-out pairs, not used to choose any setting: other sources for SCAPE, the other TOSCA
+  // classes and pairs, and some of the issue's pairs the other way round. A setting tuned on the
+  // issue's 14 pairs alone can win one of them and lose elsewhere (a surface-curvature scale in
+  // units of sqrt(area): 9 of the 14, but 8 of these 27 against 10; benchmark/README.md).
+  for (const std::string& src : {std::string("1"), std::string("5")})
+    for (int k = 0; k <= 9; ++k)
+      if (k != 4 && std::to_string(k) != src)
+        pairs.push_back({"klf11/SCAPE/Meshes/mesh00" + src + ".off", "klf11/SCAPE/Meshes/mesh00" + std::to_string(k) + ".off",
+                         "klf11/SCAPE/Corrs/1.pid", "klf11/SCAPE/Corrs/1.sym.info", true});
+  for (const auto& c : std::vector<std::array<std::string, 3>>{
+         {"cat", "1", "2"}, {"cat", "2", "1"}, {"david", "0", "1"}, {"gorilla", "1", "5"}, {"michael", "0", "1"},
+         {"victoria", "0", "1"}, {"wolf", "0", "2"}, {"wolf", "1", "2"}, {"horse", "5", "0"}, {"centaur", "1", "0"},
+         {"dog", "1", "0"}})
+    pairs.push_back({t + "Meshes/" + c[0] + c[1] + ".off", t + "Meshes/" + c[0] + c[2] + ".off",
+                     t + "Corrs/" + c[0] + ".pid", t + "Corrs/" + c[0] + ".sym.info", true});
 
   std::map<std::string, std::unique_ptr<Prepared>> cache;
-  std::size_t evaluated = 0, not_evaluated = 0;
+  std::size_t evaluated = 0, not_evaluated = 0, held_out = 0, held_out_passed = 0;
   auto get = [&](const std::string& f) -> Prepared& {
     auto it = cache.find(f);
     if (it == cache.end())
@@ -572,7 +623,7 @@ TEST(AlignmentRealData, OnAxisGroundTruthFeatures)
       ++not_evaluated;
       continue;
     }
-    ++evaluated;
+    evaluated += !rp.held_out;
     CGAL::Real_timer timer;
     timer.start();
     const SAC::Axis_alignment al = SAC::align_symmetry_axes(A.descriptors, B.descriptors);
@@ -665,19 +716,23 @@ TEST(AlignmentRealData, OnAxisGroundTruthFeatures)
         }
     // Pairs still above the 0.05 floor (issues 5 and 6 stay open for them), measured 2026-12-18
     // with the intrinsic axes as the zero sets of antisymmetric eigenfunctions. All but
-    // dog0->dog1 have intrinsic axes on their second mesh. mesh003's first map is wrong (18 of
-    // its 28 mirror pairs right); its zero set is a long loop of QAxis 1.54 that wins over the
-    // right map's (0.88); the flood of d(v, r(v)) used to close a shorter loop on it (0.075 then,
-    // while mesh006, mesh007, cat1 and centaur1 were at 0.28, 0.77, 0.22 and 0.62 backwards).
-    // dog0->dog1 misses by one feature. cat0->cat2 went from 0.361 to 0.348 on 2026-12-21, when
-    // the self-triplets took their mirror pairs among the features dominating 0.13 sqrt(area).
+    // dog0->dog1 have intrinsic axes on their second mesh. dog0->dog1 misses by one feature
+    // (the middle of the belly). cat0->cat2 went from 0.361 to 0.348 on 2026-12-21, when the
+    // self-triplets took their mirror pairs among the features dominating 0.13 sqrt(area); cat2's
+    // and centaur1's axes cut across the base of the tail. mesh000->mesh003 left the list on
+    // 2026-12-22 (0.534 -> 0.038): mesh003's first map is wrong, with a long zero set of QAxis
+    // 1.54 against the right map's 0.88, and the score's geometric mean of the two QAxis no
+    // longer lets it outweigh the alignment cost (156 against 100).
     // Their measured errors are regression ceilings; every
     // other pair must meet the floor, and all must run forwards.
     static const std::map<std::string, double> known_shortfalls = {
-      {"mesh000->mesh003", 0.534}, {"mesh000->mesh006", 0.053}, {"mesh000->mesh007", 0.130},
-      {"cat0->cat2", 0.348},       {"dog0->dog1", 0.068},       {"centaur0->centaur1", 0.147}};
+      {"mesh000->mesh006", 0.053}, {"mesh000->mesh007", 0.130}, {"cat0->cat2", 0.348},
+      {"dog0->dog1", 0.068},       {"centaur0->centaur1", 0.147}};
     const auto known = known_shortfalls.find(name);
-    if (known == known_shortfalls.end()) {
+    if (rp.held_out) {
+      ++held_out;
+      held_out_passed += worst <= 0.05 && winding == 1;
+    } else if (known == known_shortfalls.end()) {
       EXPECT_LE(worst, 0.05) << details.str();
       EXPECT_EQ(winding, 1) << "the alignment runs backwards";
     } else {
@@ -692,10 +747,15 @@ TEST(AlignmentRealData, OnAxisGroundTruthFeatures)
           << std::setw(9) << off_axis << std::setw(9) << off_axis_b << std::setw(9) << sum / double(on) << std::setw(9) << worst
           << std::setw(8) << winding << std::setw(8) << std::setprecision(3)
           << A.descriptor_seconds + B.descriptor_seconds << std::setw(8) << align_seconds << std::setprecision(4)
-          << (worst > 0.05 || winding != 1 ? "  FAIL" : "") << "\n"
+          << (worst > 0.05 || winding != 1 ? (rp.held_out ? "  miss (held out)" : "  FAIL") : "") << "\n"
           << details.str();
   }
-  table << evaluated << " pairs evaluated, " << not_evaluated << " without an axis on one side\n";
+  table << evaluated << " of the issue's pairs evaluated, " << not_evaluated << " without an axis on one side; "
+        << held_out_passed << " of the " << held_out << " held-out pairs within 0.05 and forwards\n";
   std::cout << table.str();
   EXPECT_GT(evaluated, 0u);
+  // measured 2026-12-22: 12 of 27 (10 with the paper's Q, which picks mesh003's wrong axis)
+  if (held_out > 0) {
+    EXPECT_GE(held_out_passed, std::min<std::size_t>(held_out, 12)) << "fewer held-out pairs aligned";
+  }
 }

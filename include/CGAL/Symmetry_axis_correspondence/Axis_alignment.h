@@ -46,7 +46,8 @@ struct Axis_alignment
   std::size_t start = 0;
   /// the edit distance D of the alignment (Eq. 4 of the paper)
   double cost = 0;
-  /// its score Q = QAxis_1 QAxis_2 / (D + epsilon), the largest over all candidates
+  /// its score Q = (QAxis_1 QAxis_2)^a / (D + epsilon), the largest over all candidates (a: the
+  /// `axis_quality_exponent` of `align_symmetry_axes()`)
   double score = 0;
   ///@{
   /// the number of samples of the two axes

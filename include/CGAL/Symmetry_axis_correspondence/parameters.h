@@ -104,6 +104,11 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(surface_curvature_weight)
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(gap_cost)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Exponent a of the product of the two axes' QAxis in the alignment score
+/// Q = (QAxis QAxis)^a / (D + epsilon) (default 0.5; 1 is the paper's Q).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(axis_quality_exponent)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// How the axis alignment searches the start points of each cyclic alignment, a
 /// `Cyclic_alignment` (default `Cyclic_alignment::divide_and_conquer`; both give the same
 /// alignment).
