@@ -49,7 +49,7 @@ const Command commands[] = {
   {"eval-symmetry", "MESH SYM_INFO PID_OR_VTS [--map FILE | --kind K] [--vertices N]\n"
                     "                              a reflective self-map against mirror ground truth",
    &symaxis::run_eval_symmetry},
-  {"align", "A B [--out DIR] [--vertices N] [--threshold T] [--samples N] [--gap G]\n"
+  {"align", "A B [--out DIR] [--vertices N] [--threshold T] [--samples N] [--gap G] [--quality-exponent E]\n"
             "                              optimal alignment of the symmetry axes of two surfaces", &symaxis::run_align},
   {"eval", "SOURCE TARGET MAP [--gt-identity | --gt-rows F1 F2 | --gt-map FILE | --gt-pid F1 F2]\n"
            "                              [--sym-info FILE | --sym-map FILE] [--pairs all|400|400-truncated]\n"

@@ -66,17 +66,18 @@ inline int run_align(const std::vector<std::string>& argv)
 {
   namespace SAC = CGAL::Symmetry_axis_correspondence;
   using align_detail::Aligned_input;
-  const Arguments args(argv, {"png"}, {"out", "vertices", "threshold", "samples", "gap", "wrap", "size", "view", "up"});
+  const Arguments args(argv, {"png"}, {"out", "vertices", "threshold", "samples", "gap", "quality-exponent", "wrap", "size", "view", "up"});
   Pictures pictures(args);
   if (args.positional().size() != 2)
-    throw Usage_error("usage: symaxis align A B [--out DIR] [--vertices N] [--threshold T] [--samples N] [--gap G]");
+    throw Usage_error("usage: symaxis align A B [--out DIR] [--vertices N] [--threshold T] [--samples N] [--gap G] "
+                      "[--quality-exponent E]");
   const long target = args.get_integer("vertices", 10000);
   if (target < 4)
     throw Usage_error("--vertices must be at least 4");
   const long n_samples = args.get_integer("samples", 200);
   if (n_samples < 3)
     throw Usage_error("--samples must be at least 3");
-  double threshold = 0.012, gap = 0.5;
+  double threshold = 0.012, gap = 0.5, quality_exponent = 0.5;
   if (args.has("threshold")) {
     threshold = std::atof(args.get("threshold", "").c_str());
     if (!(threshold > 0))
@@ -86,6 +87,13 @@ inline int run_align(const std::vector<std::string>& argv)
     gap = std::atof(args.get("gap", "").c_str());
     if (!(gap > 0))
       throw Usage_error("--gap expects a positive number");
+  }
+  if (args.has("quality-exponent")) {
+    const std::string e = args.get("quality-exponent", "");
+    char* end = nullptr;
+    quality_exponent = std::strtod(e.c_str(), &end);
+    if (e.empty() || *end != '\0' || !(quality_exponent >= 0) || !std::isfinite(quality_exponent))
+      throw Usage_error("--quality-exponent expects a non-negative number (1: the paper's score)");
   }
   Aligned_input a, b;
   a.file = args.positional()[0];
@@ -104,7 +112,9 @@ inline int run_align(const std::vector<std::string>& argv)
 
   const SAC::Axis_alignment al = SAC::align_symmetry_axes(
     *a.work, a.axes, *b.work, b.axes,
-    SAC::parameters::number_of_axis_samples(std::size_t(n_samples), SAC::parameters::gap_cost(gap)));
+    SAC::parameters::number_of_axis_samples(
+      std::size_t(n_samples),
+      SAC::parameters::gap_cost(gap, SAC::parameters::axis_quality_exponent(quality_exponent))));
   timings.insert(timings.end(), al.timings.begin(), al.timings.end());
   CGAL::Real_timer timer;
   timer.start();
@@ -134,7 +144,8 @@ inline int run_align(const std::vector<std::string>& argv)
        << "],\n  \"axes\": [" << a.axes.size() << ", " << b.axes.size() << "],\n  \"axis_a\": " << al.axis_1
        << ",\n  \"axis_b\": " << al.axis_2 << ",\n  \"direction\": " << json_string(al.reversed ? "backwards" : "forwards")
        << ",\n  \"start\": " << al.start << ",\n  \"number_of_axis_samples\": [" << al.number_of_samples_1 << ", "
-       << al.number_of_samples_2 << "],\n  \"gap_cost\": " << json_number(gap) << ",\n  \"cost\": "
+       << al.number_of_samples_2 << "],\n  \"gap_cost\": " << json_number(gap) << ",\n  \"axis_quality_exponent\": "
+       << json_number(quality_exponent) << ",\n  \"cost\": "
        << json_number(al.cost) << ",\n  \"score\": " << json_number(al.score) << ",\n  \"candidates\": [";
     for (std::size_t k = 0; k < al.candidates.size(); ++k) {
       const auto& c = al.candidates[k];

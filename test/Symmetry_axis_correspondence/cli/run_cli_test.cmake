@@ -132,11 +132,14 @@ foreach(f alignment.json alignment.ply)
   endif()
 endforeach()
 file(READ "${WORK_DIR}/octa_align/alignment.json" json)
-if(NOT json MATCHES "\"vertex_pairs\": \\[\\[[0-9]+, [0-9]+\\]" OR NOT json MATCHES "\"direction\": \"(forwards|backwards)\"")
+if(NOT json MATCHES "\"vertex_pairs\": \\[\\[[0-9]+, [0-9]+\\]" OR NOT json MATCHES "\"direction\": \"(forwards|backwards)\""
+   OR NOT json MATCHES "\"axis_quality_exponent\": 0.5")
   message(FATAL_ERROR "alignment.json lacks the alignment fields:\n${json}")
 endif()
 expect(3 "no reflective symmetry on" align "${WORK_DIR}/octa.off" "${WORK_DIR}/tetra.off" --out "${WORK_DIR}/tetra_align" --vertices 2000)
 expect(1 "usage: symaxis align" align "${WORK_DIR}/octa.off")
+expect(1 "--quality-exponent expects a non-negative number" align "${WORK_DIR}/octa.off" "${WORK_DIR}/octa.off"
+       --quality-exponent -1)
 expect(2 "no such file" align "${WORK_DIR}/octa.off" "${WORK_DIR}/missing.off")
 
 # --- symaxis render and --png (issue 9) --------------------------------------------------------
