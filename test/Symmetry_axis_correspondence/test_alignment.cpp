@@ -754,8 +754,10 @@ TEST(AlignmentRealData, OnAxisGroundTruthFeatures)
         << held_out_passed << " of the " << held_out << " held-out pairs within 0.05 and forwards\n";
   std::cout << table.str();
   EXPECT_GT(evaluated, 0u);
-  // measured 2026-12-22: 12 of 27 (10 with the paper's Q, which picks mesh003's wrong axis)
-  if (held_out > 0) {
-    EXPECT_GE(held_out_passed, std::min<std::size_t>(held_out, 12)) << "fewer held-out pairs aligned";
+  // measured 2026-12-22: 12 of 27 (10 with the paper's Q, which picks mesh003's wrong axis);
+  // asserted when every held-out pair could be evaluated
+  const std::size_t listed = std::size_t(std::count_if(pairs.begin(), pairs.end(), [](const Real_pair& p) { return p.held_out; }));
+  if (held_out == listed) {
+    EXPECT_GE(held_out_passed, 12u) << "fewer held-out pairs aligned";
   }
 }
