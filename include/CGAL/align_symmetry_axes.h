@@ -107,7 +107,7 @@ void carry_pairs_to_input(const Work_mesh<TriangleMesh>& w1, const Work_mesh<Tri
 /// extra sample). The alignment of largest Q = (QAxis(A) QAxis(B))^a / (D + 1e-9) is kept (ties:
 /// the first in the order axis of mesh 1, axis of mesh 2, forwards before backwards, smaller
 /// start), with a = `axis_quality_exponent`, 1/2 by default: the geometric mean of the two QAxis
-/// over D. The paper's Q (a = 1) weighs the axes' QAxis as much as the alignment's evidence, and
+/// over D (a product of the QAxis below 0 counts as 0). The paper's Q (a = 1) weighs the axes' QAxis as much as the alignment's evidence, and
 /// an intrinsic self-map gone wrong can have a long zero set of large QAxis: on SCAPE mesh003
 /// (the first axis 1.54, a wrong map; the right one 0.88) it picks the wrong axis against each of
 /// the three SCAPE meshes tried (0.53 sqrt(area) from the true partners against 0.04 for the right axis);
@@ -234,8 +234,9 @@ Axis_alignment align_symmetry_axes(const Axis_descriptors<Point>& d1, const Axis
       if (totals[q][s] < totals[q][s_best])
         s_best = s;
     const double cost = totals[q][s_best];
-    const double score =
-      std::pow(d1.axes[jobs[q].a1].quality * d2.axes[jobs[q].a2].quality, quality_exponent) / (cost + epsilon);
+    // a product below 0 (a caller's own descriptors) counts as 0: no NaN from a fractional power
+    const double qq = (std::max)(0.0, d1.axes[jobs[q].a1].quality * d2.axes[jobs[q].a2].quality);
+    const double score = std::pow(qq, quality_exponent) / (cost + epsilon);
     result.candidates.push_back({jobs[q].a1, jobs[q].a2, jobs[q].reversed,
                                  internal::rotated_index(0, s_best, jobs[q].reversed, costs[q].nb),
                                  cost, score});

@@ -316,6 +316,13 @@ TEST(AlignmentDtw, QualityExponentWeighsTheAxesAgainstTheCost)
   // the cost alone (a = 0) also takes the close match; a negative exponent is refused
   EXPECT_EQ(SAC::align_symmetry_axes(d1, d2, SAC::parameters::axis_quality_exponent(0.0)).axis_2, 1u);
   EXPECT_THROW(SAC::align_symmetry_axes(d1, d2, SAC::parameters::axis_quality_exponent(-1.0)), std::invalid_argument);
+  // a negative QAxis counts as 0 (score 0, not NaN): the other axis is chosen
+  d2.axes[0].quality = -2.0;
+  d2.axes[1].quality = 1e-3;
+  const SAC::Axis_alignment negative = SAC::align_symmetry_axes(d1, d2);
+  EXPECT_EQ(negative.axis_2, 1u);
+  for (const auto& c : negative.candidates)
+    EXPECT_TRUE(c.score >= 0.0) << "score " << c.score;
 }
 
 TEST(AlignmentDescriptors, EquatorOfASphere)
