@@ -107,12 +107,13 @@ void carry_pairs_to_input(const Work_mesh<TriangleMesh>& w1, const Work_mesh<Tri
 /// extra sample). The alignment of largest Q = (QAxis(A) QAxis(B))^a / (D + 1e-9) is kept (ties:
 /// the first in the order axis of mesh 1, axis of mesh 2, forwards before backwards, smaller
 /// start), with a = `axis_quality_exponent`, 1/2 by default: the geometric mean of the two QAxis
-/// over D (a product of the QAxis below 0 counts as 0). The paper's Q (a = 1) weighs the axes' QAxis as much as the alignment's evidence, and
-/// an intrinsic self-map gone wrong can have a long zero set of large QAxis: on SCAPE mesh003
-/// (the first axis 1.54, a wrong map; the right one 0.88) it picks the wrong axis against each of
-/// the three SCAPE meshes tried (0.53 sqrt(area) from the true partners against 0.04 for the right axis);
-/// a = 1/2 and 1/4 pick the right one and change no other choice among 41 benchmark pairs, a = 0
-/// (the cost alone) picks wrong axes on the pairs of TOSCA cat1 and cat2.
+/// over D (a product of the QAxis below 0 counts as 0). The paper's Q (a = 1) weighs the
+/// axes' QAxis as much as the alignment's evidence, and an intrinsic self-map gone wrong can
+/// have a long zero set of large QAxis: on SCAPE mesh003 (the first axis 1.54, a wrong map; the
+/// right one 0.88) it picks the wrong axis against each of the three SCAPE meshes tried (0.53
+/// sqrt(area) from the true partners against 0.04 for the right axis); a = 1/2 and 1/4 pick the
+/// right one and change no other choice among 41 benchmark pairs, a = 0 (the cost alone) picks
+/// wrong axes on the pairs of TOSCA cat1 and cat2.
 /// By default (`Cyclic_alignment::divide_and_conquer`) the costs of all start points of a pair
 /// of axes come from Maes' divide and conquer in O(N^2 log N) time, in parallel over pairs and
 /// directions; `Cyclic_alignment::every_start` warps every start point, sixteen at a time by a

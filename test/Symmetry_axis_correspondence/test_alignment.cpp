@@ -298,9 +298,10 @@ TEST(AlignmentDtw, QualityExponentWeighsTheAxesAgainstTheCost)
   d2.axes.push_back(remapped(d1.axes[0], origin, 0.6, gen)); // the poor match
   d2.axes.push_back(remapped(d1.axes[0], origin, 0.1, gen)); // the close match
   const SAC::Axis_alignment costs = SAC::align_symmetry_axes(d1, d2);
-  double c0 = 1e300, c1 = 1e300;
+  double best_cost[2] = {1e300, 1e300}; // the best cost of each axis of d2, over directions
   for (const auto& c : costs.candidates)
-    (c.axis_2 == 0 ? c0 : c1) = std::min(c.axis_2 == 0 ? c0 : c1, c.cost);
+    best_cost[c.axis_2] = std::min(best_cost[c.axis_2], c.cost);
+  const double c0 = best_cost[0], c1 = best_cost[1];
   ASSERT_GT(c0, 1.2 * c1) << "the noisier copy must cost more";
   const double r = c0 / c1;
   d2.axes[0].quality = std::pow(r, 1.5);

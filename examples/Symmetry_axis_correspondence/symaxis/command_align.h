@@ -77,7 +77,7 @@ inline int run_align(const std::vector<std::string>& argv)
   const long n_samples = args.get_integer("samples", 200);
   if (n_samples < 3)
     throw Usage_error("--samples must be at least 3");
-  double threshold = 0.012, gap = 0.5, quality_exponent = 0.5;
+  double threshold = 0.012, gap = 0.5;
   if (args.has("threshold")) {
     threshold = std::atof(args.get("threshold", "").c_str());
     if (!(threshold > 0))
@@ -88,13 +88,7 @@ inline int run_align(const std::vector<std::string>& argv)
     if (!(gap > 0))
       throw Usage_error("--gap expects a positive number");
   }
-  if (args.has("quality-exponent")) {
-    const std::string e = args.get("quality-exponent", "");
-    char* end = nullptr;
-    quality_exponent = std::strtod(e.c_str(), &end);
-    if (e.empty() || *end != '\0' || !(quality_exponent >= 0) || !std::isfinite(quality_exponent))
-      throw Usage_error("--quality-exponent expects a non-negative number (1: the paper's score)");
-  }
+  const double quality_exponent = non_negative_option(args, "quality-exponent", 0.5); // 1: the paper's score
   Aligned_input a, b;
   a.file = args.positional()[0];
   b.file = args.positional()[1];

@@ -196,19 +196,6 @@ inline double refinement_stiffness(const Arguments& args)
   return s;
 }
 
-// --NAME X: a finite number >= 0, `fallback` when the option is not given
-inline double non_negative_option(const Arguments& args, const std::string& name, double fallback)
-{
-  if (!args.has(name))
-    return fallback;
-  const std::string text = args.get(name, "");
-  char* end = nullptr;
-  const double r = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !(r >= 0.0) || !std::isfinite(r))
-    throw Usage_error("--" + name + " expects a number >= 0, not '" + text + "'");
-  return r;
-}
-
 // --extremity-refit R: radius (fraction of sqrt(area)) of the disks around the feature points
 // refitted rigidly before the refinement (default 0.08, 0: none)
 inline double extremity_refit_radius(const Arguments& args) { return non_negative_option(args, "extremity-refit", 0.08); }

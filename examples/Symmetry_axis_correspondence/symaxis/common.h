@@ -10,6 +10,7 @@
 
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <exception>
 #include <iostream>
@@ -86,6 +87,19 @@ private:
   std::vector<std::string> m_positional;
   std::map<std::string, std::string> m_values;
 };
+
+/// --NAME X: a finite number >= 0, `fallback` when the option is not given
+inline double non_negative_option(const Arguments& args, const std::string& name, double fallback)
+{
+  if (!args.has(name))
+    return fallback;
+  const std::string text = args.get(name, "");
+  char* end = nullptr;
+  const double r = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(r >= 0.0) || !std::isfinite(r))
+    throw Usage_error("--" + name + " expects a number >= 0, not '" + text + "'");
+  return r;
+}
 
 /// The value of --wrap always|auto|never (default auto): when the work mesh is the genus-zero
 /// wrap of the input.

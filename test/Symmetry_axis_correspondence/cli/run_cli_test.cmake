@@ -138,7 +138,7 @@ if(NOT json MATCHES "\"vertex_pairs\": \\[\\[[0-9]+, [0-9]+\\]" OR NOT json MATC
 endif()
 expect(3 "no reflective symmetry on" align "${WORK_DIR}/octa.off" "${WORK_DIR}/tetra.off" --out "${WORK_DIR}/tetra_align" --vertices 2000)
 expect(1 "usage: symaxis align" align "${WORK_DIR}/octa.off")
-expect(1 "--quality-exponent expects a non-negative number" align "${WORK_DIR}/octa.off" "${WORK_DIR}/octa.off"
+expect(1 "--quality-exponent expects a number >= 0, not '-1'" align "${WORK_DIR}/octa.off" "${WORK_DIR}/octa.off"
        --quality-exponent -1)
 expect(2 "no such file" align "${WORK_DIR}/octa.off" "${WORK_DIR}/missing.off")
 
