@@ -50,6 +50,11 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_number_of_axis_feature
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_feature_pair_cost)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Weight of |ln(p1 / p2)|, the log-ratio of the persistences p1 and p2 of two features, added
+/// to the cost of the pair (default 0.01; 0: the distance profiles alone).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(feature_persistence_ratio_weight)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Distance, as a fraction of sqrt(area), beyond which a conformal map that sends a matched
 /// feature away from its partner is not trusted around that feature (default 0.1).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
@@ -144,6 +149,58 @@ std::vector<Axis_feature> given_axis_features(const Surface_analysis<TriangleMes
   for (std::size_t v : vertices)
     out.push_back({v, f.distance[v], 0.0, f.side[v], image[v] * scale});
   return out;
+}
+
+// The costs of the feature pairs (row-major, features_1.size() x features_2.size()): the mean
+// absolute difference of the two features' profiles of normalised geodesic distances to the
+// axis correspondences `cc` (`d1[i]`, `d2[j]`: the features' distance fields, `s1`, `s2`: one
+// over sqrt(area)), each profile less its minimum, plus `persistence_ratio_weight` times
+// |ln(p1 / p2)| of their persistences when both have one (not given features). Infinite for a
+// pair across the sides of the aligned loops unless one feature is within `on_plane` of its
+// mirror image.
+//
+// Why the persistence: the profile less its minimum is the same for a limb's tip and for a
+// small bump beside it (a finger on a hand), so a bump of persistence 0.05 could take the tip's
+// partner from the tip itself. It did on FAUST tr_reg_000 -> tr_reg_001, whose target holds
+// its hands together in front of the body, so that one hand is within `on_plane` of its mirror
+// image and may pair across sides: the bump on the other hand cost 0.035 against the hand's own
+// tip's 0.040 (persistences 0.054 and 0.57 for a partner of 0.53), and the map sent a hand onto
+// the other one. The term costs that bump 0.01 * ln(0.53 / 0.054) = 0.023 more; the tips of
+// limbs of different lengths (a camel's legs against a cow's, persistences 2 to 4 times apart)
+// 0.008 to 0.013.
+template <class Feature>
+std::vector<double> feature_pair_costs(const std::vector<Feature>& features_1, const std::vector<Feature>& features_2,
+                                       const std::vector<std::vector<double>>& d1,
+                                       const std::vector<std::vector<double>>& d2,
+                                       const std::vector<std::pair<std::size_t, std::size_t>>& cc, double s1, double s2,
+                                       bool reversed, double on_plane, double persistence_ratio_weight)
+{
+  const std::size_t n1 = features_1.size(), n2 = features_2.size();
+  std::vector<double> cost(n1 * n2, std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < n1; ++i)
+    for (std::size_t j = 0; j < n2; ++j) {
+      const Feature& f = features_1[i];
+      const Feature& g = features_2[j];
+      const int expected = reversed ? -f.side : f.side;
+      if (g.side != expected && f.mirror_distance > on_plane && g.mirror_distance > on_plane)
+        continue;
+      // each profile less its minimum (the distance from the feature to the nearest axis
+      // correspondence), so that a limb longer on one surface than on the other (a camel's
+      // against a cow's) does not raise the cost of the true pair
+      double o1 = std::numeric_limits<double>::infinity(), o2 = o1;
+      for (const auto& p : cc) {
+        o1 = (std::min)(o1, d1[i][p.first] * s1);
+        o2 = (std::min)(o2, d2[j][p.second] * s2);
+      }
+      double sum = 0.0;
+      for (const auto& p : cc)
+        sum += std::abs((d1[i][p.first] * s1 - o1) - (d2[j][p.second] * s2 - o2));
+      double c = sum / double(cc.size());
+      if (f.persistence > 0.0 && g.persistence > 0.0)
+        c += persistence_ratio_weight * std::abs(std::log(f.persistence / g.persistence));
+      cost[i * n2 + j] = c;
+    }
+  return cost;
 }
 
 // The work vertex nearest to input vertex `i` among the corners of the work face it lies on.
@@ -414,6 +471,11 @@ std::vector<Point3> extrapolate_on_work_meshes(const Surface_analysis<TriangleMe
   const std::size_t max_features = static_cast<std::size_t>(
     choose_parameter(get_parameter(np, internal_np::maximum_number_of_axis_features), std::size_t(16)));
   const double max_cost = choose_parameter(get_parameter(np, internal_np::maximum_feature_pair_cost), 0.15);
+  const double persistence_ratio_weight =
+    choose_parameter(get_parameter(np, internal_np::feature_persistence_ratio_weight), 0.01);
+  if (!(persistence_ratio_weight >= 0.0) || !std::isfinite(persistence_ratio_weight))
+    throw std::invalid_argument("extrapolate_correspondences: feature_persistence_ratio_weight must be finite and "
+                                "not negative");
   const std::size_t M = static_cast<std::size_t>(
     choose_parameter(get_parameter(np, internal_np::number_of_triplet_axis_points), std::size_t(50)));
   const double spacing = choose_parameter(get_parameter(np, internal_np::triplet_axis_spacing), 0.1);
@@ -462,27 +524,8 @@ std::vector<Point3> extrapolate_on_work_meshes(const Surface_analysis<TriangleMe
   // cF: assignment on the distances to cC, orientation kept
   const std::size_t n1 = out.features_1.size(), n2 = out.features_2.size();
   const double s1 = 1.0 / std::sqrt(a.conformal_surface().area()), s2 = 1.0 / std::sqrt(b.conformal_surface().area());
-  std::vector<double> cost(n1 * n2, std::numeric_limits<double>::infinity());
-  for (std::size_t i = 0; i < n1; ++i)
-    for (std::size_t j = 0; j < n2; ++j) {
-      const Axis_feature& f = out.features_1[i];
-      const Axis_feature& g = out.features_2[j];
-      const int expected = alignment.reversed ? -f.side : f.side;
-      if (g.side != expected && f.mirror_distance > on_plane && g.mirror_distance > on_plane)
-        continue;
-      // each profile less its minimum (the distance from the feature to the nearest axis
-      // correspondence), so that a limb longer on one surface than on the other (a camel's
-      // against a cow's) does not raise the cost of the true pair
-      double o1 = std::numeric_limits<double>::infinity(), o2 = o1;
-      for (const auto& p : cc) {
-        o1 = (std::min)(o1, d1[i][p.first] * s1);
-        o2 = (std::min)(o2, d2[j][p.second] * s2);
-      }
-      double sum = 0.0;
-      for (const auto& p : cc)
-        sum += std::abs((d1[i][p.first] * s1 - o1) - (d2[j][p.second] * s2 - o2));
-      cost[i * n2 + j] = sum / double(cc.size());
-    }
+  const std::vector<double> cost = feature_pair_costs(out.features_1, out.features_2, d1, d2, cc, s1, s2,
+                                                      alignment.reversed, on_plane, persistence_ratio_weight);
   if (given.empty()) {
     for (const auto& p : internal::assignment_with_unmatched(cost, n1, n2, 0.5 * max_cost)) {
       out.feature_pairs.push_back(p);
@@ -611,7 +654,9 @@ std::vector<Point3> extrapolate_on_work_meshes(const Surface_analysis<TriangleMe
 /// them (its distance to the nearest axis correspondence): the profile of where along the axis
 /// the part is attached, the same for a limb longer on one surface than on the other (a
 /// camel's leg against a cow's). The cost of a pair is the mean absolute difference of the two
-/// descriptions. Points on a symmetry axis are
+/// descriptions, plus `feature_persistence_ratio_weight` times |ln(p1 / p2)| of the two
+/// features' persistences: the profile alone is the same for a limb's tip and for a small bump
+/// beside it (a finger), which then could take the tip's partner. Points on a symmetry axis are
 /// equidistant from mirror-image features, so this cost cannot tell left from right: the
 /// alignment's direction does. The true map preserves orientation, so the left side of the
 /// source loop goes to the left side of the target loop walked in the aligned direction (the
@@ -660,6 +705,12 @@ std::vector<Point3> extrapolate_on_work_meshes(const Surface_analysis<TriangleMe
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{0.15}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{feature_persistence_ratio_weight}
+///     \cgalParamDescription{weight of |ln(p1 / p2)|, the log-ratio of the two features'
+///       persistences, in the cost of a feature pair (0: the distance profiles alone)}
+///     \cgalParamType{`double`, finite and not negative}
+///     \cgalParamDefault{0.01}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{feature_break_radius}
 ///     \cgalParamDescription{distance (fraction of sqrt(area) of the target) beyond which a
 ///       conformal map that sends a matched feature away from its partner loses its confidence
@@ -694,7 +745,8 @@ std::vector<Point3> extrapolate_on_work_meshes(const Surface_analysis<TriangleMe
 /// \cgalNamedParamsEnd
 /// \returns the map with the features, cF and the blended triplets; `alignment` is copied in.
 /// \throws std::invalid_argument when the alignment has fewer than 3 vertex pairs or does not
-///   refer to axes of `a` and `b`, or when a given feature pair refers to a vertex out of range
+///   refer to axes of `a` and `b`, when a given feature pair refers to a vertex out of range, or
+///   when `feature_persistence_ratio_weight` is negative or not finite
 template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
 Surface_correspondence<TriangleMesh>
 extrapolate_correspondences(const Surface_analysis<TriangleMesh>& a, const Surface_analysis<TriangleMesh>& b,
