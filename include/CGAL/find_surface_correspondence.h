@@ -165,9 +165,8 @@ std::vector<Axis_feature> given_axis_features(const Surface_analysis<TriangleMes
 // its hands together in front of the body, so that one hand is within `on_plane` of its mirror
 // image and may pair across sides: the bump on the other hand cost 0.035 against the hand's own
 // tip's 0.040 (persistences 0.054 and 0.57 for a partner of 0.53), and the map sent a hand onto
-// the other one. The term costs that bump 0.01 * ln(0.53 / 0.054) = 0.023 more; the tips of
-// limbs of different lengths (a camel's legs against a cow's, persistences 2 to 4 times apart)
-// 0.008 to 0.013.
+// the other one. The term costs that bump 0.01 * ln(0.53 / 0.054) = 0.023 more; the six pairs
+// of CGAL's camel -> cow, whose legs differ in length, 0.004 to 0.013.
 template <class Feature>
 std::vector<double> feature_pair_costs(const std::vector<Feature>& features_1, const std::vector<Feature>& features_2,
                                        const std::vector<std::vector<double>>& d1,
