@@ -145,7 +145,8 @@ TEST(SurfaceCorrespondence, FeaturePairCostsWeighThePersistenceRatio)
   EXPECT_NEAR(cost[2 * 2 + 0], 0.035 + 0.01 * std::log(0.53 / 0.054), 1e-12);
   EXPECT_EQ(SAC::internal::assignment_with_unmatched(cost, 3, 2, unmatched), (Pairs{{0, 0}, {1, 1}}));
 
-  // the alignment reversed swaps the sides: the right hand may not pair with the right hand
+  // the alignment reversed swaps the sides: the source's right hand may no longer pair with
+  // the target's right hand
   const std::vector<double> rev = SAC::internal::feature_pair_costs(source, target, d1, d2, cc, 1.0, 1.0, true, 0.05, 0.01);
   EXPECT_EQ(rev[1 * 2 + 1], std::numeric_limits<double>::infinity());
   EXPECT_LT(rev[1 * 2 + 0], std::numeric_limits<double>::infinity()); // the target's left hand is on the plane
@@ -173,6 +174,8 @@ TEST(SurfaceCorrespondence, FallbackKeepsTheMoreConfidentMap)
     SAC::find_surface_correspondence(sa, sb, SAC::parameters::blended_intrinsic_map_fallback(false));
   const SAC::Blended_map<Mesh> bim =
     SAC::blended_intrinsic_map(sa.work_mesh(), sa.conformal_surface(), sb.work_mesh(), sb.conformal_surface());
+  EXPECT_THROW(SAC::find_surface_correspondence(sa, sb, SAC::parameters::feature_persistence_ratio_weight(-0.01)),
+               std::invalid_argument);
   EXPECT_EQ(with.symmetry_axis_confidence, without.confidence);
   EXPECT_EQ(with.blended_intrinsic_map_confidence, bim.mean_confidence);
   EXPECT_EQ(with.confidence, std::max(without.confidence, bim.mean_confidence));
