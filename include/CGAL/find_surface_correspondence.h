@@ -118,10 +118,13 @@ Axis_distance_field axis_distance_field(const Surface_analysis<TriangleMesh>& s,
   return out;
 }
 
-// The features of one surface: persistent maxima of the distance from the axis loop, off the loop.
+// The features of one surface: persistent maxima of the distance from the axis loop, off the
+// loop; then the surface's extremities (the conformal surface's feature points) within
+// `on_axis` of the loop, as features on the axis (side 0, mirror distance and persistence 0):
+// the tip of a tail that the loop runs along. `max_features` in all.
 template <class TriangleMesh>
 std::vector<Axis_feature> axis_features(const Surface_analysis<TriangleMesh>& s, std::size_t axis_index,
-                                        double persistence, std::size_t max_features)
+                                        double persistence, std::size_t max_features, double on_axis)
 {
   const Axis_distance_field f = axis_distance_field(s, axis_index);
   const std::vector<double>& image = s.axes()[axis_index].image_distance;
@@ -133,6 +136,12 @@ std::vector<Axis_feature> axis_features(const Surface_analysis<TriangleMesh>& s,
     out.push_back({m.first, f.distance[m.first], m.second, f.side[m.first], image[m.first] * scale});
     if (out.size() == max_features)
       break;
+  }
+  for (std::size_t v : s.conformal_surface().feature_points()) {
+    if (out.size() >= max_features)
+      break;
+    if (f.distance[v] <= on_axis)
+      out.push_back({v, f.distance[v], 0.0, 0, 0.0});
   }
   return out;
 }
@@ -157,7 +166,17 @@ std::vector<Axis_feature> given_axis_features(const Surface_analysis<TriangleMes
 // over sqrt(area)), each profile less its minimum, plus `persistence_ratio_weight` times
 // |ln(p1 / p2)| of their persistences when both have one (not given features). Infinite for a
 // pair across the sides of the aligned loops unless one feature is within `on_plane` of its
-// mirror image.
+// mirror image, and for a feature on the axis (side 0) with anything but a feature of the
+// other surface off its loop and within `on_plane` of its mirror image.
+//
+// Why features on the axis: where the symmetry plane cuts a tail lengthwise the loop runs out
+// along it and its tip is no maximum of the distance from the loop; where the loop passes the
+// tail's base instead (a thin tail, or one a little off the plane) the tip is a feature on the
+// plane. On lion -> cat of the benchmark (sumner data) the lion's tail is a feature (mirror
+// distance 0.007) and the cat's is on its loop; unpaired, the lion's tail went 1.0 sqrt(area)
+// astray in the symmetry-axis map (0.965 of the points within 0.25; 1.000 with the pair). Two features
+// on the axis are not paired: their triplets would be three points of the axes, as the
+// extrapolation's own axis triplets are (tried: SCAPE mesh002 -> mesh007 0.525 -> 0.455).
 //
 // Why the persistence: the profile less its minimum is the same for a limb's tip and for a
 // small bump beside it (a finger on a hand), so a bump of persistence 0.05 could take the tip's
@@ -180,9 +199,15 @@ std::vector<double> feature_pair_costs(const std::vector<Feature>& features_1, c
     for (std::size_t j = 0; j < n2; ++j) {
       const Feature& f = features_1[i];
       const Feature& g = features_2[j];
-      const int expected = reversed ? -f.side : f.side;
-      if (g.side != expected && f.mirror_distance > on_plane && g.mirror_distance > on_plane)
-        continue;
+      if (f.side == 0 || g.side == 0) {
+        const Feature& other = f.side == 0 ? g : f;
+        if (other.side == 0 || other.mirror_distance > on_plane)
+          continue;
+      } else {
+        const int expected = reversed ? -f.side : f.side;
+        if (g.side != expected && f.mirror_distance > on_plane && g.mirror_distance > on_plane)
+          continue;
+      }
       // each profile less its minimum (the distance from the feature to the nearest axis
       // correspondence), so that a limb longer on one surface than on the other (a camel's
       // against a cow's) does not raise the cost of the true pair
@@ -496,8 +521,8 @@ std::vector<Point3> extrapolate_on_work_meshes(const Surface_analysis<TriangleMe
   const std::vector<std::pair<std::size_t, std::size_t>> given =
     choose_parameter(get_parameter(np, internal_np::given_feature_pairs), std::vector<std::pair<std::size_t, std::size_t>>());
   if (given.empty()) {
-    out.features_1 = internal::axis_features(a, alignment.axis_1, persistence, max_features);
-    out.features_2 = internal::axis_features(b, alignment.axis_2, persistence, max_features);
+    out.features_1 = internal::axis_features(a, alignment.axis_1, persistence, max_features, on_plane);
+    out.features_2 = internal::axis_features(b, alignment.axis_2, persistence, max_features, on_plane);
   } else {
     internal::check_input_vertex_ids(a, given, true, "extrapolate_correspondences: given_feature_pairs");
     internal::check_input_vertex_ids(b, given, false, "extrapolate_correspondences: given_feature_pairs");
@@ -646,7 +671,10 @@ std::vector<Point3> extrapolate_on_work_meshes(const Surface_analysis<TriangleMe
 ///
 /// <b>Features.</b> On each surface, the persistent maxima of the geodesic distance from the
 /// chosen axis loop (persistence at least `feature_persistence`; the tips of limbs, ears, a
-/// tail), each on one side of the loop.
+/// tail), each on one side of the loop; and the surface's extremities (the feature points of
+/// its `Conformal_surface`) within `on_plane_feature_distance` of the loop, as features on the
+/// axis: the tip of a tail along which the loop runs, which pairs with a tail off the other
+/// surface's loop (a thin tail, or one a little off the plane, whose loop passes its base).
 ///
 /// <b>Feature correspondences cF.</b> Each feature is described by its geodesic distances to
 /// the axis correspondences cC (`alignment.vertex_pairs`), over sqrt(area), less the smallest of
@@ -661,7 +689,8 @@ std::vector<Point3> extrapolate_on_work_meshes(const Surface_analysis<TriangleMe
 /// source loop goes to the left side of the target loop walked in the aligned direction (the
 /// right side of the target's own order when `alignment.reversed`); pairs across are
 /// forbidden, except for features closer than `on_plane_feature_distance` to their mirror
-/// image (a tail lies on the plane, on either side of the loop by chance). The assignment of least total cost (Hungarian method) in which a feature may stay
+/// image (a tail lies on the plane, on either side of the loop by chance). A feature on the
+/// axis pairs only with such a feature of the other surface, off its loop. The assignment of least total cost (Hungarian method) in which a feature may stay
 /// unmatched at half `maximum_feature_pair_cost` gives cF (parts present on one surface only,
 /// as a centaur's arms against a horse, stay unmatched).
 ///

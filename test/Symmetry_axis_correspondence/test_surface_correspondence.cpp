@@ -161,6 +161,37 @@ TEST(SurfaceCorrespondence, FeaturePairCostsWeighThePersistenceRatio)
             alone);
 }
 
+// Features on the axis (side 0: extremities of the surface on its loop, such as a tail tip the
+// loop runs through) pair only with a feature of the other surface off its loop and on the
+// plane (a tail whose loop passes its base), whatever the sides and the direction.
+TEST(SurfaceCorrespondence, FeaturesOnTheAxisPairOnlyWithFeaturesOnThePlane)
+{
+  using F = SAC::Axis_feature;
+  // source: a tail off the loop, on the plane (mirror 0.007), and a leg; target: a tail tip on
+  // the loop, a head tip on the loop, and a leg
+  const std::vector<F> source = {{10, 0.42, 0.42, +1, 0.007}, {11, 0.41, 0.41, -1, 0.30}};
+  const std::vector<F> target = {{20, 0.0, 0.0, 0, 0.0}, {21, 0.0, 0.0, 0, 0.0}, {22, 0.36, 0.36, -1, 0.17}};
+  const std::vector<std::vector<double>> d1 = {{0.0, 1.0}, {0.0, 2.0}};
+  const std::vector<std::vector<double>> d2 = {{0.0, 1.02}, {0.0, 3.0}, {0.0, 2.04}};
+  const std::vector<std::pair<std::size_t, std::size_t>> cc = {{0, 0}, {1, 1}};
+  const double inf = std::numeric_limits<double>::infinity();
+  for (bool reversed : {false, true}) {
+    const std::vector<double> c = SAC::internal::feature_pair_costs(source, target, d1, d2, cc, 1.0, 1.0, reversed, 0.05, 0.01);
+    EXPECT_NEAR(c[0 * 3 + 0], 0.01, 1e-12) << reversed; // the tail with the tail tip: profiles alone
+    EXPECT_LT(c[0 * 3 + 1], inf) << reversed;           // with the head tip too: the cost tells them apart
+    EXPECT_EQ(c[1 * 3 + 0], inf) << reversed;           // a leg off the plane never with the axis
+    EXPECT_EQ(c[1 * 3 + 1], inf) << reversed;
+  }
+  EXPECT_EQ(SAC::internal::assignment_with_unmatched(
+              SAC::internal::feature_pair_costs(source, target, d1, d2, cc, 1.0, 1.0, false, 0.05, 0.01), 2, 3, 0.075),
+            (std::vector<std::pair<std::size_t, std::size_t>>{{0, 0}, {1, 2}}));
+  // two features on the axis are never paired
+  const std::vector<double> both = SAC::internal::feature_pair_costs(target, target, d2, d2, {{0, 0}, {1, 1}}, 1.0, 1.0, false, 0.05, 0.01);
+  EXPECT_EQ(both[0 * 3 + 0], inf);
+  EXPECT_EQ(both[0 * 3 + 1], inf);
+  EXPECT_NEAR(both[2 * 3 + 2], 0.0, 1e-12); // the leg with itself
+}
+
 TEST(SurfaceCorrespondence, FallbackKeepsTheMoreConfidentMap)
 {
   // the pair mapped with and without the fallback, and by the Blended Intrinsic Maps alone: the
@@ -504,6 +535,44 @@ TEST(SurfaceCorrespondenceRealData, HandsTogetherKeepTheirFeaturePairs)
   }
   EXPECT_GE(s.fraction_below(0.05), 0.90);
   EXPECT_GE(s.fraction_below(0.25), 0.99);
+}
+
+// lion -> cat (sumner data, a semantic vertex map as ground truth) by the symmetry-axis map
+// alone: the cat's loop runs along its tail, the lion's passes the tail's base, so the lion's
+// tail tip is a feature on the plane and the cat's an extremity on its loop. Without the
+// features on the axis the lion's tail went 1.0 sqrt(area) astray (0.965 within 0.25, 0.780
+// within 0.05 under `symaxis eval --geodesics dijkstra`); measured with them (2026-12-22, this
+// test): 0.795 and 1.
+TEST(SurfaceCorrespondenceRealData, TailAlongOneLoopOnly)
+{
+  SYMAXIS_REQUIRE_DATA(source_file, "sumner/lion-00.off");
+  const std::filesystem::path data = data_dir();
+  Baseline_pair p;
+  p.name = "lion_cat";
+  p.source = "sumner/lion-00.off";
+  p.target = "sumner/cat-00.off";
+  p.kind = "vertex_map";
+  p.file_1 = "sumner/lion2cat";
+  Mesh a, b;
+  const SAC::Input_report ra = SAC::read_input((data / p.source).string(), a);
+  const SAC::Input_report rb = SAC::read_input((data / p.target).string(), b);
+  const Analysis sa(a), sb(b);
+  ASSERT_FALSE(sa.axes().empty());
+  ASSERT_FALSE(sb.axes().empty());
+  const SAC::Surface_correspondence<Mesh> r =
+    SAC::find_surface_correspondence(sa, sb, SAC::parameters::blended_intrinsic_map_fallback(false));
+  const SAC::Error_summary s = SAC::summarize_errors(
+    SAC::correspondence_errors(r.map, protocol_ground_truth(p, data, ra, rb), SAC::Edge_graph_dijkstra()).errors);
+  std::size_t tail_pairs = 0; // a feature off the loop with an extremity on the other loop
+  for (const auto& f : r.feature_pairs)
+    if (r.features_1[f.first].side != 0 && r.features_2[f.second].side == 0)
+      ++tail_pairs;
+  std::cout << "  lion -> cat, symmetry-axis map: <=0.05 " << s.fraction_below(0.05) << "  <=0.25 "
+            << s.fraction_below(0.25) << "  mean " << s.mean << ", " << r.feature_pairs.size() << " feature pairs, "
+            << tail_pairs << " with a feature on the cat's axis\n";
+  EXPECT_EQ(tail_pairs, 1u);
+  EXPECT_GE(s.fraction_below(0.25), 0.99);
+  EXPECT_GE(s.fraction_below(0.05), 0.77);
 }
 
 } // namespace

@@ -53,7 +53,8 @@ inline const char* to_string(Correspondence_method m)
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief A feature point of the extrapolation stage: a persistent maximum of the geodesic
-/// distance from the chosen symmetry axis (the tip of a limb, an ear, a wing).
+/// distance from the chosen symmetry axis (the tip of a limb, an ear, a wing), or an extremity
+/// of the surface on the axis (see `side`).
 struct Axis_feature
 {
   /// the work-mesh vertex
@@ -63,7 +64,8 @@ struct Axis_feature
   /// its persistence, over sqrt(area)
   double persistence = 0;
   /// the side of the axis loop it lies on: +1 left of the loop walked in its order (seen from
-  /// outside), -1 right
+  /// outside), -1 right; 0 for a feature on the axis (an extremity of the surface within
+  /// `on_plane_feature_distance` of the loop, such as the tip of a tail along which the loop runs)
   int side = 0;
   /// the distance between the feature and its image by the axis's symmetry map, over
   /// sqrt(area): small for a feature on the symmetry plane (a tail), whose side means little
