@@ -17,7 +17,7 @@ size=640x400
 "$symaxis" render "$work/camel/camel.symmetry.ply" "$fig/sac_camel_symmetry.png" --size $size --view +Y
 "$symaxis" axes "$m/elephant.off" --out "$work/elephant" --png --size $size >/dev/null
 cp "$work/elephant/elephant.symmetry.png" "$fig/sac_elephant_intrinsic_axis.png"
-"$symaxis" map "$m/camel.off" "$m/cow.off" --out "$work/nf" --png --size $size --quiet >/dev/null
+"$symaxis" map "$m/camel.off" "$m/cow.off" --out "$work/nf" --no-fallback --png --size $size --quiet >/dev/null
 cp "$work/nf/map.png" "$fig/sac_camel_cow_map.png"
 "$symaxis" render "$work/nf/axes.ply" "$fig/sac_camel_cow_axes.png" --size $size --view +Y
 "$symaxis" map "$m/camel.off" "$m/cow.off" --out "$work/bim" --method bim --png --size $size --quiet >/dev/null
