@@ -61,7 +61,9 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(feature_persistence_ratio_weig
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(feature_break_radius)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Distance, as a fraction of sqrt(area), from a feature to its mirror image below which the
-/// feature lies on the symmetry plane and may pair with a feature on either side (default 0.05).
+/// feature lies on the symmetry plane and may pair with a feature on either side, when its part
+/// also joins the rest of the surface within that distance of the axis (a tail, not a hand held
+/// near the plane) (default 0.05).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(on_plane_feature_distance)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
@@ -165,9 +167,9 @@ std::vector<Axis_feature> given_axis_features(const Surface_analysis<TriangleMes
 // axis correspondences `cc` (`d1[i]`, `d2[j]`: the features' distance fields, `s1`, `s2`: one
 // over sqrt(area)), each profile less its minimum, plus `persistence_ratio_weight` times
 // |ln(p1 / p2)| of their persistences when both have one (not given features). Infinite for a
-// pair across the sides of the aligned loops unless one feature is within `on_plane` of its
-// mirror image, and for a feature on the axis (side 0) with anything but a feature of the
-// other surface off its loop and within `on_plane` of its mirror image.
+// pair across the sides of the aligned loops unless one feature is on the plane
+// (`on_the_plane()`), and for a feature on the axis (side 0) with anything but a feature of the
+// other surface off its loop and on the plane.
 //
 // Why features on the axis: where the symmetry plane cuts a tail lengthwise the loop runs out
 // along it and its tip is no maximum of the distance from the loop; where the loop passes the
@@ -185,7 +187,24 @@ std::vector<Axis_feature> given_axis_features(const Surface_analysis<TriangleMes
 // image and may pair across sides: the bump on the other hand cost 0.035 against the hand's own
 // tip's 0.040 (persistences 0.054 and 0.57 for a partner of 0.53), and the map sent a hand onto
 // the other one. The term costs that bump 0.01 * ln(0.53 / 0.054) = 0.023 more; the six pairs
-// of CGAL's camel -> cow, whose legs differ in length, 0.004 to 0.013.
+// of CGAL's camel -> cow, whose legs differ in length, 0.004 to 0.013. (That hand joins the
+// body at the shoulder, so `on_the_plane()` now keeps it on its side as well; the term still
+// decides between a tip and a bump beside it on the same side.)
+// Whether a feature lies on the symmetry plane, its side of the loop a matter of chance: within
+// `on_plane` of its mirror image, and attached at the loop (its distance from the axis less its
+// persistence, the level at which its part joins the rest, within `on_plane` too: a tail whose
+// base the loop passes). A hand held near the plane is within `on_plane` of its mirror image as
+// well, but its arm joins the body at the shoulder, off the loop, and its side is that of the
+// arm: on FAUST tr_reg_006 -> tr_reg_008, whose source holds its hands near the plane (mirror
+// distances 0.012 and 0.024, joining at 0.12), the two hands paired across (the profile costs
+// favour the swap, 0.046 against 0.073) and the symmetry-axis map had 0.58 of its points within
+// 0.05 (0.67 within 0.25); 0.88 (0.99) with the sides kept.
+template <class Feature>
+bool on_the_plane(const Feature& f, double on_plane)
+{
+  return f.mirror_distance <= on_plane && f.axis_distance - f.persistence <= on_plane;
+}
+
 template <class Feature>
 std::vector<double> feature_pair_costs(const std::vector<Feature>& features_1, const std::vector<Feature>& features_2,
                                        const std::vector<std::vector<double>>& d1,
@@ -201,11 +220,11 @@ std::vector<double> feature_pair_costs(const std::vector<Feature>& features_1, c
       const Feature& g = features_2[j];
       if (f.side == 0 || g.side == 0) {
         const Feature& other = f.side == 0 ? g : f;
-        if (other.side == 0 || other.mirror_distance > on_plane)
+        if (other.side == 0 || !on_the_plane(other, on_plane))
           continue;
       } else {
         const int expected = reversed ? -f.side : f.side;
-        if (g.side != expected && f.mirror_distance > on_plane && g.mirror_distance > on_plane)
+        if (g.side != expected && !on_the_plane(f, on_plane) && !on_the_plane(g, on_plane))
           continue;
       }
       // each profile less its minimum (the distance from the feature to the nearest axis
@@ -689,8 +708,10 @@ std::vector<Point3> extrapolate_on_work_meshes(const Surface_analysis<TriangleMe
 /// source loop goes to the left side of the target loop walked in the aligned direction (the
 /// right side of the target's own order when `alignment.reversed`); pairs across are
 /// forbidden, except for features closer than `on_plane_feature_distance` to their mirror
-/// image (a tail lies on the plane, on either side of the loop by chance). A feature on the
-/// axis pairs only with such a feature of the other surface, off its loop. The assignment of least total cost (Hungarian method) in which a feature may stay
+/// image whose part joins the rest of the surface within that distance of the axis (their
+/// distance from the axis less their persistence): a tail lies on the plane, on either side of
+/// the loop by chance, while a hand held near the plane keeps the side of its arm. A feature on
+/// the axis pairs only with such a feature of the other surface, off its loop. The assignment of least total cost (Hungarian method) in which a feature may stay
 /// unmatched at half `maximum_feature_pair_cost` gives cF (parts present on one surface only,
 /// as a centaur's arms against a horse, stay unmatched).
 ///
@@ -748,7 +769,9 @@ std::vector<Point3> extrapolate_on_work_meshes(const Surface_analysis<TriangleMe
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{on_plane_feature_distance}
 ///     \cgalParamDescription{distance (fraction of sqrt(area)) from a feature to its mirror image
-///       below which the feature lies on the symmetry plane (a tail) and may pair across sides}
+///       below which the feature lies on the symmetry plane (a tail) and may pair across sides,
+///       when its distance from the axis less its persistence is below it too (not a hand held
+///       near the plane)}
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{0.05}
 ///   \cgalParamNEnd

@@ -114,29 +114,28 @@ TEST(SurfaceCorrespondence, DeformedAndRemeshedCopyWithKnownTruth)
   EXPECT_GT(r.confidence, 0.5);
 }
 
-// The pair costs of cF on hand-made features, the case of FAUST tr_reg_000 -> tr_reg_001: on
-// the source, the tip of the left hand (side -1), the tip of the right hand (+1) and a finger
-// bump on the right hand (+1, persistence 0.054); on the target, the left hand held in front of
-// the body, on the symmetry plane (mirror distance 0: it may pair across sides), and the right
-// hand. Profiles: two axis correspondences, each feature at distance 0 from the first, x from
-// the second (so the profile cost of a pair is |x1 - x2| / 2).
+// The pair costs of cF on hand-made features: a finger bump (persistence 0.054) beside the tip
+// of the left hand (0.57), on its side of the loop, whose profile is closer to the target's left
+// hand (0.53) than the tip's own, and the right hands. Profiles: two axis correspondences, each
+// feature at distance 0 from the first, x from the second (the profile cost of a pair is
+// |x1 - x2| / 2).
 TEST(SurfaceCorrespondence, FeaturePairCostsWeighThePersistenceRatio)
 {
   using F = SAC::Axis_feature;
-  const std::vector<F> source = {{10, 0.69, 0.57, -1, 0.59}, {11, 0.68, 0.55, +1, 0.60}, {12, 0.67, 0.054, +1, 0.60}};
-  const std::vector<F> target = {{20, 0.64, 0.53, -1, 0.0}, {21, 0.62, 0.49, +1, 0.15}};
-  // the bump's profile is closer to the left hand's partner (0.035) than the left hand's own (0.040)
+  const std::vector<F> source = {{10, 0.69, 0.57, -1, 0.59}, {11, 0.68, 0.55, +1, 0.60}, {12, 0.67, 0.054, -1, 0.60}};
+  const std::vector<F> target = {{20, 0.64, 0.53, -1, 0.20}, {21, 0.62, 0.49, +1, 0.15}};
   const std::vector<std::vector<double>> d1 = {{0.0, 1.00}, {0.0, 3.00}, {0.0, 1.01}};
   const std::vector<std::vector<double>> d2 = {{0.0, 1.08}, {0.0, 3.064}};
   const std::vector<std::pair<std::size_t, std::size_t>> cc = {{0, 0}, {1, 1}};
   const double unmatched = 0.5 * 0.15; // half the default maximum_feature_pair_cost
+  const double inf = std::numeric_limits<double>::infinity();
   using Pairs = std::vector<std::pair<std::size_t, std::size_t>>;
 
   // the distance profiles alone: the bump takes the left hand's partner
   const std::vector<double> alone = SAC::internal::feature_pair_costs(source, target, d1, d2, cc, 1.0, 1.0, false, 0.05, 0.0);
   EXPECT_NEAR(alone[0 * 2 + 0], 0.040, 1e-12);
   EXPECT_NEAR(alone[2 * 2 + 0], 0.035, 1e-12);
-  EXPECT_EQ(alone[0 * 2 + 1], std::numeric_limits<double>::infinity()); // across sides, neither on the plane
+  EXPECT_EQ(alone[0 * 2 + 1], inf); // across sides, neither on the plane
   EXPECT_EQ(SAC::internal::assignment_with_unmatched(alone, 3, 2, unmatched), (Pairs{{1, 1}, {2, 0}}));
 
   // with the default weight: each hand with its own, the bump unmatched
@@ -145,11 +144,11 @@ TEST(SurfaceCorrespondence, FeaturePairCostsWeighThePersistenceRatio)
   EXPECT_NEAR(cost[2 * 2 + 0], 0.035 + 0.01 * std::log(0.53 / 0.054), 1e-12);
   EXPECT_EQ(SAC::internal::assignment_with_unmatched(cost, 3, 2, unmatched), (Pairs{{0, 0}, {1, 1}}));
 
-  // the alignment reversed swaps the sides: the source's right hand may no longer pair with
-  // the target's right hand
+  // the alignment reversed swaps the sides: the source's left hand may now pair only with the
+  // target's right hand
   const std::vector<double> rev = SAC::internal::feature_pair_costs(source, target, d1, d2, cc, 1.0, 1.0, true, 0.05, 0.01);
-  EXPECT_EQ(rev[1 * 2 + 1], std::numeric_limits<double>::infinity());
-  EXPECT_LT(rev[1 * 2 + 0], std::numeric_limits<double>::infinity()); // the target's left hand is on the plane
+  EXPECT_EQ(rev[0 * 2 + 0], inf);
+  EXPECT_LT(rev[0 * 2 + 1], inf);
 
   // given features have no persistence: the profiles alone
   std::vector<F> given_source = source, given_target = target;
@@ -159,6 +158,34 @@ TEST(SurfaceCorrespondence, FeaturePairCostsWeighThePersistenceRatio)
     f.persistence = 0.0;
   EXPECT_EQ(SAC::internal::feature_pair_costs(given_source, given_target, d1, d2, cc, 1.0, 1.0, false, 0.05, 0.01),
             alone);
+}
+
+// Hands held near the symmetry plane (FAUST tr_reg_006): within 0.05 of their mirror images,
+// but their part joins the body at 0.12 from the axis (axis distance less persistence), so they
+// keep the sides of their arms, though here the profiles favour the swap; a tail, which joins at
+// the loop, may pair across.
+TEST(SurfaceCorrespondence, AHandNearThePlaneKeepsItsSide)
+{
+  using F = SAC::Axis_feature;
+  std::vector<F> source = {{10, 0.643, 0.526, +1, 0.012}, {11, 0.643, 0.522, -1, 0.024}};
+  const std::vector<F> target = {{20, 0.676, 0.550, +1, 1.36}, {21, 0.671, 0.548, -1, 1.36}};
+  const std::vector<std::vector<double>> d1 = {{0.0, 1.0}, {0.0, 1.1}};
+  const std::vector<std::vector<double>> d2 = {{0.0, 1.14}, {0.0, 1.0}};
+  const std::vector<std::pair<std::size_t, std::size_t>> cc = {{0, 0}, {1, 1}};
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<double> c = SAC::internal::feature_pair_costs(source, target, d1, d2, cc, 1.0, 1.0, false, 0.05, 0.01);
+  EXPECT_EQ(c[0 * 2 + 1], inf);
+  EXPECT_EQ(c[1 * 2 + 0], inf);
+  EXPECT_EQ(SAC::internal::assignment_with_unmatched(c, 2, 2, 0.075),
+            (std::vector<std::pair<std::size_t, std::size_t>>{{0, 0}, {1, 1}}));
+  // the same features joining at the loop (persistence = axis distance: tails) may pair across,
+  // and the cheaper swap wins
+  for (F& f : source)
+    f.persistence = f.axis_distance;
+  const std::vector<double> t = SAC::internal::feature_pair_costs(source, target, d1, d2, cc, 1.0, 1.0, false, 0.05, 0.01);
+  EXPECT_LT(t[0 * 2 + 1], inf);
+  EXPECT_EQ(SAC::internal::assignment_with_unmatched(t, 2, 2, 0.075),
+            (std::vector<std::pair<std::size_t, std::size_t>>{{0, 1}, {1, 0}}));
 }
 
 // Features on the axis (side 0: extremities of the surface on its loop, such as a tail tip the
@@ -502,39 +529,47 @@ TEST(SurfaceCorrespondenceRealData, BaselinePairs)
   EXPECT_EQ(mapped, pairs.size()); // every surface has an axis (extrinsic or intrinsic) and a work mesh
 }
 
-// FAUST tr_reg_000 -> tr_reg_001 by the symmetry-axis map alone: the target holds its hands
-// together in front of the body, so that a hand lies on the symmetry plane and may pair across
-// sides; without the persistence ratio in the feature pair costs a finger bump took its
-// partner and the map sent the other hand onto it (0.79 within 0.05, 0.87 within 0.25 under
-// `symaxis eval`). Measured with the term (2026-12-22, this test's Dijkstra geodesics): 0.92
-// and 1.
+// FAUST pairs with hands held near the symmetry plane, by the symmetry-axis map alone.
+// tr_reg_000 -> tr_reg_001: the target holds its hands together in front of the body; without
+// the persistence ratio in the feature pair costs a finger bump took a hand's partner (0.79
+// within 0.05, 0.87 within 0.25 under `symaxis eval --geodesics dijkstra`). tr_reg_006 ->
+// tr_reg_008: the source holds its hands near the plane; while features within
+// on_plane_feature_distance of their mirror images could pair across sides the hands were
+// swapped (0.58 and 0.67). Measured with both (2026-12-22, this test's Dijkstra geodesics):
+// 0.92 and 1, 0.88 and 0.99.
 TEST(SurfaceCorrespondenceRealData, HandsTogetherKeepTheirFeaturePairs)
 {
-  SYMAXIS_REQUIRE_DATA(source_file, "faust/tr_reg_000.ply");
-  const std::filesystem::path target_file = data_dir() / "faust" / "tr_reg_001.ply";
-  Mesh a, b;
-  const SAC::Input_report ra = SAC::read_input(source_file.string(), a);
-  const SAC::Input_report rb = SAC::read_input(target_file.string(), b);
-  const Analysis sa(a), sb(b);
-  ASSERT_FALSE(sa.axes().empty());
-  ASSERT_FALSE(sb.axes().empty());
-  const SAC::Surface_correspondence<Mesh> r =
-    SAC::find_surface_correspondence(sa, sb, SAC::parameters::blended_intrinsic_map_fallback(false));
-  const SAC::Ground_truth gt = SAC::to_mesh_vertices(SAC::evenly_chosen_pairs(SAC::identity_ground_truth(ra.input_points.size())),
-                                                     ra.input_vertex_to_mesh_vertex, rb.input_vertex_to_mesh_vertex);
-  const SAC::Error_summary s =
-    SAC::summarize_errors(SAC::correspondence_errors(r.map, gt, SAC::Edge_graph_dijkstra()).errors);
-  std::cout << "  faust 000 -> 001, symmetry-axis map: <=0.05 " << s.fraction_below(0.05) << "  <=0.25 "
-            << s.fraction_below(0.25) << "  mean " << s.mean << ", " << r.feature_pairs.size() << " feature pairs\n";
-  // the four limb tips (persistence 0.49 to 0.73) paired, none of the source's three finger
-  // bumps (about 0.05)
-  EXPECT_EQ(r.feature_pairs.size(), 4u);
-  for (const auto& f : r.feature_pairs) {
-    EXPECT_GT(r.features_1[f.first].persistence, 0.2) << "a bump of the source is paired";
-    EXPECT_GT(r.features_2[f.second].persistence, 0.2);
+  SYMAXIS_REQUIRE_DATA(faust, "faust/tr_reg_000.ply");
+  struct Case
+  {
+    const char *source, *target;
+    double below_005, below_025;
+  };
+  for (const Case& c : {Case{"tr_reg_000.ply", "tr_reg_001.ply", 0.90, 0.99}, Case{"tr_reg_006.ply", "tr_reg_008.ply", 0.85, 0.98}}) {
+    Mesh a, b;
+    const SAC::Input_report ra = SAC::read_input((faust.parent_path() / c.source).string(), a);
+    const SAC::Input_report rb = SAC::read_input((faust.parent_path() / c.target).string(), b);
+    const Analysis sa(a), sb(b);
+    ASSERT_FALSE(sa.axes().empty());
+    ASSERT_FALSE(sb.axes().empty());
+    const SAC::Surface_correspondence<Mesh> r =
+      SAC::find_surface_correspondence(sa, sb, SAC::parameters::blended_intrinsic_map_fallback(false));
+    const SAC::Ground_truth gt = SAC::to_mesh_vertices(SAC::evenly_chosen_pairs(SAC::identity_ground_truth(ra.input_points.size())),
+                                                       ra.input_vertex_to_mesh_vertex, rb.input_vertex_to_mesh_vertex);
+    const SAC::Error_summary s =
+      SAC::summarize_errors(SAC::correspondence_errors(r.map, gt, SAC::Edge_graph_dijkstra()).errors);
+    std::cout << "  faust " << c.source << " -> " << c.target << ", symmetry-axis map: <=0.05 " << s.fraction_below(0.05)
+              << "  <=0.25 " << s.fraction_below(0.25) << "  mean " << s.mean << ", " << r.feature_pairs.size()
+              << " feature pairs\n";
+    // no tail here: every pair off the axis keeps the sides of the aligned loops
+    for (const auto& f : r.feature_pairs) {
+      const int s1 = r.features_1[f.first].side, s2 = r.features_2[f.second].side;
+      if (s1 != 0 && s2 != 0)
+        EXPECT_EQ(r.alignment.reversed ? -s1 : s1, s2) << c.source << ": a pair across sides";
+    }
+    EXPECT_GE(s.fraction_below(0.05), c.below_005) << c.source;
+    EXPECT_GE(s.fraction_below(0.25), c.below_025) << c.source;
   }
-  EXPECT_GE(s.fraction_below(0.05), 0.90);
-  EXPECT_GE(s.fraction_below(0.25), 0.99);
 }
 
 // lion -> cat (sumner data, a semantic vertex map as ground truth) by the symmetry-axis map
