@@ -142,7 +142,8 @@ std::vector<Axis_feature> axis_features(const Surface_analysis<TriangleMesh>& s,
   for (std::size_t v : s.conformal_surface().feature_points()) {
     if (out.size() >= max_features)
       break;
-    if (f.distance[v] <= on_axis)
+    const bool listed = std::any_of(out.begin(), out.end(), [&](const Axis_feature& x) { return x.vertex == v; });
+    if (f.distance[v] <= on_axis && !listed)
       out.push_back({v, f.distance[v], 0.0, 0, 0.0});
   }
   return out;
@@ -162,34 +163,6 @@ std::vector<Axis_feature> given_axis_features(const Surface_analysis<TriangleMes
   return out;
 }
 
-// The costs of the feature pairs (row-major, features_1.size() x features_2.size()): the mean
-// absolute difference of the two features' profiles of normalised geodesic distances to the
-// axis correspondences `cc` (`d1[i]`, `d2[j]`: the features' distance fields, `s1`, `s2`: one
-// over sqrt(area)), each profile less its minimum, plus `persistence_ratio_weight` times
-// |ln(p1 / p2)| of their persistences when both have one (not given features). Infinite for a
-// pair across the sides of the aligned loops unless one feature is on the plane
-// (`on_the_plane()`), and for a feature on the axis (side 0) with anything but a feature of the
-// other surface off its loop and on the plane.
-//
-// Why features on the axis: where the symmetry plane cuts a tail lengthwise the loop runs out
-// along it and its tip is no maximum of the distance from the loop; where the loop passes the
-// tail's base instead (a thin tail, or one a little off the plane) the tip is a feature on the
-// plane. On lion -> cat of the benchmark (sumner data) the lion's tail is a feature (mirror
-// distance 0.007) and the cat's is on its loop; unpaired, the lion's tail went 1.0 sqrt(area)
-// astray in the symmetry-axis map (0.965 of the points within 0.25; 1.000 with the pair). Two features
-// on the axis are not paired: their triplets would be three points of the axes, as the
-// extrapolation's own axis triplets are (tried: SCAPE mesh002 -> mesh007 0.525 -> 0.455).
-//
-// Why the persistence: the profile less its minimum is the same for a limb's tip and for a
-// small bump beside it (a finger on a hand), so a bump of persistence 0.05 could take the tip's
-// partner from the tip itself. It did on FAUST tr_reg_000 -> tr_reg_001, whose target holds
-// its hands together in front of the body, so that one hand is within `on_plane` of its mirror
-// image and may pair across sides: the bump on the other hand cost 0.035 against the hand's own
-// tip's 0.040 (persistences 0.054 and 0.57 for a partner of 0.53), and the map sent a hand onto
-// the other one. The term costs that bump 0.01 * ln(0.53 / 0.054) = 0.023 more; the six pairs
-// of CGAL's camel -> cow, whose legs differ in length, 0.004 to 0.013. (That hand joins the
-// body at the shoulder, so `on_the_plane()` now keeps it on its side as well; the term still
-// decides between a tip and a bump beside it on the same side.)
 // Whether a feature lies on the symmetry plane, its side of the loop a matter of chance: within
 // `on_plane` of its mirror image, and attached at the loop (its distance from the axis less its
 // persistence, the level at which its part joins the rest, within `on_plane` too: a tail whose
@@ -205,6 +178,43 @@ bool on_the_plane(const Feature& f, double on_plane)
   return f.mirror_distance <= on_plane && f.axis_distance - f.persistence <= on_plane;
 }
 
+// The features on the axis (side 0) of `features` dropped when `other` (the other surface's) has
+// no feature off its loop on the plane, the only kind they may pair with: their distance fields
+// are not solved for nothing.
+template <class Feature>
+void drop_unpairable_axis_features(std::vector<Feature>& features, const std::vector<Feature>& other, double on_plane)
+{
+  for (const Feature& g : other)
+    if (g.side != 0 && on_the_plane(g, on_plane))
+      return;
+  features.erase(std::remove_if(features.begin(), features.end(), [](const Feature& f) { return f.side == 0; }),
+                 features.end());
+}
+
+// The costs of the feature pairs (row-major, features_1.size() x features_2.size()): the mean
+// absolute difference of the two features' profiles of normalised geodesic distances to the
+// axis correspondences `cc` (`d1[i]`, `d2[j]`: the features' distance fields, `s1`, `s2`: one
+// over sqrt(area)), each profile less its minimum, plus `persistence_ratio_weight` times
+// |ln(p1 / p2)| of their persistences when both have one (not given features). Infinite for a
+// pair across the sides of the aligned loops unless one feature is on the plane
+// (`on_the_plane()`), and for a feature on the axis (side 0) with anything but a feature of the
+// other surface off its loop and on the plane.
+//
+// Why features on the axis: where the symmetry plane cuts a tail lengthwise the loop runs out
+// along it and its tip is no maximum of the distance from the loop; where the loop passes the
+// tail's base instead (a thin tail, or one a little off the plane) the tip is a feature on the
+// plane. On lion -> cat of the benchmark (sumner data) the lion's tail is a feature (mirror
+// distance 0.007) and the cat's is on its loop; unpaired, the lion's tail went 1.0 sqrt(area)
+// astray in the symmetry-axis map (0.965 of the points within 0.25; 1.000 with the pair). Two
+// features on the axis are not paired: their triplets would be three points of the axes, as the
+// extrapolation's own axis triplets are (tried: SCAPE mesh002 -> mesh007 0.525 -> 0.455).
+//
+// Why the persistence: the profile less its minimum is the same for a limb's tip and for a
+// small bump beside it (a finger on a hand), so a bump of persistence 0.05 can take the tip's
+// partner from the tip itself (found on FAUST tr_reg_000 -> tr_reg_001: a bump cost 0.035
+// against the tip's 0.040, persistences 0.054 and 0.57 for a partner of 0.53; the term adds
+// 0.01 * ln(0.53 / 0.054) = 0.023 to the bump's pair). The six pairs of CGAL's camel -> cow,
+// whose legs differ in length, cost 0.004 to 0.013 more.
 template <class Feature>
 std::vector<double> feature_pair_costs(const std::vector<Feature>& features_1, const std::vector<Feature>& features_2,
                                        const std::vector<std::vector<double>>& d1,
@@ -212,6 +222,21 @@ std::vector<double> feature_pair_costs(const std::vector<Feature>& features_1, c
                                        const std::vector<std::pair<std::size_t, std::size_t>>& cc, double s1, double s2,
                                        bool reversed, double on_plane, double persistence_ratio_weight)
 {
+  // each profile less its minimum (the distance from the feature to the nearest axis
+  // correspondence), so that a limb longer on one surface than on the other (a camel's against
+  // a cow's) does not raise the cost of the true pair
+  auto profiles = [&](const std::vector<std::vector<double>>& d, double scale, bool first) {
+    std::vector<std::vector<double>> out(d.size());
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      double o = std::numeric_limits<double>::infinity();
+      for (const auto& p : cc)
+        o = (std::min)(o, d[i][first ? p.first : p.second] * scale);
+      for (const auto& p : cc)
+        out[i].push_back(d[i][first ? p.first : p.second] * scale - o);
+    }
+    return out;
+  };
+  const std::vector<std::vector<double>> p1 = profiles(d1, s1, true), p2 = profiles(d2, s2, false);
   const std::size_t n1 = features_1.size(), n2 = features_2.size();
   std::vector<double> cost(n1 * n2, std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < n1; ++i)
@@ -227,17 +252,9 @@ std::vector<double> feature_pair_costs(const std::vector<Feature>& features_1, c
         if (g.side != expected && !on_the_plane(f, on_plane) && !on_the_plane(g, on_plane))
           continue;
       }
-      // each profile less its minimum (the distance from the feature to the nearest axis
-      // correspondence), so that a limb longer on one surface than on the other (a camel's
-      // against a cow's) does not raise the cost of the true pair
-      double o1 = std::numeric_limits<double>::infinity(), o2 = o1;
-      for (const auto& p : cc) {
-        o1 = (std::min)(o1, d1[i][p.first] * s1);
-        o2 = (std::min)(o2, d2[j][p.second] * s2);
-      }
       double sum = 0.0;
-      for (const auto& p : cc)
-        sum += std::abs((d1[i][p.first] * s1 - o1) - (d2[j][p.second] * s2 - o2));
+      for (std::size_t k = 0; k < cc.size(); ++k)
+        sum += std::abs(p1[i][k] - p2[j][k]);
       double c = sum / double(cc.size());
       if (f.persistence > 0.0 && g.persistence > 0.0)
         c += persistence_ratio_weight * std::abs(std::log(f.persistence / g.persistence));
@@ -542,6 +559,9 @@ std::vector<Point3> extrapolate_on_work_meshes(const Surface_analysis<TriangleMe
   if (given.empty()) {
     out.features_1 = internal::axis_features(a, alignment.axis_1, persistence, max_features, on_plane);
     out.features_2 = internal::axis_features(b, alignment.axis_2, persistence, max_features, on_plane);
+    // (only features off the axis decide, so the order of the two calls does not matter)
+    internal::drop_unpairable_axis_features(out.features_1, out.features_2, on_plane);
+    internal::drop_unpairable_axis_features(out.features_2, out.features_1, on_plane);
   } else {
     internal::check_input_vertex_ids(a, given, true, "extrapolate_correspondences: given_feature_pairs");
     internal::check_input_vertex_ids(b, given, false, "extrapolate_correspondences: given_feature_pairs");

@@ -212,6 +212,14 @@ TEST(SurfaceCorrespondence, FeaturesOnTheAxisPairOnlyWithFeaturesOnThePlane)
   EXPECT_EQ(SAC::internal::assignment_with_unmatched(
               SAC::internal::feature_pair_costs(source, target, d1, d2, cc, 1.0, 1.0, false, 0.05, 0.01), 2, 3, 0.075),
             (std::vector<std::pair<std::size_t, std::size_t>>{{0, 0}, {1, 2}}));
+  // features on the axis are kept only against a surface with a feature off its loop on the
+  // plane (their distance fields would be solved for nothing)
+  std::vector<F> kept = target, dropped = target;
+  SAC::internal::drop_unpairable_axis_features(kept, source, 0.05);
+  EXPECT_EQ(kept.size(), 3u);
+  SAC::internal::drop_unpairable_axis_features(dropped, std::vector<F>{source[1]}, 0.05); // the leg alone
+  ASSERT_EQ(dropped.size(), 1u);
+  EXPECT_EQ(dropped[0].vertex, 22u);
   // two features on the axis are never paired
   const std::vector<double> both = SAC::internal::feature_pair_costs(target, target, d2, d2, {{0, 0}, {1, 1}}, 1.0, 1.0, false, 0.05, 0.01);
   EXPECT_EQ(both[0 * 3 + 0], inf);
@@ -554,10 +562,11 @@ TEST(SurfaceCorrespondenceRealData, HandsTogetherKeepTheirFeaturePairs)
     ASSERT_FALSE(sb.axes().empty());
     const SAC::Surface_correspondence<Mesh> r =
       SAC::find_surface_correspondence(sa, sb, SAC::parameters::blended_intrinsic_map_fallback(false));
-    const SAC::Ground_truth gt = SAC::to_mesh_vertices(SAC::evenly_chosen_pairs(SAC::identity_ground_truth(ra.input_points.size())),
-                                                       ra.input_vertex_to_mesh_vertex, rb.input_vertex_to_mesh_vertex);
-    const SAC::Error_summary s =
-      SAC::summarize_errors(SAC::correspondence_errors(r.map, gt, SAC::Edge_graph_dijkstra()).errors);
+    Baseline_pair p; // for the protocol's 400 pairs of the identity ground truth
+    p.kind = "identity";
+    const SAC::Error_summary s = SAC::summarize_errors(
+      SAC::correspondence_errors(r.map, protocol_ground_truth(p, faust.parent_path(), ra, rb), SAC::Edge_graph_dijkstra())
+        .errors);
     std::cout << "  faust " << c.source << " -> " << c.target << ", symmetry-axis map: <=0.05 " << s.fraction_below(0.05)
               << "  <=0.25 " << s.fraction_below(0.25) << "  mean " << s.mean << ", " << r.feature_pairs.size()
               << " feature pairs\n";
