@@ -713,7 +713,8 @@ std::vector<Point3> extrapolate_on_work_meshes(const Surface_analysis<TriangleMe
 /// tail), each on one side of the loop; and the surface's extremities (the feature points of
 /// its `Conformal_surface`) within `on_plane_feature_distance` of the loop, as features on the
 /// axis: the tip of a tail along which the loop runs, which pairs with a tail off the other
-/// surface's loop (a thin tail, or one a little off the plane, whose loop passes its base).
+/// surface's loop (a thin tail, or one a little off the plane, whose loop passes its base); they
+/// are left out when the other surface has no such feature.
 ///
 /// <b>Feature correspondences cF.</b> Each feature is described by its geodesic distances to
 /// the axis correspondences cC (`alignment.vertex_pairs`), over sqrt(area), less the smallest of
