@@ -20,6 +20,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <random>
@@ -610,9 +611,11 @@ TEST(AlignmentRealData, OnAxisGroundTruthFeatures)
   table << std::fixed << std::setprecision(4);
   table << std::left << std::setw(22) << "pair" << std::right << std::setw(6) << "axes" << std::setw(7) << "chosen"
         << std::setw(5) << "dir" << std::setw(9) << "cost" << std::setw(7) << "pairs" << std::setw(4) << "on"
-        << std::setw(9) << "off A" << std::setw(9) << "off B" << std::setw(9) << "mean" << std::setw(9) << "max" << std::setw(8)
+        << std::setw(9) << "off A" << std::setw(9) << "off B" << std::setw(9) << "mean" << std::setw(9) << "max" << std::setw(9) << "reach" << std::setw(8)
         << "winding" << std::setw(8) << "desc s" << std::setw(8) << "align s"
         << "   (geodesic over sqrt(area); off A/B: largest distance of a feature to the chosen axis;\n"
+        << "   reach: the largest geodesic distance of a true partner from B's chosen axis, the least\n"
+        << "   largest error that any alignment onto that axis can have;\n"
         << "   i: a mesh with intrinsic axes; *: a mesh with neither kind at the calibrated threshold,\n"
         << "   aligned on its planes of the paper's threshold 0.03)\n";
   for (const Real_pair& rp : pairs) {
@@ -661,7 +664,7 @@ TEST(AlignmentRealData, OnAxisGroundTruthFeatures)
     const std::vector<Point>& sb = B.descriptors.axes[al.axis_2].points;
     const std::vector<std::size_t> ids = read_feature_ids(dir / rp.features);
     const double sqrt_area = std::sqrt(B.descriptors.area);
-    double worst = 0, sum = 0, off_axis = 0, off_axis_b = 0, winding_sum = 0;
+    double worst = 0, sum = 0, off_axis = 0, off_axis_b = 0, winding_sum = 0, reach = 0;
     std::size_t on = 0;
     std::vector<std::pair<double, double>> t1_pos; // (t1, aligned position of the true partner)
     std::ostringstream details;
@@ -682,7 +685,13 @@ TEST(AlignmentRealData, OnAxisGroundTruthFeatures)
       const Point image = axis_point(sb, map_parameter(al, t1));
       const std::size_t truth = nearest_vertex(B.work->mesh(), p2);
       const std::size_t got = nearest_vertex(B.work->mesh(), image);
-      const double g = B.solver->distances_from_index(truth)[got] / sqrt_area;
+      const std::vector<double> from_truth = B.solver->distances_from_index(truth);
+      const double g = from_truth[got] / sqrt_area;
+      // the least error of any alignment onto this axis: the true partner's distance from it
+      double nearest_sample = std::numeric_limits<double>::infinity();
+      for (std::size_t v : B.descriptors.axes[al.axis_2].nearest_vertex)
+        nearest_sample = std::min(nearest_sample, from_truth[v] / sqrt_area);
+      reach = std::max(reach, nearest_sample);
       if (g > 0.05)
         details << "  feature " << row[0] << " (vertex " << id << "): " << g << " sqrt(area)\n";
       worst = std::max(worst, g);
@@ -731,12 +740,18 @@ TEST(AlignmentRealData, OnAxisGroundTruthFeatures)
     // 2026-12-22 (0.534 -> 0.038): mesh003's first map is wrong, with a long zero set of QAxis
     // 1.54 against the right map's 0.88, and the score's geometric mean of the two QAxis no
     // longer lets it outweigh the alignment cost (156 against 100).
+    // All five are failures of the alignment, not of the axes: every true partner lies within
+    // 0.013 (mesh007) to 0.048 (mesh006) sqrt(area) of B's chosen axis (the table's reach).
     // Their measured errors are regression ceilings; every
     // other pair must meet the floor, and all must run forwards.
     static const std::map<std::string, double> known_shortfalls = {
       {"mesh000->mesh006", 0.053}, {"mesh000->mesh007", 0.130}, {"cat0->cat2", 0.348},
       {"dog0->dog1", 0.068},       {"centaur0->centaur1", 0.147}};
     const auto known = known_shortfalls.find(name);
+    // the axes themselves allow the floor on every one of the pairs: their failures are
+    // the alignment's
+    if (!rp.held_out)
+      EXPECT_LE(reach, 0.05) << "B's chosen axis passes farther than 0.05 sqrt(area) from a true partner";
     if (rp.held_out) {
       ++held_out;
       held_out_passed += worst <= 0.05 && winding == 1;
@@ -752,7 +767,7 @@ TEST(AlignmentRealData, OnAxisGroundTruthFeatures)
           << std::setw(2) << B.axes.size() << std::setw(4) << al.axis_1 << "," << al.axis_2 << std::setw(5)
           << (al.reversed ? "rev" : "fwd") << std::setw(9) << std::setprecision(2) << al.cost
           << std::setprecision(4) << std::setw(7) << al.vertex_pairs.size() << std::setw(4) << on
-          << std::setw(9) << off_axis << std::setw(9) << off_axis_b << std::setw(9) << sum / double(on) << std::setw(9) << worst
+          << std::setw(9) << off_axis << std::setw(9) << off_axis_b << std::setw(9) << sum / double(on) << std::setw(9) << worst << std::setw(9) << reach
           << std::setw(8) << winding << std::setw(8) << std::setprecision(3)
           << A.descriptor_seconds + B.descriptor_seconds << std::setw(8) << align_seconds << std::setprecision(4)
           << (worst > 0.05 || winding != 1 ? (rp.held_out ? "  miss (held out)" : "  FAIL") : "") << "\n"
