@@ -687,7 +687,8 @@ TEST(AlignmentRealData, OnAxisGroundTruthFeatures)
       const std::size_t got = nearest_vertex(B.work->mesh(), image);
       const std::vector<double> from_truth = B.solver->distances_from_index(truth);
       const double g = from_truth[got] / sqrt_area;
-      // the least error of any alignment onto this axis: the true partner's distance from it
+      // the least error of any alignment onto this axis (up to the spacing of its samples): the
+      // true partner's distance from it
       double nearest_sample = std::numeric_limits<double>::infinity();
       for (std::size_t v : B.descriptors.axes[al.axis_2].nearest_vertex)
         nearest_sample = std::min(nearest_sample, from_truth[v] / sqrt_area);
