@@ -54,28 +54,6 @@ collapse_runs(const std::vector<std::pair<std::size_t, std::size_t>>& in, int ke
   return out;
 }
 
-// The input vertex nearest to work vertex `w` among the corners of the input face it lies on.
-template <class TriangleMesh>
-std::size_t input_vertex_of_work_vertex(const Work_mesh<TriangleMesh>& work, std::size_t w)
-{
-  const TriangleMesh& in = work.input_mesh();
-  const auto loc = work.work_vertex_location(w);
-  const auto p = work.point_on_input_mesh(loc);
-  const auto vim = CGAL::get_initialized_vertex_index_map(in);
-  std::size_t best = 0;
-  double bd = 0;
-  bool first = true;
-  for (auto v : vertices_around_face(halfedge(loc.first, in), in)) {
-    const double d = CGAL::to_double(CGAL::squared_distance(get(CGAL::vertex_point, in, v), p));
-    if (first || d < bd) {
-      best = get(vim, v);
-      bd = d;
-      first = false;
-    }
-  }
-  return best;
-}
-
 // Fills `alignment.input_vertex_pairs` from its work-mesh `vertex_pairs`, keeping the pairs
 // one-to-one: a pair whose input vertex on either side is already taken is dropped.
 template <class TriangleMesh>
@@ -85,8 +63,8 @@ void carry_pairs_to_input(const Work_mesh<TriangleMesh>& w1, const Work_mesh<Tri
   std::set<std::size_t> used1, used2;
   alignment.input_vertex_pairs.clear();
   for (const auto& p : alignment.vertex_pairs) {
-    const std::size_t i1 = input_vertex_of_work_vertex(w1, p.first);
-    const std::size_t i2 = input_vertex_of_work_vertex(w2, p.second);
+    const std::size_t i1 = w1.input_vertex(p.first);
+    const std::size_t i2 = w2.input_vertex(p.second);
     if (used1.count(i1) || used2.count(i2))
       continue;
     used1.insert(i1);

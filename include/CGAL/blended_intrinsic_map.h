@@ -42,90 +42,6 @@ namespace CGAL {
 namespace Symmetry_axis_correspondence {
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Largest number of candidate triplet maps evaluated by `blended_intrinsic_map()` (default 1000).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_number_of_candidate_maps)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Largest number of conformal maps blended into a dense map (default 25).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_number_of_blended_maps)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Distance, as a fraction of sqrt(target area), under which two maps agree (default 0.05).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(consistency_radius)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Distance, as a fraction of sqrt(target area), within which a map's image agrees with a set's
-/// when the set of blended maps grows (default 0.2).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(agreement_radius)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Largest fraction of the confidence a map shares with the blended set on which it may
-/// disagree with the set and still join it (default 0.05).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_disagreement)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Rounds of neighbour averaging of each map's confidence before blending (default 10).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(confidence_smoothing_iterations)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Rounds of refinement of a blended map by geodesic landmarks (default 2; 0 leaves the blend as
-/// it is): each source vertex moves to the target point whose geodesic distances to the images
-/// of the landmarks best match its own distances to them.
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_refinement_iterations)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Number of landmarks of the refinement: the first farthest-point samples of the source
-/// (default 256, all the samples of its conformal analysis).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_refinement_landmarks)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Geodesic radius, as a fraction of sqrt(source area), of the Gaussian weight of a landmark in
-/// the refinement (default 0.07).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(refinement_radius)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Number of best-ranked candidate triplets screened (default 3000): those after the first
-/// `maximum_number_of_candidate_maps` are evaluated on the first 32 farthest-point samples only,
-/// and the most confident quarter of `maximum_number_of_candidate_maps` of them joins the
-/// candidates (a value no larger than `maximum_number_of_candidate_maps` screens none).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_screened_candidate_maps)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// How strongly the refinement holds, at each candidate point, the ratio of the target's
-/// normalised geodesic distances (times the map's local scale, `refinement_scale_radius`) to the
-/// source's at 1 (default `std::numeric_limits<double>::infinity()`: s = 1): at each target
-/// vertex the distances are scaled further by the factor s minimising
-/// \f$ \sum_k w_k (x_k - s\,d_k)^2 + \lambda (s - 1)^2 \sum_k w_k x_k^2 \f$. Without the local
-/// scale (`refinement_scale_radius(0)`), 0.3 took the benchmark's lion to cat from 0.683 to 0.725
-/// of the points within 0.05 sqrt(area), and cost poses of one body up to 0.03
-/// (`benchmark/README.md`); the local scale, fitted once on the blend, does better on lion to
-/// cat and loses less on the poses.
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(refinement_scale_stiffness)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Geodesic radius, as a fraction of sqrt(source area), over which the refinement averages the
-/// local scale of the map (default 0.07; 0: no local scale, the surfaces taken as isometric).
-/// Before the first round, the factor between the target's and the source's normalised
-/// distances to the landmarks is fitted at each vertex of the blend and its logarithm averaged
-/// with Gaussian weights of this radius; the refinement then matches the source's distances with
-/// the target's times that factor. A blend that is shifted keeps a factor near 1, and shapes of
-/// different proportions get theirs: the benchmark's lion to cat from 0.6825 to 0.735 of the
-/// points within 0.05 sqrt(area); on the other benchmark pairs it gains up to 0.08 (SHREC'07 3
-/// to 12) and loses at most one ground-truth point on a pair (`benchmark/README.md`).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(refinement_scale_radius)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Geodesic radius, as a fraction of sqrt(source area), of the disk around each feature point
-/// of the source that is refitted rigidly before the refinement (default 0.08; 0 refits none).
-/// Near the tip of a limb a blend of conformal maps may turn the tip about the limb (the hands
-/// of SCAPE's mesh000 -> mesh001 by about 110 degrees), which the refinement by landmarks does
-/// not undo: each disk is fitted onto the target's surface by ICP from 8 turns about the limb,
-/// and the best fit replaces the blend in the disk when its mean distance to the surface is
-/// below 3/4 of that of the fit started from the blend.
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(extremity_refit_radius)
-
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// A correspondence of three source points with three target points (work-mesh vertex indices).
 struct Triplet_correspondence
 {
@@ -357,23 +273,13 @@ void refine_and_carry_to_input(std::vector<Point3>& blended, const Work_mesh<Tri
   out.timings.emplace_back("refinement", timer.time());
   timer.reset();
 
-  // input vertices of a: interpolate the blended points in their work face, project onto b's
-  // input (through the tree the work mesh of b already holds)
-  const auto& tree = b.input_tree();
-  const TriangleMesh& wa = a.mesh();
-  const auto vim = CGAL::get_initialized_vertex_index_map(wa);
+  // the blended points carried to the input vertices of a (`Work_mesh::carry_to_input()`),
+  // each located on b's input (`Work_mesh::locate_on_input()`)
+  const std::vector<Point3> carried = a.carry_to_input(blended);
   const std::size_t n_in = out.map.size();
   std::vector<typename Surface_map<TriangleMesh>::Face_location> images(n_in);
   tbb::parallel_for(std::size_t(0), n_in, [&](std::size_t i) {
-    const auto& loc = a.input_vertex_location(i);
-    const auto h = halfedge(loc.first, wa);
-    const std::array<std::size_t, 3> c{{get(vim, source(h, wa)), get(vim, target(h, wa)),
-                                        get(vim, target(next(h, wa), wa))}};
-    Point3 p{{0.0, 0.0, 0.0}};
-    for (int k = 0; k < 3; ++k)
-      for (int d = 0; d < 3; ++d)
-        p[d] += loc.second[k] * blended[c[k]][d];
-    images[i] = CGAL::Polygon_mesh_processing::locate_with_AABB_tree(Point(p[0], p[1], p[2]), tree, b.input_mesh());
+    images[i] = b.locate_on_input(Point(carried[i][0], carried[i][1], carried[i][2]));
   });
   for (std::size_t i = 0; i < n_in; ++i)
     out.map.set_image(i, images[i]);
@@ -413,7 +319,6 @@ inline std::vector<std::size_t> decreasing_order(const std::vector<double>& valu
   std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return values[x] > values[y]; });
   return order;
 }
-
 
 // The set of maps to blend, chosen among `evaluated` (maps from `sa`'s surface to `sb`'s): seeds
 // are the first member of the consistent set of each of the top three eigenvectors of the

@@ -41,42 +41,6 @@ namespace CGAL {
 namespace Symmetry_axis_correspondence {
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Acceptance threshold of a symmetry plane: the largest mean distance between reflected
-/// surface samples and the surface, over sqrt(area) (default 0.012).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(symmetry_threshold)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// A plane is accepted only if its delta is at most this times the best plane's (default 2).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(relative_symmetry_threshold)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Number of surface samples of the reflective ICP (default 1500; the final score uses 3x more).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_symmetry_samples)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// An output iterator receiving every candidate `Symmetry_plane`, accepted or not.
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(plane_candidates_output)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// An output iterator receiving `std::pair<std::string, double>` timings of each step.
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(timings_output)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Which kinds of symmetry `extract_symmetry_axes()` looks for: a `Symmetry_kind_selection`
-/// (default `Symmetry_kind_selection::automatic`).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(symmetry_kind_selection)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Largest number of self-triplet conformal maps evaluated for intrinsic symmetries (default 300).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_number_of_symmetry_maps)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Number of top eigenvectors of the consistency matrix, each giving one candidate intrinsic
-/// symmetry map (default 5).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_symmetry_eigenvectors)
-
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// The kinds of reflective symmetry that `extract_symmetry_axes()` looks for.
 enum class Symmetry_kind_selection {
   automatic, ///< the paper's order: extrinsic planes, intrinsic maps only if no plane is accepted

@@ -34,66 +34,6 @@
 namespace CGAL {
 namespace Symmetry_axis_correspondence {
 
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Smallest persistence, as a fraction of sqrt(area), of a maximum of the geodesic distance
-/// from the axis for it to be a feature point of the extrapolation (default 0.05).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(feature_persistence)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Largest number of feature points per surface in the extrapolation (default 16).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_number_of_axis_features)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Largest cost (mean difference of normalised geodesic distances to the axis correspondences,
-/// each less the feature's distance to the nearest one)
-/// of a feature pair; a feature whose every partner costs more stays unmatched (default 0.15).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_feature_pair_cost)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Weight of |ln(p1 / p2)|, the log-ratio of the persistences p1 and p2 of two features, added
-/// to the cost of the pair (default 0.01; 0: the distance profiles alone).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(feature_persistence_ratio_weight)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Distance, as a fraction of sqrt(area), beyond which a conformal map that sends a matched
-/// feature away from its partner is not trusted around that feature (default 0.1).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(feature_break_radius)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Distance, as a fraction of sqrt(area), from a feature to its mirror image below which the
-/// feature lies on the symmetry plane and may pair with a feature on either side, when its part
-/// also joins the rest of the surface within that distance of the axis (a tail, not a hand held
-/// near the plane) (default 0.05).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(on_plane_feature_distance)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Whether `find_surface_correspondence()` also computes the Blended Intrinsic Maps of the pair
-/// and keeps the more confident of the two maps (default `true`).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(blended_intrinsic_map_fallback)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Number M of evenly spaced axis correspondences the triplets are built on (default 50).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_triplet_axis_points)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Distance along the axis, as a fraction of its length, from the first to the second axis
-/// point of a triplet (default 0.1).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(triplet_axis_spacing)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Feature correspondences given in place of the ones `extrapolate_correspondences()` finds
-/// (cF): pairs of input vertex ids of the source and target surfaces (default: none, cF is
-/// computed).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(given_feature_pairs)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Correspondences of points on the symmetry axes, pairs of input vertex ids of the source and
-/// target surfaces, from which `find_surface_correspondence()` builds the alignment
-/// (`align_symmetry_axes_through_landmarks()`) in place of `align_symmetry_axes()` (default:
-/// none, the axes are aligned by their descriptors).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(axis_landmarks)
-
 namespace internal {
 
 // The geodesic distance from an axis loop and the side of the loop of every work vertex.
@@ -263,15 +203,6 @@ std::vector<double> feature_pair_costs(const std::vector<Feature>& features_1, c
   return cost;
 }
 
-// The work vertex nearest to input vertex `i` among the corners of the work face it lies on.
-template <class TriangleMesh>
-std::size_t work_vertex_of_input_vertex(const Work_mesh<TriangleMesh>& work, std::size_t i)
-{
-  const TriangleMesh& tm = work.mesh();
-  return static_cast<std::size_t>(
-    get(CGAL::get_initialized_vertex_index_map(tm), nearest_corner(work.input_vertex_location(i), tm)));
-}
-
 template <class TriangleMesh>
 void check_input_vertex_ids(const Surface_analysis<TriangleMesh>& s,
                             const std::vector<std::pair<std::size_t, std::size_t>>& pairs, bool first,
@@ -379,7 +310,7 @@ Axis_alignment align_symmetry_axes_through_landmarks(const Surface_analysis<Tria
   auto place = [&](const Surface_analysis<TriangleMesh>& s, bool first) {
     std::vector<std::size_t> ids;
     for (const auto& p : landmarks)
-      ids.push_back(internal::work_vertex_of_input_vertex(s.work_mesh(), first ? p.first : p.second));
+      ids.push_back(s.work_mesh().work_vertex(first ? p.first : p.second));
     const auto d = s.conformal_surface().solver().distances_from_many_indices(ids);
     Placed best;
     best.mean_distance = std::numeric_limits<double>::infinity();
@@ -567,8 +498,8 @@ std::vector<Point3> extrapolate_on_work_meshes(const Surface_analysis<TriangleMe
     internal::check_input_vertex_ids(b, given, false, "extrapolate_correspondences: given_feature_pairs");
     std::vector<std::size_t> v1, v2;
     for (const auto& p : given) {
-      v1.push_back(internal::work_vertex_of_input_vertex(a.work_mesh(), p.first));
-      v2.push_back(internal::work_vertex_of_input_vertex(b.work_mesh(), p.second));
+      v1.push_back(a.work_mesh().work_vertex(p.first));
+      v2.push_back(b.work_mesh().work_vertex(p.second));
     }
     out.features_1 = internal::given_axis_features(a, alignment.axis_1, v1);
     out.features_2 = internal::given_axis_features(b, alignment.axis_2, v2);

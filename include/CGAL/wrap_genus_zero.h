@@ -119,19 +119,6 @@ struct Wrap_report
   }
 };
 
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// The `Wrap_mode` of `Work_mesh` (default `Wrap_mode::automatic`).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(wrap_mode)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// The `Wrap_method` of `wrap_genus_zero()` (default `Wrap_method::best`).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(wrap_method)
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// Voxels along the longest side of the bounding box in the shrink-wrap (default 96).
-/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
-CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(wrap_resolution)
-
 namespace internal {
 
 template <class K, class TriangleMesh, class NP>

@@ -282,7 +282,7 @@ TEST(SurfaceCorrespondence, GivenAxisLandmarksAndFeaturePairsReplaceTheirStages)
   ASSERT_EQ(sb.axes().size(), 1u);
   const std::vector<std::size_t>& loop = sa.axes()[0].loop;
   auto loop_input_vertex = [&](double t) {
-    return SAC::internal::input_vertex_of_work_vertex(sa.work_mesh(), loop[std::size_t(t * double(loop.size()))]);
+    return sa.work_mesh().input_vertex(loop[std::size_t(t * double(loop.size()))]);
   };
   std::vector<std::pair<std::size_t, std::size_t>> landmarks;
   for (double t : {0.0, 0.3, 0.55, 0.8})

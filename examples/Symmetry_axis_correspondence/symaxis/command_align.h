@@ -52,12 +52,7 @@ inline void load(Aligned_input& in, std::size_t target, double threshold,
   timer.reset();
   SAC::extract_symmetry_axes(*in.work, std::back_inserter(in.axes), SAC::parameters::symmetry_threshold(threshold));
   timings.emplace_back("axes " + tag, timer.time());
-  in.file_id.assign(num_vertices(in.input), SAC::Input_report::no_vertex);
-  for (std::size_t i = 0; i < in.report.input_vertex_to_mesh_vertex.size(); ++i) {
-    const std::size_t v = in.report.input_vertex_to_mesh_vertex[i];
-    if (v != SAC::Input_report::no_vertex && in.file_id[v] == SAC::Input_report::no_vertex)
-      in.file_id[v] = i;
-  }
+  in.file_id = in.report.mesh_vertex_to_input_vertex;
 }
 
 } // namespace align_detail

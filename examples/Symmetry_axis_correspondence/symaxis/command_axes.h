@@ -129,12 +129,7 @@ inline int run_axes(const std::vector<std::string>& argv)
 
   // file vertex ids <-> mesh vertex ids
   const std::size_t n_file = report.input_points.size();
-  std::vector<std::size_t> file_of_vertex(num_vertices(input), SAC::Input_report::no_vertex);
-  for (std::size_t i = 0; i < n_file; ++i) {
-    const std::size_t v = report.input_vertex_to_mesh_vertex[i];
-    if (v != SAC::Input_report::no_vertex && file_of_vertex[v] == SAC::Input_report::no_vertex)
-      file_of_vertex[v] = i;
-  }
+  const std::vector<std::size_t>& file_of_vertex = report.mesh_vertex_to_input_vertex;
   auto nearest_mesh_vertex = [&](const std::array<double, 3>& p) {
     std::size_t best = 0;
     double bd = std::numeric_limits<double>::infinity();
@@ -147,15 +142,8 @@ inline int run_axes(const std::vector<std::string>& argv)
     }
     return best;
   };
-  auto input_vertex_of_work_vertex = [&](std::size_t w) {
-    const auto& loc = work.work_vertex_location(w);
-    int k = int(std::max_element(loc.second.begin(), loc.second.end()) - loc.second.begin());
-    auto h = input.halfedge(loc.first);
-    // barycentric coordinate k belongs to the source of halfedge(f) advanced k times
-    for (int j = 0; j < k; ++j)
-      h = input.next(h);
-    return std::size_t(input.source(h).idx());
-  };
+  auto input_vertex_of_work_vertex = [&](std::size_t w) { return work.input_vertex(w); };
+
 
   std::filesystem::create_directories(out_dir);
   const auto& best = axes.front();

@@ -30,28 +30,10 @@ namespace map_detail {
 
 namespace SAC = CGAL::Symmetry_axis_correspondence;
 
-// file vertex id of every mesh vertex (the first file vertex merged into it)
-inline std::vector<std::size_t> file_ids(const SAC::Input_report& report, const Mesh& mesh)
+// file vertex id of every mesh vertex (for a split copy of a non-manifold vertex, its original's)
+inline const std::vector<std::size_t>& file_ids(const SAC::Input_report& report, const Mesh&)
 {
-  std::vector<std::size_t> ids(num_vertices(mesh), SAC::Input_report::no_vertex);
-  for (std::size_t i = 0; i < report.input_vertex_to_mesh_vertex.size(); ++i) {
-    const std::size_t v = report.input_vertex_to_mesh_vertex[i];
-    if (v != SAC::Input_report::no_vertex && ids[v] == SAC::Input_report::no_vertex)
-      ids[v] = i;
-  }
-  return ids;
-}
-
-// the input mesh vertex nearest to work vertex w (largest barycentric weight of its location)
-inline std::size_t input_vertex_of_work_vertex(const SAC::Work_mesh<Mesh>& work, std::size_t w)
-{
-  const auto& loc = work.work_vertex_location(w);
-  const int k = int(std::max_element(loc.second.begin(), loc.second.end()) - loc.second.begin());
-  const Mesh& input = work.input_mesh();
-  auto h = input.halfedge(loc.first);
-  for (int j = 0; j < k; ++j)
-    h = input.next(h);
-  return std::size_t(input.source(h).idx());
+  return report.mesh_vertex_to_input_vertex;
 }
 
 // the mesh vertex of file vertex i (the nearest one for a point no face uses)
@@ -127,7 +109,7 @@ inline void write_map_files(const std::filesystem::path& out_dir, const SAC::Sur
                             Pictures& pictures)
 {
   std::filesystem::create_directories(out_dir);
-  const std::vector<std::size_t> ids_b = file_ids(report_b, mesh_b);
+  const std::vector<std::size_t>& ids_b = file_ids(report_b, mesh_b);
   const std::size_t n_file_a = report_a.input_points.size();
   const std::vector<std::array<int, 3>> colours_a = position_colours(mesh_a);
   const std::vector<std::array<int, 3>> colours_b = map.push_forward(colours_a);
@@ -259,12 +241,13 @@ inline int run_map_bim(const std::string& file_a, const std::string& file_b, con
   write_map_files(out_dir, result.map, report_a, mesh_a, report_b, mesh_b, stem_a, stem_b, pictures);
   timings.emplace_back("write", timer.time());
 
-  const std::vector<std::size_t> ids_a = file_ids(report_a, mesh_a), ids_b = file_ids(report_b, mesh_b);
+  const std::vector<std::size_t>& ids_a = file_ids(report_a, mesh_a);
+  const std::vector<std::size_t>& ids_b = file_ids(report_b, mesh_b);
   auto triplet_ids = [&](const std::array<std::size_t, 3>& t, const SAC::Work_mesh<Mesh>& work,
                          const std::vector<std::size_t>& ids) {
     std::string s = "[";
     for (int k = 0; k < 3; ++k)
-      s += (k ? ", " : "") + std::to_string(ids[input_vertex_of_work_vertex(work, t[k])]);
+      s += (k ? ", " : "") + std::to_string(ids[work.input_vertex(t[k])]);
     return s + "]";
   };
   {
@@ -356,7 +339,8 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
 
   // axes.ply: both inputs side by side, the axis correspondences in matching colours along the
   // first axis, the feature pairs in matching colours, everything else grey
-  const std::vector<std::size_t> ids_a = file_ids(report_a, mesh_a), ids_b = file_ids(report_b, mesh_b);
+  const std::vector<std::size_t>& ids_a = file_ids(report_a, mesh_a);
+  const std::vector<std::size_t>& ids_b = file_ids(report_b, mesh_b);
   const SAC::Axis_alignment& al = result.alignment;
   {
     std::vector<std::array<int, 3>> ca(num_vertices(mesh_a), std::array<int, 3>{190, 190, 190});
@@ -371,11 +355,9 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
     for (std::size_t k = 0; k < result.feature_pairs.size(); ++k) {
       const auto& c = palette[k % palette.size()];
       const int rings = 3 + int(k / palette.size()); // later pairs repeat a colour with a larger disc
-      paint_around(mesh_a, SAC::internal::input_vertex_of_work_vertex(a.work_mesh(),
-                                                                     result.features_1[result.feature_pairs[k].first].vertex),
+      paint_around(mesh_a, a.work_mesh().input_vertex(result.features_1[result.feature_pairs[k].first].vertex),
                    c, rings, ca);
-      paint_around(mesh_b, SAC::internal::input_vertex_of_work_vertex(b.work_mesh(),
-                                                                     result.features_2[result.feature_pairs[k].second].vertex),
+      paint_around(mesh_b, b.work_mesh().input_vertex(result.features_2[result.feature_pairs[k].second].vertex),
                    c, rings, cb);
     }
     pictures.add(out_dir / "axes.ply", write_side_by_side_ply((out_dir / "axes.ply").string(), mesh_a, mesh_b, ca,
@@ -384,7 +366,7 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
   timings.emplace_back("write", timer.time());
 
   auto input_id = [&](const SAC::Surface_analysis<Mesh>& s, const std::vector<std::size_t>& ids, std::size_t w) {
-    return ids[SAC::internal::input_vertex_of_work_vertex(s.work_mesh(), w)];
+    return ids[s.work_mesh().input_vertex(w)];
   };
   {
     std::ofstream js((out_dir / "summary.json").string());

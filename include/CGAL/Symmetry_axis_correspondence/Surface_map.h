@@ -142,27 +142,13 @@ public:
     return CGAL::Polygon_mesh_processing::construct_point(m_images[i], *m_target);
   }
 
-  /// the index of the target vertex nearest (Euclidean) to the image of source vertex `i`,
-  /// among the corners of its face
+  /// the index of the target vertex of the image of source vertex `i`: the corner of largest
+  /// barycentric weight of its face (the package's one rule from a surface point to a vertex)
   /// \param i a source vertex index
   /// \returns the index of the target vertex
   std::size_t nearest_target_vertex(std::size_t i) const
   {
-    const Face_location& loc = m_images[i];
-    const Point p = image_point(i);
-    const auto h = halfedge(loc.first, *m_target);
-    const std::array<vertex_descriptor, 3> c{source(h, *m_target), target(h, *m_target),
-                                             target(next(h, *m_target), *m_target)};
-    std::size_t best = 0;
-    double best_d = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < 3; ++k) {
-      const double d = CGAL::to_double(CGAL::squared_distance(p, get(CGAL::vertex_point, *m_target, c[k])));
-      if (d < best_d) {
-        best_d = d;
-        best = k;
-      }
-    }
-    return target_index(c[best]);
+    return target_index(internal::nearest_corner(m_images[i], *m_target));
   }
 
   /// \brief pulls per-vertex values of the target back to the source: the value at source

@@ -6,6 +6,7 @@
 
 #include <CGAL/Symmetry_axis_correspondence/Input_error.h>
 #include <CGAL/Symmetry_axis_correspondence/Mesh_classification.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/nearest_vertex.h>
 #include <CGAL/Symmetry_axis_correspondence/parameters.h>
 #include <CGAL/wrap_genus_zero.h>
 
@@ -387,6 +388,37 @@ public:
   /// \param i a work vertex index
   /// \returns a face of the input mesh and barycentric coordinates in it
   const Face_location& work_vertex_location(std::size_t i) const { return m_work_on_input[i]; }
+
+  /// \brief the input vertex of the work vertex of index `w`: the corner of largest barycentric
+  /// weight of its location on the input (`work_vertex_location()`).
+  ///
+  /// The one rule by which every result found on the work mesh (axis points, features,
+  /// triplets, vertex pairs) is reported on the input's vertices.
+  /// \param w a work vertex index (in `vertices(mesh())` order)
+  /// \returns an input vertex index (in `vertices(input_mesh())` order)
+  std::size_t input_vertex(std::size_t w) const
+  {
+    return std::size_t(get(CGAL::get_initialized_vertex_index_map(m_input),
+                           internal::nearest_corner(m_work_on_input[w], m_input)));
+  }
+  /// \brief the work vertex of the input vertex of index `i`: the corner of largest barycentric
+  /// weight of its location on the work mesh (`input_vertex_location()`).
+  /// \param i an input vertex index (in `vertices(input_mesh())` order)
+  /// \returns a work vertex index (in `vertices(mesh())` order)
+  std::size_t work_vertex(std::size_t i) const
+  {
+    return std::size_t(get(CGAL::get_initialized_vertex_index_map(m_work),
+                           internal::nearest_corner(m_input_on_work[i], m_work)));
+  }
+  /// \brief the location on the input mesh of the input point closest to `p` (through
+  /// `input_tree()`): how points found on or near the work mesh (the images of a map) reach
+  /// the input.
+  /// \param p a point
+  /// \returns a face of the input mesh and barycentric coordinates in it
+  Face_location locate_on_input(const Point& p) const
+  {
+    return CGAL::Polygon_mesh_processing::locate_with_AABB_tree(p, *m_input_tree, m_input);
+  }
 
   /// the point of the work mesh at `loc`.
   /// \param loc a face of the work mesh and barycentric coordinates in it

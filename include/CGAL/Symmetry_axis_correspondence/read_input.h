@@ -26,6 +26,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -58,6 +59,10 @@ struct Input_report
   /// For input point `i` (0-based, in file order): the index of the mesh vertex at its position
   /// (`get(CGAL::vertex_index, tm, v)` order), or `no_vertex` when no face uses it.
   std::vector<std::size_t> input_vertex_to_mesh_vertex;
+  /// For mesh vertex `v` (`get(CGAL::vertex_index, tm, v)` order): the 0-based id in the file
+  /// of its point, always valid: the first of the file points merged into it, and for a copy
+  /// made when a non-manifold vertex was split, the id of the file point it was made from.
+  std::vector<std::size_t> mesh_vertex_to_input_vertex;
   /// Coordinates of every input point, in file order (needed for unreferenced points).
   std::vector<std::array<double, 3>> input_points;
   /// Wall-clock seconds of each step, in order.
@@ -254,6 +259,34 @@ Input_report read_input(const std::string& filename, TriangleMesh& tm,
   report.input_vertex_to_mesh_vertex.resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i)
     report.input_vertex_to_mesh_vertex[i] = compact[point_map[i]];
+  // the file point of every cleaned point: the first merged into it; a copy that
+  // orient_polygon_soup() appended when it split a non-manifold vertex (an exact copy of a
+  // point before it) takes its original's
+  std::vector<std::size_t> file_point(clean_points.size(), Input_report::no_vertex);
+  for (std::size_t i = points.size(); i-- > 0;)
+    file_point[point_map[i]] = i;
+  if (clean_points.size() > before) {
+    std::map<std::array<double, 3>, std::size_t> original;
+    auto key = [&](std::size_t c) {
+      const Point& p = clean_points[c];
+      return std::array<double, 3>{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+    };
+    for (std::size_t c = 0; c < before; ++c)
+      original.emplace(key(c), c);
+    for (std::size_t c = before; c < clean_points.size(); ++c) {
+      const auto it = original.find(key(c));
+      if (it != original.end())
+        file_point[c] = file_point[it->second];
+    }
+  }
+  report.mesh_vertex_to_input_vertex.assign(vertex_of.size(), Input_report::no_vertex);
+  for (std::size_t c = 0; c < clean_points.size(); ++c)
+    if (compact[c] != Input_report::no_vertex)
+      report.mesh_vertex_to_input_vertex[compact[c]] = file_point[c];
+  for (std::size_t v = 0; v < vertex_of.size(); ++v)
+    if (report.mesh_vertex_to_input_vertex[v] == Input_report::no_vertex)
+      fail(Input_problem::unsupported_surface,
+           "mesh vertex " + std::to_string(v) + " comes from no point of the file (an internal error of the reader)");
   lap("build mesh");
   return report;
 }

@@ -485,10 +485,10 @@ intrinsic_symmetry_candidates(const Conformal_surface<TriangleMesh>& cs, const s
   return kept;
 }
 
-// The input-vertex map of a work-mesh self-map given by blended points: input vertex i is at
-// a point of a work face; the blend of its corners' images is carried to the nearest work
-// vertex, and from there to the input vertex nearest to it among the corners of that work
-// vertex's input face.
+// The input-vertex map of a work-mesh self-map given by blended points: the blend carried to
+// the input vertices (`Work_mesh::carry_to_input()`), each taken to the nearest work vertex
+// (the kd-tree's answer, or the image of the work corner of largest weight when no farther),
+// and from there to its input vertex (`Work_mesh::input_vertex()`).
 template <class TriangleMesh>
 std::vector<std::size_t> input_self_map(const Work_mesh<TriangleMesh>& work, const std::vector<Point3>& blended,
                                         const std::vector<std::size_t>& work_map)
@@ -496,46 +496,19 @@ std::vector<std::size_t> input_self_map(const Work_mesh<TriangleMesh>& work, con
   using Point = typename Work_mesh<TriangleMesh>::Point;
   using K = typename CGAL::Kernel_traits<Point>::Kernel;
   const TriangleMesh& wm = work.mesh();
-  const TriangleMesh& input = work.input_mesh();
-  const auto wvim = CGAL::get_initialized_vertex_index_map(wm);
-  const auto ivim = CGAL::get_initialized_vertex_index_map(input);
   std::vector<Point> positions;
   for (auto v : vertices(wm))
     positions.push_back(get(CGAL::vertex_point, wm, v));
-  std::vector<Point> input_positions;
-  for (auto v : vertices(input))
-    input_positions.push_back(get(CGAL::vertex_point, input, v));
   const internal::Nearest_point_index<K> index(positions);
-  std::vector<std::size_t> out(input_positions.size());
-  tbb::parallel_for(std::size_t(0), input_positions.size(), [&](std::size_t i) {
-    const auto& loc = work.input_vertex_location(i);
-    const auto h = halfedge(loc.first, wm);
-    const std::array<std::size_t, 3> c{{std::size_t(get(wvim, source(h, wm))), std::size_t(get(wvim, target(h, wm))),
-                                        std::size_t(get(wvim, target(next(h, wm), wm)))}};
-    Point3 p{{0.0, 0.0, 0.0}};
-    for (int k = 0; k < 3; ++k)
-      for (int d = 0; d < 3; ++d)
-        p[d] += loc.second[k] * blended[c[k]][d];
-    const Point q(p[0], p[1], p[2]);
-    // the nearest work vertex among the images of the corners and the kd-tree's answer
+  const std::vector<Point3> carried = work.carry_to_input(blended);
+  std::vector<std::size_t> out(carried.size());
+  tbb::parallel_for(std::size_t(0), carried.size(), [&](std::size_t i) {
+    const Point q(carried[i][0], carried[i][1], carried[i][2]);
     std::size_t w = index.nearest(q);
-    const int kmax = int(std::max_element(loc.second.begin(), loc.second.end()) - loc.second.begin());
-    const std::size_t wc = work_map[c[std::size_t(kmax)]];
+    const std::size_t wc = work_map[work.work_vertex(i)];
     if (CGAL::squared_distance(positions[wc], q) <= CGAL::squared_distance(positions[w], q))
       w = wc;
-    const auto& wl = work.work_vertex_location(w);
-    const auto g = halfedge(wl.first, input);
-    std::size_t best = std::size_t(get(ivim, source(g, input)));
-    double bd = std::numeric_limits<double>::infinity();
-    for (auto u : vertices_around_face(g, input)) {
-      const std::size_t ui = std::size_t(get(ivim, u));
-      const double d = CGAL::to_double(CGAL::squared_distance(input_positions[ui], q));
-      if (d < bd) {
-        bd = d;
-        best = ui;
-      }
-    }
-    out[i] = best;
+    out[i] = work.input_vertex(w);
   });
   return out;
 }
@@ -564,14 +537,7 @@ Symmetry_evaluation evaluate_symmetry(const Work_mesh<TriangleMesh>& work,
 {
   const TriangleMesh& wm = work.mesh();
   const auto vim = CGAL::get_initialized_vertex_index_map(wm);
-  auto work_vertex = [&](std::size_t i) {
-    const auto& loc = work.input_vertex_location(i);
-    const int k = int(std::max_element(loc.second.begin(), loc.second.end()) - loc.second.begin());
-    auto h = halfedge(loc.first, wm);
-    for (int j = 0; j < k; ++j)
-      h = next(h, wm);
-    return std::size_t(get(vim, source(h, wm)));
-  };
+  auto work_vertex = [&](std::size_t i) { return work.work_vertex(i); };
   const double scale = 1.0 / std::sqrt(solver.total_area());
   std::vector<std::size_t> targets, images;
   std::vector<std::size_t> on_axis;

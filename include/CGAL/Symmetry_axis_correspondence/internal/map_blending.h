@@ -9,6 +9,7 @@
 // sets, and the dense confidence-weighted blend.
 
 #include <CGAL/Symmetry_axis_correspondence/Conformal_map.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/nearest_vertex.h>
 
 #include <CGAL/Polygon_mesh_processing/locate.h>
 
@@ -41,16 +42,6 @@ Point3 point_of(const Location& loc, const TriangleMesh& tm)
 {
   const auto p = CGAL::Polygon_mesh_processing::construct_point(loc, tm);
   return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
-}
-
-// The corner of largest barycentric weight of a face location (corners in the order of CGAL's
-// Face_location: source, target and next target of the face's halfedge).
-template <class TriangleMesh, class Location>
-typename boost::graph_traits<TriangleMesh>::vertex_descriptor nearest_corner(const Location& loc, const TriangleMesh& tm)
-{
-  const int c = int(std::max_element(loc.second.begin(), loc.second.end()) - loc.second.begin());
-  const auto h = halfedge(loc.first, tm);
-  return c == 0 ? source(h, tm) : (c == 1 ? target(h, tm) : target(next(h, tm), tm));
 }
 
 // One candidate map evaluated at the source samples: image points on the target and the

@@ -4,20 +4,36 @@
 #ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_NEAREST_VERTEX_H
 #define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_NEAREST_VERTEX_H
 
-// Nearest-vertex queries over a fixed point set (CGAL kd-tree of indices). Queries are const
-// and may run in parallel.
+// The package's one rule from a point of a face to a vertex (`nearest_corner()`), and
+// nearest-vertex queries over a fixed point set (CGAL kd-tree of indices; const queries, safe in
+// parallel).
 
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Search_traits_adapter.h>
 #include <CGAL/property_map.h>
 
+#include <boost/graph/graph_traits.hpp>
+
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
 namespace CGAL {
 namespace Symmetry_axis_correspondence {
 namespace internal {
+
+// The vertex of a face location (a face and barycentric weights in CGAL's `Face_location`
+// order: source, target and next target of the face's halfedge): the corner of largest weight,
+// the first of equal ones. Every conversion of a point on a surface to one of its vertices
+// uses it (work mesh to input, map images to target vertices).
+template <class TriangleMesh, class Location>
+typename boost::graph_traits<TriangleMesh>::vertex_descriptor nearest_corner(const Location& loc, const TriangleMesh& tm)
+{
+  const int c = int(std::max_element(loc.second.begin(), loc.second.end()) - loc.second.begin());
+  const auto h = halfedge(loc.first, tm);
+  return c == 0 ? source(h, tm) : (c == 1 ? target(h, tm) : target(next(h, tm), tm));
+}
 
 template <class K>
 class Nearest_point_index
