@@ -52,13 +52,13 @@ int main(int argc, char** argv)
             << " of the second, " << (alignment.reversed ? "backwards" : "forwards") << " from sample "
             << alignment.start << std::endl;
   std::cout << "cost " << alignment.cost << ", score " << alignment.score << ", "
-            << alignment.sample_pairs.size() << " sample pairs, " << alignment.vertex_pairs.size()
+            << alignment.sample_pairs.size() << " sample pairs, " << alignment.work_vertex_pairs.size()
             << " vertex pairs" << std::endl;
 
   // the same pairs as vertices of the input meshes
-  const std::size_t n = alignment.input_vertex_pairs.size();
+  const std::size_t n = alignment.vertex_pairs.size();
   for (std::size_t k = 0; k < n; k += n / 4 + 1) {
-    const auto [v1, v2] = alignment.input_vertex_pairs[k];
+    const auto [v1, v2] = alignment.vertex_pairs[k];
     std::cout << "  pair " << k << ": input vertex " << v1 << " (" << mesh_1.point(Mesh::Vertex_index(Mesh::size_type(v1)))
               << ") -> " << v2 << " (" << mesh_2.point(Mesh::Vertex_index(Mesh::size_type(v2))) << ")" << std::endl;
   }

@@ -37,7 +37,7 @@ int main(int argc, char** argv)
     std::cout << "method: " << (axes ? "symmetry axes" : "blended intrinsic maps") << ", confidence "
               << result.confidence << " (symmetry axes " << result.symmetry_axis_confidence
               << ", blended intrinsic maps " << result.blended_intrinsic_map_confidence << ")" << std::endl;
-    std::cout << result.alignment.vertex_pairs.size() << " axis correspondences, "
+    std::cout << result.alignment.work_vertex_pairs.size() << " axis correspondences, "
               << result.feature_pairs.size() << " feature correspondences, "
               << result.number_of_triplets << " triplets" << std::endl;
 

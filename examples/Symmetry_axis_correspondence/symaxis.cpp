@@ -11,6 +11,8 @@
 //
 // Every subcommand that reads a mesh takes --wrap always|auto|never (default auto): inputs that
 // are not closed connected manifolds of genus zero are worked on through their genus-zero wrap.
+// Every subcommand takes --threads N: at most N threads (default: every core); the results do
+// not depend on it.
 //
 // Exit codes: 0 success, 1 bad command line, 2 bad input (message on stderr),
 // 3 no reflective symmetry (subcommands that need one), 4 internal error, 5 a picture could not
@@ -27,6 +29,7 @@
 #include "symaxis/common.h"
 
 #include <CGAL/Symmetry_axis_correspondence/Input_error.h>
+#include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
 
 #include <exception>
 #include <iostream>
@@ -73,7 +76,11 @@ void print_usage(std::ostream& out)
   out << "usage: symaxis COMMAND [ARGS]\n\ncommands:\n";
   for (const Command& c : commands)
     out << "  " << c.name << " " << c.summary << "\n";
-  out << "\ninfo, axes, align and map take --wrap always|auto|never (default auto)\n";
+  out << "\nevery command takes --threads N: at most N threads (N >= 1, default every core); the results do\n"
+         "not depend on it\n";
+  out << "info, axes, align and map take --wrap always|auto|never (default "
+      << CGAL::Symmetry_axis_correspondence::to_string(CGAL::Symmetry_axis_correspondence::Work_mesh_settings().wrap_mode)
+      << ")\n";
   out << "axes, align and map take --png [--size WIDTHxHEIGHT]: pictures of the coloured meshes\n";
   out << "\nexit codes: 0 success, 1 bad command line, 2 bad input, 3 no symmetry, 4 internal error,\n"
          "            5 a picture could not be drawn\n";

@@ -7,10 +7,12 @@
 #include <CGAL/Symmetry_axis_correspondence/Axis_alignment.h>
 #include <CGAL/Symmetry_axis_correspondence/Axis_descriptors.h>
 #include <CGAL/Symmetry_axis_correspondence/Geodesic_distance_solver.h>
+#include <CGAL/Symmetry_axis_correspondence/Surface_analysis.h>
 #include <CGAL/Symmetry_axis_correspondence/Symmetry_axis.h>
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/geodesic_features.h>
-#include <CGAL/Symmetry_axis_correspondence/internal/cyclic_dtw.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/axis_alignment_search.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/landmark_alignment.h>
 #include <CGAL/Symmetry_axis_correspondence/parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -29,51 +31,7 @@
 
 namespace CGAL {
 namespace Symmetry_axis_correspondence {
-namespace internal {
 
-// Original index on the second axis of position j of its rotation s, forwards or backwards.
-inline std::size_t rotated_index(std::size_t j, std::size_t s, bool reversed, std::size_t nb)
-{
-  const std::size_t m = (j + s) % nb;
-  return reversed ? (nb - m) % nb : m;
-}
-
-// Middle element of each run of consecutive pairs sharing their first (key 0) or second member.
-inline std::vector<std::pair<std::size_t, std::size_t>>
-collapse_runs(const std::vector<std::pair<std::size_t, std::size_t>>& in, int key)
-{
-  std::vector<std::pair<std::size_t, std::size_t>> out;
-  auto k = [key](const std::pair<std::size_t, std::size_t>& p) { return key == 0 ? p.first : p.second; };
-  for (std::size_t b = 0; b < in.size();) {
-    std::size_t e = b + 1;
-    while (e < in.size() && k(in[e]) == k(in[b]))
-      ++e;
-    out.push_back(in[b + (e - b - 1) / 2]);
-    b = e;
-  }
-  return out;
-}
-
-// Fills `alignment.input_vertex_pairs` from its work-mesh `vertex_pairs`, keeping the pairs
-// one-to-one: a pair whose input vertex on either side is already taken is dropped.
-template <class TriangleMesh>
-void carry_pairs_to_input(const Work_mesh<TriangleMesh>& w1, const Work_mesh<TriangleMesh>& w2,
-                          Axis_alignment& alignment)
-{
-  std::set<std::size_t> used1, used2;
-  alignment.input_vertex_pairs.clear();
-  for (const auto& p : alignment.vertex_pairs) {
-    const std::size_t i1 = w1.input_vertex(p.first);
-    const std::size_t i2 = w2.input_vertex(p.second);
-    if (used1.count(i1) || used2.count(i2))
-      continue;
-    used1.insert(i1);
-    used2.insert(i2);
-    alignment.input_vertex_pairs.emplace_back(i1, i2);
-  }
-}
-
-} // namespace internal
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief aligns the symmetry axes of two meshes from their precomputed descriptors.
@@ -87,11 +45,8 @@ void carry_pairs_to_input(const Work_mesh<TriangleMesh>& w1, const Work_mesh<Tri
 /// start), with a = `axis_quality_exponent`, 1/2 by default: the geometric mean of the two QAxis
 /// over D (a product of the QAxis below 0 counts as 0). The paper's Q (a = 1) weighs the
 /// axes' QAxis as much as the alignment's evidence, and an intrinsic self-map gone wrong can
-/// have a long zero set of large QAxis: on SCAPE mesh003 (the first axis 1.54, a wrong map; the
-/// right one 0.88) it picks the wrong axis against each of the three SCAPE meshes tried (0.53
-/// sqrt(area) from the true partners against 0.04 for the right axis); a = 1/2 and 1/4 pick the
-/// right one and change no other choice among 41 benchmark pairs, a = 0 (the cost alone) picks
-/// wrong axes on the pairs of TOSCA cat1 and cat2.
+/// have a long zero set (a large QAxis) and win against a right axis of lower cost; a = 1/2
+/// lets the cost decide more, a = 0 ignores the axes' quality.
 /// By default (`Cyclic_alignment::divide_and_conquer`) the costs of all start points of a pair
 /// of axes come from Maes' divide and conquer in O(N^2 log N) time, in parallel over pairs and
 /// directions; `Cyclic_alignment::every_start` warps every start point, sixteen at a time by a
@@ -124,142 +79,13 @@ void carry_pairs_to_input(const Work_mesh<TriangleMesh>& w1, const Work_mesh<Tri
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 /// \pre both have at least one axis of at least one sample.
-/// \returns the best alignment, with its candidates and vertex pairs (`input_vertex_pairs` empty)
+/// \returns the best alignment, with its candidates and work-mesh vertex pairs (`work_vertex_pairs`;
+///   `vertex_pairs` empty)
 template <class Point, class CGAL_NP_TEMPLATE_PARAMETERS>
 Axis_alignment align_symmetry_axes(const Axis_descriptors<Point>& d1, const Axis_descriptors<Point>& d2,
                                    const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  constexpr std::size_t D = Axis_descriptors<Point>::dimension;
-  constexpr std::size_t L = internal::dtw_lanes;
-  const double gap = choose_parameter(get_parameter(np, internal_np::gap_cost), 0.5);
-  const Cyclic_alignment algorithm =
-    choose_parameter(get_parameter(np, internal_np::cyclic_alignment), Cyclic_alignment::divide_and_conquer);
-  const double quality_exponent = choose_parameter(get_parameter(np, internal_np::axis_quality_exponent), 0.5);
-  const double epsilon = 1e-9;
-  if (!(quality_exponent >= 0.0) || !std::isfinite(quality_exponent))
-    throw std::invalid_argument("align_symmetry_axes: axis_quality_exponent must be finite and non-negative");
-  if (d1.axes.empty() || d2.axes.empty())
-    throw std::invalid_argument("align_symmetry_axes: a mesh has no axis");
-
-  Axis_alignment result;
-  CGAL::Real_timer timer;
-  timer.start();
-
-  // one doubled cost matrix per pair of axes and direction
-  struct Job
-  {
-    std::size_t a1, a2;
-    bool reversed;
-  };
-  std::vector<Job> jobs;
-  for (std::size_t a1 = 0; a1 < d1.axes.size(); ++a1)
-    for (std::size_t a2 = 0; a2 < d2.axes.size(); ++a2)
-      for (int r = 0; r < 2; ++r)
-        jobs.push_back({a1, a2, r == 1});
-  std::vector<internal::Doubled_costs> costs(jobs.size());
-  tbb::parallel_for(std::size_t(0), jobs.size(), [&](std::size_t q) {
-    const Sampled_axis<Point>& A = d1.axes[jobs[q].a1];
-    const Sampled_axis<Point>& B = d2.axes[jobs[q].a2];
-    if (A.size() == 0 || B.size() == 0)
-      throw std::invalid_argument("align_symmetry_axes: an axis has no sample");
-    internal::Doubled_costs& c = costs[q];
-    c = internal::Doubled_costs(A.size(), B.size());
-    for (std::size_t i = 0; i < A.size(); ++i) {
-      const double* x = A.descriptor(i, D);
-      for (std::size_t m = 0; m < B.size(); ++m) {
-        const double* y = B.descriptor(internal::rotated_index(m, 0, jobs[q].reversed, B.size()), D);
-        double s = 0;
-        for (std::size_t k = 0; k < D; ++k)
-          s += (x[k] - y[k]) * (x[k] - y[k]);
-        c.values[i * c.width + m] = float(std::sqrt(s));
-      }
-    }
-    c.wrap();
-  });
-  result.timings.emplace_back("cost matrices", timer.time());
-  timer.reset();
-
-  // the cost of every start of every job
-  std::vector<std::vector<double>> totals(jobs.size());
-  if (algorithm == Cyclic_alignment::divide_and_conquer) {
-    tbb::parallel_for(std::size_t(0), jobs.size(),
-                      [&](std::size_t q) { internal::dtw_all_rotations(costs[q], gap, totals[q]); });
-  } else {
-    // dtw_lanes starts per task
-    std::vector<std::size_t> first_task(jobs.size() + 1, 0);
-    for (std::size_t q = 0; q < jobs.size(); ++q)
-      first_task[q + 1] = first_task[q] + (costs[q].nb + L - 1) / L;
-    for (std::size_t q = 0; q < jobs.size(); ++q)
-      totals[q].resize(first_task[q + 1] * L - first_task[q] * L);
-    tbb::parallel_for(std::size_t(0), first_task.back(), [&](std::size_t t) {
-      const std::size_t q = std::size_t(std::upper_bound(first_task.begin(), first_task.end(), t) -
-                                        first_task.begin()) - 1;
-      const std::size_t block = t - first_task[q];
-      thread_local std::vector<float> buffer;
-      internal::dtw_lane_block(costs[q], block * L, gap, totals[q].data() + block * L, buffer);
-    });
-  }
-  result.timings.emplace_back("warping", timer.time());
-  timer.reset();
-
-  // the best start of each job, then the best job (sequential: a fixed order)
-  std::size_t best_job = 0, best_start = 0;
-  double best_score = -1;
-  for (std::size_t q = 0; q < jobs.size(); ++q) {
-    std::size_t s_best = 0;
-    for (std::size_t s = 1; s < costs[q].nb; ++s)
-      if (totals[q][s] < totals[q][s_best])
-        s_best = s;
-    const double cost = totals[q][s_best];
-    // a product below 0 (a caller's own descriptors) counts as 0: no NaN from a fractional power
-    const double qq = (std::max)(0.0, d1.axes[jobs[q].a1].quality * d2.axes[jobs[q].a2].quality);
-    const double score = std::pow(qq, quality_exponent) / (cost + epsilon);
-    result.candidates.push_back({jobs[q].a1, jobs[q].a2, jobs[q].reversed,
-                                 internal::rotated_index(0, s_best, jobs[q].reversed, costs[q].nb),
-                                 cost, score});
-    if (score > best_score) {
-      best_score = score;
-      best_job = q;
-      best_start = s_best;
-    }
-  }
-
-  const Job& job = jobs[best_job];
-  const internal::Doubled_costs& c = costs[best_job];
-  std::vector<internal::Dtw_step> path;
-  result.cost = internal::dtw_traceback(c, best_start, gap, path);
-  result.score = best_score;
-  result.axis_1 = job.a1;
-  result.axis_2 = job.a2;
-  result.reversed = job.reversed;
-  result.start = internal::rotated_index(0, best_start, job.reversed, c.nb);
-  result.number_of_samples_1 = c.na;
-  result.number_of_samples_2 = c.nb;
-  std::vector<std::pair<std::size_t, std::size_t>> matched;
-  for (const internal::Dtw_step& s : path)
-    if (s.match)
-      matched.emplace_back(s.i, s.j);
-  for (const auto& m : matched)
-    result.warping_pairs.emplace_back(m.first, internal::rotated_index(m.second, best_start, job.reversed, c.nb));
-  matched = internal::collapse_runs(internal::collapse_runs(matched, 0), 1);
-  std::set<std::size_t> used1, used2;
-  const Sampled_axis<Point>& A = d1.axes[job.a1];
-  const Sampled_axis<Point>& B = d2.axes[job.a2];
-  for (const auto& m : matched) {
-    const std::size_t j = internal::rotated_index(m.second, best_start, job.reversed, c.nb);
-    result.sample_pairs.emplace_back(m.first, j);
-    const std::size_t v1 = A.nearest_vertex.empty() ? m.first : A.nearest_vertex[m.first];
-    const std::size_t v2 = B.nearest_vertex.empty() ? j : B.nearest_vertex[j];
-    if (used1.count(v1) || used2.count(v2))
-      continue;
-    used1.insert(v1);
-    used2.insert(v2);
-    result.vertex_pairs.emplace_back(v1, v2);
-  }
-  result.timings.emplace_back("traceback", timer.time());
-  return result;
+  return internal::align_axis_descriptors(d1, d2, Axis_alignment_settings::from_named_parameters(np));
 }
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
@@ -317,7 +143,7 @@ Axis_alignment align_symmetry_axes(const Axis_descriptors<Point>& d1, const Axis
 ///     \cgalParamDefault{`Cyclic_alignment::divide_and_conquer`}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
-/// \returns the alignment, with `input_vertex_pairs` empty.
+/// \returns the alignment, with `work_vertex_pairs` on the meshes given and `vertex_pairs` empty.
 template <class TriangleMesh, class Point, class CGAL_NP_TEMPLATE_PARAMETERS>
 Axis_alignment align_symmetry_axes(const TriangleMesh& tm1, const std::vector<Symmetry_axis<Point>>& axes1,
                                    const TriangleMesh& tm2, const std::vector<Symmetry_axis<Point>>& axes2,
@@ -341,14 +167,15 @@ Axis_alignment align_symmetry_axes(const TriangleMesh& tm1, const std::vector<Sy
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief aligns the symmetry axes of two work meshes and reports the vertex pairs on the
 /// input meshes too: see the overload taking the meshes. Each work vertex of a pair is carried
-/// to the nearest corner of the input face it lies on (`Work_mesh::work_vertex_location()`);
-/// pairs that become duplicates on the input are dropped from `input_vertex_pairs`.
+/// to its input vertex (`Work_mesh::input_vertex()`); pairs that become duplicates on the input
+/// are dropped from `vertex_pairs`.
 /// \param w1 the work mesh of the first surface (the map goes from it to the second)
 /// \param axes1 its axes, e.g. from `extract_symmetry_axes()`
 /// \param w2 the work mesh of the second surface
 /// \param axes2 its axes
 /// \param np the named parameters of the overload taking the meshes
-/// \returns the alignment, with `input_vertex_pairs` on the input meshes of `w1` and `w2`
+/// \returns the alignment, with `work_vertex_pairs` on the work meshes and `vertex_pairs` on the
+///   input meshes of `w1` and `w2`
 template <class TriangleMesh, class Point, class CGAL_NP_TEMPLATE_PARAMETERS>
 Axis_alignment align_symmetry_axes(const Work_mesh<TriangleMesh>& w1, const std::vector<Symmetry_axis<Point>>& axes1,
                                    const Work_mesh<TriangleMesh>& w2, const std::vector<Symmetry_axis<Point>>& axes2,
@@ -357,6 +184,75 @@ Axis_alignment align_symmetry_axes(const Work_mesh<TriangleMesh>& w1, const std:
   Axis_alignment result = align_symmetry_axes(w1.mesh(), axes1, w2.mesh(), axes2, np);
   internal::carry_pairs_to_input(w1, w2, result);
   return result;
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+///
+/// \brief aligns the symmetry axes of two analysed surfaces (`align_symmetry_axes()` on their
+/// descriptors) and carries the vertex pairs to the input meshes.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+/// \param a the analysis of the source surface
+/// \param b the analysis of the target surface
+/// \param np the named parameters of the overload taking descriptors (`gap_cost` and the
+///   descriptor weights)
+/// \returns the alignment, with `work_vertex_pairs` on the work meshes and `vertex_pairs` on
+///   the input meshes
+/// \throws std::invalid_argument when a surface has no symmetry axis
+template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
+Axis_alignment align_symmetry_axes(const Surface_analysis<TriangleMesh>& a, const Surface_analysis<TriangleMesh>& b,
+                                   const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+{
+  Axis_alignment alignment = align_symmetry_axes(a.axis_descriptors(), b.axis_descriptors(), np);
+  internal::carry_pairs_to_input(a.work_mesh(), b.work_mesh(), alignment);
+  return alignment;
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+///
+/// \brief builds the alignment of a symmetry axis of each surface from a few given
+/// correspondences of points on the axes (landmarks), in place of `align_symmetry_axes()`.
+///
+/// For users who know some points of the symmetry axes (the tip of the nose, the navel, the
+/// root of the tail) on both surfaces, and for the stage ablation of the benchmark (Figure 7 of
+/// the paper: the extrapolation started from correct axis correspondences). The axis of each
+/// surface nearest its landmarks (least mean geodesic distance) is chosen, each landmark is
+/// moved to its nearest loop vertex, and the direction of the second axis is the one in which
+/// the landmarks come in the same cyclic order as on the first (landmarks that break that order
+/// are left out, fewest first). `number_of_axis_samples` points evenly spaced by arc length on
+/// the first axis are then paired with the points of the second whose arc-length position is
+/// interpolated linearly between the landmarks around them, and converted to one-to-one
+/// vertex pairs as the alignment of `align_symmetry_axes()` is.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+/// \param a the analysis of the source surface
+/// \param b the analysis of the target surface
+/// \param landmarks pairs (vertex of the input mesh of `a`, vertex of the input mesh of `b`)
+///   of corresponding points on the symmetry axes, as vertex indices; at least 3
+/// \param np optional named parameters among the ones listed below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{number_of_axis_samples}
+///     \cgalParamDescription{the number of evenly spaced points of the first axis that are paired}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{200}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \returns the alignment, with `work_vertex_pairs` on the work meshes and `vertex_pairs` on the
+///   input meshes; `sample_pairs` and `warping_pairs` index the evenly spaced points of the
+///   two axes, `cost` is the mean geodesic distance of the landmarks from the chosen axes over
+///   sqrt(area), `score` is 0 and `candidates` is empty
+/// \throws std::invalid_argument when a surface has no axis, a vertex index is out of range, or
+///   fewer than 3 landmarks are left in a consistent order
+template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
+Axis_alignment align_symmetry_axes_through_landmarks(const Surface_analysis<TriangleMesh>& a,
+                                                     const Surface_analysis<TriangleMesh>& b,
+                                                     const std::vector<std::pair<std::size_t, std::size_t>>& landmarks,
+                                                     const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
+{
+  return internal::align_through_landmarks(a, b, landmarks,
+                                           Axis_descriptor_settings::from_named_parameters(np).number_of_axis_samples);
 }
 
 } // namespace Symmetry_axis_correspondence

@@ -24,22 +24,27 @@ namespace CGAL {
 namespace Symmetry_axis_correspondence {
 namespace internal {
 
+// The solver of the one-shot functions and what they read of their named parameters: the
+// vertex point map and the settings of the geodesic features.
 template <class TriangleMesh, class NamedParameters>
-struct Geodesics_solver_type
+struct One_shot_geodesics
 {
   typedef typename CGAL::GetVertexPointMap<TriangleMesh, NamedParameters>::const_type Vertex_point_map;
-  typedef Geodesic_distance_solver<TriangleMesh, CGAL::Heat_method_3::Intrinsic_Delaunay, Vertex_point_map> type;
-};
+  typedef Geodesic_distance_solver<TriangleMesh, CGAL::Heat_method_3::Intrinsic_Delaunay, Vertex_point_map> Solver;
+  typedef Geodesic_feature_settings<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> Feature_settings;
 
-template <class TriangleMesh, class NamedParameters>
-typename CGAL::GetVertexPointMap<TriangleMesh, NamedParameters>::const_type
-geodesics_vertex_point_map(const TriangleMesh& tm, const NamedParameters& np)
-{
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  return choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                          get_const_property_map(CGAL::vertex_point, tm));
-}
+  Vertex_point_map vertex_point_map;
+  Feature_settings features;
+
+  static One_shot_geodesics from_named_parameters(const TriangleMesh& tm, const NamedParameters& np)
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    return {choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                             get_const_property_map(CGAL::vertex_point, tm)),
+            Feature_settings::from_named_parameters(np)};
+  }
+};
 
 } // namespace internal
 
@@ -75,8 +80,9 @@ void geodesic_distances_from_vertex(const TriangleMesh& tm,
                                     VertexDistanceMap distances,
                                     const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
-  typename internal::Geodesics_solver_type<TriangleMesh, CGAL_NP_CLASS>::type solver(
-    tm, internal::geodesics_vertex_point_map(tm, np));
+  using One_shot = internal::One_shot_geodesics<TriangleMesh, CGAL_NP_CLASS>;
+  const One_shot in = One_shot::from_named_parameters(tm, np);
+  typename One_shot::Solver solver(tm, in.vertex_point_map);
   solver.copy_to(solver.distances_from(source), distances);
 }
 
@@ -106,8 +112,9 @@ void geodesic_distances_from_vertices(const TriangleMesh& tm, const VertexRange&
                                       VertexDistanceMap distances,
                                       const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
-  typename internal::Geodesics_solver_type<TriangleMesh, CGAL_NP_CLASS>::type solver(
-    tm, internal::geodesics_vertex_point_map(tm, np));
+  using One_shot = internal::One_shot_geodesics<TriangleMesh, CGAL_NP_CLASS>;
+  const One_shot in = One_shot::from_named_parameters(tm, np);
+  typename One_shot::Solver solver(tm, in.vertex_point_map);
   solver.copy_to(solver.distances_from_vertices(sources), distances);
 }
 
@@ -146,9 +153,10 @@ template <class TriangleMesh, class OutputIterator, class CGAL_NP_TEMPLATE_PARAM
 OutputIterator farthest_point_samples(const TriangleMesh& tm, OutputIterator out,
                                       const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
-  typename internal::Geodesics_solver_type<TriangleMesh, CGAL_NP_CLASS>::type solver(
-    tm, internal::geodesics_vertex_point_map(tm, np));
-  const Geodesic_samples samples = compute_farthest_point_samples(solver, np);
+  using One_shot = internal::One_shot_geodesics<TriangleMesh, CGAL_NP_CLASS>;
+  const One_shot in = One_shot::from_named_parameters(tm, np);
+  typename One_shot::Solver solver(tm, in.vertex_point_map);
+  const Geodesic_samples samples = compute_farthest_point_samples(solver, in.features);
   for (std::size_t i : samples.samples)
     *out++ = solver.vertex(i);
   return out;
@@ -189,10 +197,11 @@ typename boost::graph_traits<TriangleMesh>::vertex_descriptor
 average_geodesic_distance(const TriangleMesh& tm, VertexAgdMap agd_map,
                           const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
-  typename internal::Geodesics_solver_type<TriangleMesh, CGAL_NP_CLASS>::type solver(
-    tm, internal::geodesics_vertex_point_map(tm, np));
+  using One_shot = internal::One_shot_geodesics<TriangleMesh, CGAL_NP_CLASS>;
+  const One_shot in = One_shot::from_named_parameters(tm, np);
+  typename One_shot::Solver solver(tm, in.vertex_point_map);
   const std::vector<double> agd =
-    compute_average_geodesic_distance(compute_farthest_point_samples(solver, np));
+    compute_average_geodesic_distance(compute_farthest_point_samples(solver, in.features));
   solver.copy_to(agd, agd_map);
   return solver.vertex(agd_minimum(agd));
 }
@@ -241,9 +250,10 @@ template <class TriangleMesh, class OutputIterator, class CGAL_NP_TEMPLATE_PARAM
 OutputIterator agd_feature_points(const TriangleMesh& tm, OutputIterator out,
                                   const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
-  typename internal::Geodesics_solver_type<TriangleMesh, CGAL_NP_CLASS>::type solver(
-    tm, internal::geodesics_vertex_point_map(tm, np));
-  const Geodesic_features f = compute_geodesic_features(solver, np);
+  using One_shot = internal::One_shot_geodesics<TriangleMesh, CGAL_NP_CLASS>;
+  const One_shot in = One_shot::from_named_parameters(tm, np);
+  typename One_shot::Solver solver(tm, in.vertex_point_map);
+  const Geodesic_features f = compute_geodesic_features(solver, in.features);
   for (std::size_t i : f.features)
     *out++ = solver.vertex(i);
   return out;

@@ -6,7 +6,11 @@
 
 #include <CGAL/Symmetry_axis_correspondence/Input_error.h>
 #include <CGAL/Symmetry_axis_correspondence/Mesh_classification.h>
-#include <CGAL/Symmetry_axis_correspondence/internal/genus_zero_wrap.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/genus_zero_wrap/alpha_wrap.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/genus_zero_wrap/remesh_wrap.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/genus_zero_wrap/samples.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/genus_zero_wrap/shrink_wrap.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/genus_zero_wrap/voxel_grid.h>
 #include <CGAL/Symmetry_axis_correspondence/parameters.h>
 
 #include <CGAL/Kernel_traits.h>
@@ -16,8 +20,11 @@
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
-#include <array>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
 #include <cstddef>
+#include <iterator>
 #include <string>
 #include <utility>
 #include <vector>
@@ -38,15 +45,6 @@ enum class Wrap_method {
 };
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// When `Work_mesh` works on a genus-zero wrap of its input rather than on the input itself.
-enum class Wrap_mode {
-  never,     ///< never: inputs that are not usable as they are raise `Input_error`
-  automatic, ///< when the input is not usable as it is (not a closed connected manifold of genus
-             ///< zero, after filling small holes; of any genus with `allow_higher_genus`)
-  always     ///< always, even for closed genus-zero manifolds
-};
-
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// A short name of `m` ("shrink_wrap", "alpha_wrap", "best").
 /// \param m the wrap method
 /// \returns the name, a string literal
@@ -56,20 +54,6 @@ inline const char* to_string(Wrap_method m)
   case Wrap_method::shrink_wrap: return "shrink_wrap";
   case Wrap_method::alpha_wrap: return "alpha_wrap";
   case Wrap_method::best: return "best";
-  }
-  return "unknown";
-}
-
-/// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// A short name of `m` ("never", "auto", "always").
-/// \param m the wrap mode
-/// \returns the name, a string literal
-inline const char* to_string(Wrap_mode m)
-{
-  switch (m) {
-  case Wrap_mode::never: return "never";
-  case Wrap_mode::automatic: return "auto";
-  case Wrap_mode::always: return "always";
   }
   return "unknown";
 }
@@ -119,21 +103,57 @@ struct Wrap_report
   }
 };
 
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief The settings of `wrap_genus_zero()`, each member initialized to its default.
+///
+/// `from_named_parameters()` reads them from the named parameters of `wrap_genus_zero()`; the
+/// members that have no named parameter are set on a `Wrap_settings` passed to the overloads
+/// that take one.
+struct Wrap_settings
+{
+  /// which construction to use (named parameter `wrap_method`)
+  Wrap_method wrap_method = Wrap_method::best;
+  /// voxels along the longest side of the bounding box in the shrink-wrap (named parameter
+  /// `wrap_resolution`)
+  int wrap_resolution = 96;
+  /// the number of vertices the wrap is remeshed to (named parameter `number_of_work_vertices`;
+  /// also the vertex count of a work mesh, see `Work_mesh_settings`)
+  std::size_t number_of_work_vertices = 10000;
+  /// iterations of the isotropic remeshing of the shrink-wrap
+  unsigned int shrink_wrap_remeshing_iterations = 2;
+  /// iterations of the isotropic remeshing of the alpha wrap
+  unsigned int alpha_wrap_remeshing_iterations = 3;
+
+  /// reads the named parameters `wrap_method`, `wrap_resolution` and `number_of_work_vertices`,
+  /// each default being the member's initial value.
+  /// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+  /// \param np the named parameters
+  /// \returns the settings
+  template <class NamedParameters>
+  static Wrap_settings from_named_parameters(const NamedParameters& np)
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    Wrap_settings s;
+    s.wrap_method = choose_parameter(get_parameter(np, internal_np::wrap_method), s.wrap_method);
+    s.wrap_resolution =
+      choose_parameter(get_parameter(np, internal_np::wrap_resolution), s.wrap_resolution);
+    s.number_of_work_vertices = choose_parameter(
+      get_parameter(np, internal_np::number_of_work_vertices), s.number_of_work_vertices);
+    return s;
+  }
+};
+
 namespace internal {
 
-template <class K, class TriangleMesh, class NP>
-Wrap_report wrap_genus_zero_impl(Wrap_input<K>& in, TriangleMesh& wrap, const NP& np)
+// Builds the genus-zero wrap of `in` (built here) into `wrap`: the candidates of
+// `s.wrap_method`, each measured by its fit to samples of the input, the valid one of smaller
+// fit kept.
+template <class K, class TriangleMesh>
+Wrap_report build_genus_zero_wrap(Wrap_input<K>& in, const Wrap_settings& s, TriangleMesh& wrap)
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
   namespace PMP = CGAL::Polygon_mesh_processing;
   using Mesh = CGAL::Surface_mesh<typename K::Point_3>;
-
-  const Wrap_method method =
-    choose_parameter(get_parameter(np, internal_np::wrap_method), Wrap_method::best);
-  const int resolution = choose_parameter(get_parameter(np, internal_np::wrap_resolution), 96);
-  const std::size_t target =
-    choose_parameter(get_parameter(np, internal_np::number_of_work_vertices), std::size_t(10000));
 
   Wrap_report report;
   CGAL::Real_timer total, timer;
@@ -147,10 +167,19 @@ Wrap_report wrap_genus_zero_impl(Wrap_input<K>& in, TriangleMesh& wrap, const NP
   report.timings.emplace_back("input tree and samples", timer.time());
   timer.reset();
 
+  // the shrink-wrap's voxel grid, and which of its voxels the outside reaches: the samples out
+  // of its sight are sealed inside the input, whatever the method
+  CGAL::Real_timer shrink_timer;
+  shrink_timer.start();
+  Voxel_grid grid;
+  Reachability reach;
+  const bool gridded = voxel_distance_field(in, s.wrap_resolution, grid);
+  if (gridded)
+    reach = outside_reachability(grid);
+
   Mesh best;
   double best_distance = -1;
-  Reachability reach;
-  // samples the outside reaches (all when the shrink-wrap's grid was not built)
+  // samples the outside reaches (all when no grid was built)
   std::vector<char> visible;
   auto flag_visible = [&]() {
     if (!visible.empty())
@@ -186,33 +215,23 @@ Wrap_report wrap_genus_zero_impl(Wrap_input<K>& in, TriangleMesh& wrap, const NP
     }
     report.timings.emplace_back(std::string("measuring the ") + to_string(how), mt.time());
   };
-  if (method != Wrap_method::alpha_wrap) {
-    CGAL::Real_timer t;
-    t.start();
-    Mesh m;
-    std::vector<std::pair<std::string, double>> steps;
-    const bool ok = shrink_wrap(in, resolution, target, m, steps, &reach);
-    for (const auto& s : steps)
-      report.timings.push_back(s);
-    if (ok)
-      consider(m, Wrap_method::shrink_wrap,
-               (std::max)({in.bbox.xmax() - in.bbox.xmin(), in.bbox.ymax() - in.bbox.ymin(),
-                           in.bbox.zmax() - in.bbox.zmin()}) / resolution,
-               t.time());
+  if (s.wrap_method != Wrap_method::alpha_wrap) {
+    if (gridded) {
+      report.timings.emplace_back("shrink-wrap: distance field", shrink_timer.time());
+      Mesh m;
+      if (shrink_wrap(in, grid, s.number_of_work_vertices, s.shrink_wrap_remeshing_iterations, m,
+                      report.timings))
+        consider(m, Wrap_method::shrink_wrap, grid.h, shrink_timer.time());
+    }
     timer.reset();
   }
-  if (method == Wrap_method::alpha_wrap) {
-    std::vector<std::pair<std::string, double>> steps;
-    Mesh unused;
-    shrink_wrap(in, resolution, target, unused, steps, &reach, true);
-  }
-  if (method != Wrap_method::shrink_wrap) {
+  if (s.wrap_method != Wrap_method::shrink_wrap) {
     CGAL::Real_timer t;
     t.start();
     Mesh m;
     double alpha = 0;
     if (alpha_wrap_genus_zero(in, m, alpha)) {
-      remesh_to(m, target, 3);
+      remesh_wrap(m, s.number_of_work_vertices, s.alpha_wrap_remeshing_iterations);
       report.timings.emplace_back("alpha wrap", timer.time());
       consider(m, Wrap_method::alpha_wrap, alpha, t.time());
     } else
@@ -222,7 +241,7 @@ Wrap_report wrap_genus_zero_impl(Wrap_input<K>& in, TriangleMesh& wrap, const NP
   if (best_distance < 0)
     throw Input_error("", Input_problem::unsupported_surface,
                       std::string("no valid genus-zero wrap was found (method ") +
-                        to_string(method) + ")");
+                        to_string(s.wrap_method) + ")");
   const Mesh_classification mc = classify_mesh(best);
   report.number_of_vertices = mc.number_of_vertices;
   report.number_of_faces = mc.number_of_faces;
@@ -244,6 +263,51 @@ Wrap_report wrap_genus_zero_impl(Wrap_input<K>& in, TriangleMesh& wrap, const NP
 }
 
 } // namespace internal
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief builds the genus-zero wrap of the triangle soup `points`/`triangles` with the
+/// settings `settings`; see the overload with named parameters, below.
+/// \tparam PointRange a random-access range of points of a CGAL kernel.
+/// \tparam TriangleRange a range of triangles, each a random-access range of three indices.
+/// \tparam TriangleMesh a model of `MutableFaceGraph` with an internal vertex point map.
+/// \param points the points of the soup
+/// \param triangles the triangles of the soup, as indices into `points`
+/// \param wrap receives the wrap (cleared first)
+/// \param settings the settings (taken by value, so that a settings object never matches the
+///   mesh parameter of another overload)
+/// \returns the report
+/// \throws Input_error when the input has no area or no valid wrap was found.
+template <class PointRange, class TriangleRange, class TriangleMesh>
+Wrap_report wrap_genus_zero(const PointRange& points, const TriangleRange& triangles,
+                            TriangleMesh& wrap, Wrap_settings settings)
+{
+  using Point = typename std::iterator_traits<typename PointRange::const_iterator>::value_type;
+  using K = typename CGAL::Kernel_traits<Point>::Kernel;
+  internal::Wrap_input<K> in = internal::wrap_input_from_soup<K>(points, triangles);
+  return internal::build_genus_zero_wrap(in, settings, wrap);
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief builds the genus-zero wrap of the triangle mesh `input` with the settings
+/// `settings`; see the soup overload with named parameters, below.
+/// \tparam InputMesh a model of `FaceListGraph` whose faces are triangles, with an internal
+///   vertex point map.
+/// \tparam TriangleMesh a model of `MutableFaceGraph` with an internal vertex point map.
+/// \param input the triangle mesh to wrap
+/// \param wrap receives the wrap (cleared first)
+/// \param settings the settings (taken by value, so that a settings object never matches the
+///   mesh parameter of another overload)
+/// \returns the report
+/// \throws Input_error when the input has no area or no valid wrap was found.
+template <class InputMesh, class TriangleMesh>
+Wrap_report wrap_genus_zero(const InputMesh& input, TriangleMesh& wrap, Wrap_settings settings)
+{
+  using VPM = typename boost::property_map<InputMesh, CGAL::vertex_point_t>::const_type;
+  using Point = typename boost::property_traits<VPM>::value_type;
+  using K = typename CGAL::Kernel_traits<Point>::Kernel;
+  internal::Wrap_input<K> in = internal::wrap_input_from_mesh<K>(input);
+  return internal::build_genus_zero_wrap(in, settings, wrap);
+}
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief builds a closed, connected, manifold, genus-zero triangle mesh without
@@ -297,16 +361,7 @@ Wrap_report wrap_genus_zero(const PointRange& points, const TriangleRange& trian
                             TriangleMesh& wrap,
                             const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
-  using Point = typename std::iterator_traits<typename PointRange::const_iterator>::value_type;
-  using K = typename CGAL::Kernel_traits<Point>::Kernel;
-  internal::Wrap_input<K> in;
-  in.points.assign(points.begin(), points.end());
-  for (const auto& t : triangles) {
-    const std::array<std::size_t, 3> f{{std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])}};
-    if (f[0] != f[1] && f[1] != f[2] && f[0] != f[2])
-      in.faces.push_back(f);
-  }
-  return internal::wrap_genus_zero_impl(in, wrap, np);
+  return wrap_genus_zero(points, triangles, wrap, Wrap_settings::from_named_parameters(np));
 }
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
@@ -319,28 +374,12 @@ Wrap_report wrap_genus_zero(const PointRange& points, const TriangleRange& trian
 /// \param wrap receives the wrap (cleared first)
 /// \param np the named parameters of the soup overload
 /// \returns the report
+/// \throws Input_error when the input has no area or no valid wrap was found.
 template <class InputMesh, class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
 Wrap_report wrap_genus_zero(const InputMesh& input, TriangleMesh& wrap,
                             const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
-  using VPM = typename boost::property_map<InputMesh, CGAL::vertex_point_t>::const_type;
-  using Point = typename boost::property_traits<VPM>::value_type;
-  using K = typename CGAL::Kernel_traits<Point>::Kernel;
-  internal::Wrap_input<K> in;
-  auto vim = CGAL::get_initialized_vertex_index_map(input);
-  in.points.resize(num_vertices(input));
-  for (auto v : vertices(input))
-    in.points[get(vim, v)] = get(CGAL::vertex_point, input, v);
-  for (auto f : faces(input)) {
-    std::array<std::size_t, 3> t;
-    int k = 0;
-    for (auto v : vertices_around_face(halfedge(f, input), input))
-      if (k < 3)
-        t[k++] = std::size_t(get(vim, v));
-    if (k == 3)
-      in.faces.push_back(t);
-  }
-  return internal::wrap_genus_zero_impl(in, wrap, np);
+  return wrap_genus_zero(input, wrap, Wrap_settings::from_named_parameters(np));
 }
 
 } // namespace Symmetry_axis_correspondence

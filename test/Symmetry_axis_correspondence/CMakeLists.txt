@@ -29,6 +29,18 @@ endif()
 gtest_discover_tests(symaxis_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "SYMAXIS_BINARY_DIR=${CMAKE_BINARY_DIR}")
 
+# The package's architecture floors on the source tree (include order, header sizes, defaults
+# read in settings readers only, the examples on the public API), and a proof that it can fail.
+set(SYMAXIS_STRUCTURE_CHECK "${CMAKE_CURRENT_SOURCE_DIR}/structure/check_package_structure.cmake")
+add_test(NAME package_structure
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${SYMAXIS_STRUCTURE_CHECK})
+add_test(NAME package_structure_detects_violations
+  COMMAND ${CMAKE_COMMAND} -DCHECK=${SYMAXIS_STRUCTURE_CHECK}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/structure
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/structure/check_detects_violations.cmake)
+set_tests_properties(package_structure package_structure_detects_violations
+  PROPERTIES TIMEOUT 60 LABELS structure)
+
 # The installed package can be found and linked by another project.
 add_test(NAME install_and_consume
   COMMAND ${CMAKE_COMMAND}
@@ -43,5 +55,22 @@ if(TARGET symaxis)
     -DSYMAXIS=$<TARGET_FILE:symaxis>
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_test.cmake)
-  set_tests_properties(symaxis_cli PROPERTIES TIMEOUT 300 LABELS cli)
+  set_tests_properties(symaxis_cli PROPERTIES TIMEOUT 300 LABELS cli FIXTURES_SETUP symaxis_cli_outputs)
+endif()
+
+# The map.txt and summary.json files that symaxis_cli writes, read as a user would (python3 and
+# numpy: check_map_files.py) and checked field by field against the mesh files; and the proof
+# that the check fails on corrupted copies. Both are skipped when no python3 with numpy is found.
+if(TARGET symaxis)
+  find_program(SYMAXIS_PYTHON3 python3)
+  # the interpreters tried, the first that has numpy used (Debian's has python3-numpy)
+  set(SYMAXIS_MAP_CHECK ${CMAKE_COMMAND} "-DPYTHONS=${SYMAXIS_PYTHON3}|/usr/bin/python3"
+    -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/cli/check_map_files.py -DMAP_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli
+    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_corrupted_maps)
+  add_test(NAME symaxis_map_files
+    COMMAND ${SYMAXIS_MAP_CHECK} -DMODE=check -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_map_check.cmake)
+  add_test(NAME symaxis_map_files_detects_corruption
+    COMMAND ${SYMAXIS_MAP_CHECK} -DMODE=corruption -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_map_check.cmake)
+  set_tests_properties(symaxis_map_files symaxis_map_files_detects_corruption PROPERTIES
+    TIMEOUT 300 LABELS cli FIXTURES_REQUIRED symaxis_cli_outputs SKIP_REGULAR_EXPRESSION "skipped: ")
 endif()

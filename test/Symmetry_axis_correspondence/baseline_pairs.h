@@ -165,7 +165,7 @@ void expect_no_left_right_flip(const Baseline_pair& p, const std::filesystem::pa
 
 /// Prints the pair's figures beside the original program's and asserts them: no lower than the
 /// original (within 0.01), or, for a pair listed in `below` (measured figures of a method that
-/// does not reach the original there yet), no lower than 0.02 under the measured figures.
+/// is below the original there), no lower than 0.02 under the measured figures.
 inline void expect_baseline_figures(const Baseline_pair& p, const CGAL::Symmetry_axis_correspondence::Error_summary& s,
                                     const std::map<std::string, Pair_figures>& below, const std::string& remark)
 {

@@ -1,4 +1,4 @@
-// Symmetry axis alignment: descriptors and cyclic dynamic time warping (issue 6).
+// Symmetry axis alignment: descriptors and cyclic dynamic time warping.
 #include "symmetric_shapes.h"
 #include "test_support.h"
 
@@ -216,7 +216,7 @@ TEST(AlignmentDtw, RecoversShiftAndReversalExactly)
       ASSERT_EQ(al.sample_pairs.size(), n);
       for (const auto& p : al.sample_pairs)
         EXPECT_EQ(origin[p.second], p.first);
-      EXPECT_EQ(al.vertex_pairs.size(), n);
+      EXPECT_EQ(al.work_vertex_pairs.size(), n);
       EXPECT_LT(al.cost, 0.1 * double(n));
     }
 }
@@ -388,24 +388,24 @@ TEST(AlignmentMesh, MirrorShapeAlignsWithAMovedRetessellatedCopy)
   const SAC::Axis_alignment al = SAC::align_symmetry_axes(wa, axa, wb, axb);
   const double s = std::sqrt(wa.input_area());
   // about one pair per axis vertex (200 samples, fewer loop vertices: duplicates removed)
-  ASSERT_GT(al.vertex_pairs.size(), std::min(axa[0].loop.size(), axb[0].loop.size()) / 2);
+  ASSERT_GT(al.work_vertex_pairs.size(), std::min(axa[0].loop.size(), axb[0].loop.size()) / 2);
   double worst = 0, sum = 0;
-  for (const auto& p : al.vertex_pairs) {
+  for (const auto& p : al.work_vertex_pairs) {
     const Point pa = motion(wa.mesh().point(Mesh::Vertex_index(Mesh::size_type(p.first))));
     const Point pb = wb.mesh().point(Mesh::Vertex_index(Mesh::size_type(p.second)));
     const double d = std::sqrt(CGAL::squared_distance(pa, pb)) / s;
     worst = std::max(worst, d);
     sum += d;
   }
-  std::cout << "mirror shape vs moved retessellated copy: " << al.vertex_pairs.size()
+  std::cout << "mirror shape vs moved retessellated copy: " << al.work_vertex_pairs.size()
             << " vertex pairs, cost " << al.cost << (al.reversed ? " reversed" : " forwards")
-            << ", mean distance " << sum / double(al.vertex_pairs.size()) << ", max " << worst
+            << ", mean distance " << sum / double(al.work_vertex_pairs.size()) << ", max " << worst
             << " sqrt(area)\n";
-  EXPECT_LT(sum / double(al.vertex_pairs.size()), 0.02);
+  EXPECT_LT(sum / double(al.work_vertex_pairs.size()), 0.02);
   EXPECT_LT(worst, 0.06);
   // input pairs: the work meshes of a are the input itself
-  ASSERT_FALSE(al.input_vertex_pairs.empty());
-  for (const auto& p : al.input_vertex_pairs) {
+  ASSERT_FALSE(al.vertex_pairs.empty());
+  for (const auto& p : al.vertex_pairs) {
     EXPECT_LT(p.first, num_vertices(a));
     EXPECT_LT(p.second, num_vertices(b));
   }
@@ -564,7 +564,7 @@ struct Real_pair
   std::string a, b;      // mesh files under the data folder
   std::string features;  // .pid
   std::string symmetry;  // .sym.info
-  bool held_out = false; // not one of the issue's pairs: counted, not asserted one by one
+  bool held_out = false; // not one of the 14 asserted pairs: counted, not asserted one by one
 };
 
 } // namespace
@@ -584,9 +584,8 @@ TEST(AlignmentRealData, OnAxisGroundTruthFeatures)
     pairs.push_back({t + "Meshes/" + c[0] + c[1] + ".off", t + "Meshes/" + c[0] + c[2] + ".off",
                      t + "Corrs/" + c[0] + ".pid", t + "Corrs/" + c[0] + ".sym.info"});
   // Held-out pairs, not used to choose any setting: other sources for SCAPE, the other TOSCA
-  // classes and pairs, and some of the issue's pairs the other way round. A setting tuned on the
-  // issue's 14 pairs alone can win one of them and lose elsewhere (a surface-curvature scale in
-  // units of sqrt(area): 9 of the 14, but 8 of these 27 against 10; benchmark/README.md).
+  // classes and pairs, and some of the 14 asserted pairs the other way round. A setting tuned on
+  // the 14 pairs alone can win there and lose elsewhere ("What was tried" in benchmark/README.md).
   for (const std::string& src : {std::string("1"), std::string("5")})
     for (int k = 0; k <= 9; ++k)
       if (k != 4 && std::to_string(k) != src)
@@ -732,15 +731,9 @@ TEST(AlignmentRealData, OnAxisGroundTruthFeatures)
                   << ") best " << (x.reversed ? "rev" : "fwd") << " cost " << x.cost << " score " << x.score
                   << ": largest feature error " << worst_error(x, da, db) << "\n";
         }
-    // Pairs still above the 0.05 floor (issues 5 and 6 stay open for them), measured 2026-12-18
-    // with the intrinsic axes as the zero sets of antisymmetric eigenfunctions. All but
-    // dog0->dog1 have intrinsic axes on their second mesh. dog0->dog1 misses by one feature
-    // (the middle of the belly). cat0->cat2 went from 0.361 to 0.348 on 2026-12-21, when the
-    // self-triplets took their mirror pairs among the features dominating 0.13 sqrt(area); cat2's
-    // and centaur1's axes cut across the base of the tail. mesh000->mesh003 left the list on
-    // 2026-12-22 (0.534 -> 0.038): mesh003's first map is wrong, with a long zero set of QAxis
-    // 1.54 against the right map's 0.88, and the score's geometric mean of the two QAxis no
-    // longer lets it outweigh the alignment cost (156 against 100).
+    // Pairs above the 0.05 floor, with their measured largest errors. All but dog0->dog1 have
+    // intrinsic axes on their second mesh; dog0->dog1 misses by one feature (the middle of the
+    // belly); cat2's and centaur1's axes cut across the base of the tail.
     // All five are failures of the alignment, not of the axes: every true partner lies within
     // 0.013 (mesh007) to 0.048 (mesh006) sqrt(area) of B's chosen axis (the table's reach).
     // Their measured errors are regression ceilings; every
@@ -749,7 +742,7 @@ TEST(AlignmentRealData, OnAxisGroundTruthFeatures)
       {"mesh000->mesh006", 0.053}, {"mesh000->mesh007", 0.130}, {"cat0->cat2", 0.348},
       {"dog0->dog1", 0.068},       {"centaur0->centaur1", 0.147}};
     const auto known = known_shortfalls.find(name);
-    // the axes themselves allow the floor on every one of the issue's pairs: their failures are
+    // the axes themselves allow the floor on every one of the 14 pairs: their failures are
     // the alignment's
     if (!rp.held_out)
       EXPECT_LE(reach, 0.05) << "B's chosen axis passes farther than 0.05 sqrt(area) from a true partner";
@@ -767,18 +760,18 @@ TEST(AlignmentRealData, OnAxisGroundTruthFeatures)
           << std::setw(3) << A.axes.size() << "x"
           << std::setw(2) << B.axes.size() << std::setw(4) << al.axis_1 << "," << al.axis_2 << std::setw(5)
           << (al.reversed ? "rev" : "fwd") << std::setw(9) << std::setprecision(2) << al.cost
-          << std::setprecision(4) << std::setw(7) << al.vertex_pairs.size() << std::setw(4) << on
+          << std::setprecision(4) << std::setw(7) << al.work_vertex_pairs.size() << std::setw(4) << on
           << std::setw(9) << off_axis << std::setw(9) << off_axis_b << std::setw(9) << sum / double(on) << std::setw(9) << worst << std::setw(9) << reach
           << std::setw(8) << winding << std::setw(8) << std::setprecision(3)
           << A.descriptor_seconds + B.descriptor_seconds << std::setw(8) << align_seconds << std::setprecision(4)
           << (worst > 0.05 || winding != 1 ? (rp.held_out ? "  miss (held out)" : "  FAIL") : "") << "\n"
           << details.str();
   }
-  table << evaluated << " of the issue's pairs evaluated, " << not_evaluated << " without an axis on one side; "
+  table << evaluated << " of the 14 pairs evaluated, " << not_evaluated << " without an axis on one side; "
         << held_out_passed << " of the " << held_out << " held-out pairs within 0.05 and forwards\n";
   std::cout << table.str();
   EXPECT_GT(evaluated, 0u);
-  // measured 2026-12-22: 12 of 27 (10 with the paper's Q, which picks mesh003's wrong axis);
+  // measured: 12 of 27 (10 with the paper's Q, which picks mesh003's wrong axis);
   // asserted when every held-out pair could be evaluated
   const std::size_t listed = std::size_t(std::count_if(pairs.begin(), pairs.end(), [](const Real_pair& p) { return p.held_out; }));
   if (held_out == listed) {

@@ -7,9 +7,10 @@
 #include <CGAL/Symmetry_axis_correspondence/evaluate_correspondence.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
 #include <CGAL/blended_intrinsic_map.h>
+#include <CGAL/interpolate_correspondences.h>
 #include <CGAL/Symmetry_axis_correspondence/Geodesic_distance_solver.h>
-#include <CGAL/Symmetry_axis_correspondence/internal/extremity_refit.h>
-#include <CGAL/Symmetry_axis_correspondence/internal/map_refinement.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/dense_map/extremity_refit.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/dense_map/refine.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
@@ -88,7 +89,7 @@ TEST(BlendedMaps, InterpolationOfTrueCorrespondencesOnARigidCopy)
     pairs.emplace_back(work_vertex(wa, i * 311), work_vertex(wb, i * 311));
   const SAC::Blended_map<Mesh> r = SAC::interpolate_correspondences(wa, sa, wb, sb, pairs);
   const auto e = euclidean_errors(r.map, a, [&](Mesh::Vertex_index v) { return b.point(v); });
-  std::cout << "  rigid copy: mean " << e.first << " max " << e.second << " (" << r.blended_triplets.size()
+  std::cout << "  rigid copy: mean " << e.first << " max " << e.second << " (" << r.blended_work_triplets.size()
             << " maps, confidence " << r.mean_confidence << ")\n";
   EXPECT_LT(e.first, 0.01);
   EXPECT_GT(r.mean_confidence, 0.9);
@@ -441,7 +442,7 @@ TEST(BlendedMaps, AutomaticMapOfAnAsymmetricShapeIsTheIdentity)
   const SAC::Blended_map<Mesh> r = SAC::blended_intrinsic_map(wa, sa, wb, sb);
   const auto e = euclidean_errors(r.map, a, [&](Mesh::Vertex_index v) { return b.point(v); });
   std::cout << "  automatic: " << sa.feature_points().size() << " features, " << r.number_of_evaluated_maps
-            << " maps evaluated, " << r.blended_triplets.size() << " blended; mean error " << e.first
+            << " maps evaluated, " << r.blended_work_triplets.size() << " blended; mean error " << e.first
             << " max " << e.second << "\n";
   EXPECT_LT(e.first, 0.01);
   EXPECT_LT(e.second, 0.1);
@@ -536,21 +537,10 @@ TEST(BlendedMapsRealData, AutomaticBimOnTheBaselinePairs)
 {
   SYMAXIS_REQUIRE_DATA(pairs_file, "../baselines/pairs.tsv");
   const std::filesystem::path data = data_dir();
-  // Pairs where this implementation is still below the original program (none left):
-  // measured <=0.05 / <=0.25 fractions, asserted as regression floors 0.02 below.
-  // Measured with the benchmark's metric (edge-graph Dijkstra, 400 pairs); the map shipped with
-  // the benchmark for scape_000_001 scores 0.950 with it (test_evaluation.cpp), not 0.963.
-  // The refinement by geodesic landmarks lifted horse0_horse5 (0.970 -> 0.9925) and
-  // centaur0_centaur1 (0.930 -> 0.9625) above the original program, and lowers lion_cat
-  // (0.745 -> 0.6825: different proportions, see benchmark/README.md). Blending the points that no
-  // map is confident about after their neighbours took lion_cat's <= 0.25 from 0.9775 to 1 (the
-  // tail's tuft was mapped to the cat's rump). Screening 3000 candidate triplets for 250 more
-  // candidates took tosca_dog0_dog1 from 0.75 (a foreleg on the chest in the sets of the first
-  // 1000) to 0.905, above the original program. The rigid refit of the feature points' disks
-  // (SCAPE's hands were turned about the forearm) took scape_000_001 from 0.95 to 1,
-  // scape_000_005 from 0.925 to 0.965 and scape_002_007 from 0.3725 to 0.4075, and lowers
-  // dog0_dog1 from 0.905 to 0.885. The map's local scale in the refinement (fitted on the blend,
-  // averaged over 0.07 sqrt(area)) took lion_cat from 0.6825 to 0.735 and dog0_dog1 to 0.895.
+  // Pairs where this implementation is below the original program (none): measured <=0.05 /
+  // <=0.25 fractions, asserted as regression floors 0.02 below. Measured with the benchmark's
+  // metric (edge-graph Dijkstra, 400 pairs); the map shipped with the benchmark for
+  // scape_000_001 scores 0.950 with it (test_evaluation.cpp), not 0.963.
   const std::map<std::string, Pair_figures> below = {};
   const std::vector<Baseline_pair> pairs = read_baseline_pairs(pairs_file);
   std::size_t mapped = 0;

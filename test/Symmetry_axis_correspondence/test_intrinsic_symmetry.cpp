@@ -1,10 +1,11 @@
-// Intrinsic reflective symmetry: blended conformal self-maps and their axis curves (issue 5).
+// Intrinsic reflective symmetry: blended conformal self-maps and their axis curves.
 #include "symmetric_shapes.h"
 #include "test_support.h"
 
 #include <CGAL/Symmetry_axis_correspondence/Conformal_surface.h>
 #include <CGAL/Symmetry_axis_correspondence/Geodesic_distance_solver.h>
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
+#include <CGAL/Symmetry_axis_correspondence/evaluate_correspondence.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/antisymmetric_field.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/nearest_vertex.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
@@ -371,8 +372,8 @@ TEST(IntrinsicSymmetryRealData, MirrorGroundTruth)
     for (std::size_t k = 1; k < axes.size(); ++k)
       EXPECT_GE(axes[k - 1].quality, axes[k].quality) << "the axes come by decreasing QAxis";
     const Axis& best = axes.front();
-    const SAC::internal::Symmetry_evaluation e =
-      SAC::internal::evaluate_symmetry(work, surface.solver(), best.input_map, best.loop, gt);
+    const SAC::Symmetry_evaluation e =
+      SAC::evaluate_symmetry(work, surface.solver(), best.input_map, best.loop, gt);
     double mean = 0, worst = 0;
     for (double x : e.pair_errors) {
       mean += x;
@@ -414,17 +415,14 @@ TEST(IntrinsicSymmetryRealData, MirrorGroundTruth)
         << (seconds.empty() ? 0.0 : seconds.back()) << " s\n";
   std::cout << table.str();
   ASSERT_GT(all.meshes, 0u) << "no benchmark mesh found under " << dir.string();
-  // Measured (2026-12-22, 50 meshes): correspondences 0.923, meshes 0.88, on-axis 0.92 (0.912,
-  // 0.88 and 0.88 with the axes ordered by mean confidence rather than QAxis: SHREC'07 4 and 14
-  // had a wrong map first; 0.900, 0.86 and 0.82 with the mirror feature pairs taken among all
-  // the conformal analysis' features rather than those dominating 0.13 sqrt(area); on-axis 0.68
-  // with the flood of d(v, r(v)) in place of the antisymmetric eigenfunction). The assertions
-  // are the issue's targets (the paper's 91% and 83%, on-axis features on 90% of meshes; the
-  // mesh rate at the measured level less one mesh). The failures: wrong maps ranked first
+  // Measured on the 50 meshes: correspondences 0.923, meshes 0.88, on-axis 0.92 (the variants
+  // behind these figures: "What was tried" in benchmark/README.md). The assertions are the
+  // targets (the paper's 91% and 83%, on-axis features on 90% of meshes; the mesh rate at the
+  // measured level less one mesh). The failures: wrong maps ranked first
   // (mesh003, david1, SHREC'07 4, 8, 14 for the pairs; SHREC'07 8 for the on-axis features),
   // none of positive QAxis (SCAPE mesh004), and maps off at one on-axis feature (wolf2's snout
   // tip, sent at least 0.10 sqrt(area) away; SHREC'07 19's crotch, 0.46).
-  std::cout << "issue 5 targets: correspondences >= 0.91 (" << (corr >= 0.91 ? "met" : "not met")
+  std::cout << "targets: correspondences >= 0.91 (" << (corr >= 0.91 ? "met" : "not met")
             << "), meshes >= 0.83 (" << (mesh_rate >= 0.83 ? "met" : "not met") << "), on-axis >= 0.90 ("
             << (axis_rate >= 0.90 ? "met" : "not met") << ")\n";
   EXPECT_GE(corr, 0.91);

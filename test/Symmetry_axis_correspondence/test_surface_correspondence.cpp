@@ -104,9 +104,9 @@ TEST(SurfaceCorrespondence, DeformedAndRemeshedCopyWithKnownTruth)
     return deformed(Point(p.x(), -p.y(), p.z()));
   });
   std::cout << "  " << a.number_of_vertices() << " -> " << b.number_of_vertices() << " vertices: "
-            << r.alignment.vertex_pairs.size() << " axis pairs, features " << r.features_1.size() << "/"
+            << r.alignment.work_vertex_pairs.size() << " axis pairs, features " << r.features_1.size() << "/"
             << r.features_2.size() << ", " << r.feature_pairs.size() << " feature pairs, " << r.number_of_triplets
-            << " triplets, " << r.blended_triplets.size() << " blended; error mean " << e.mean << " max " << e.max
+            << " triplets, " << r.blended_work_triplets.size() << " blended; error mean " << e.mean << " max " << e.max
             << " (against the mirror image: " << flipped.mean << ")\n";
   EXPECT_LT(e.mean, 0.03);
   EXPECT_GT(flipped.mean, 3.0 * e.mean);
@@ -291,16 +291,16 @@ TEST(SurfaceCorrespondence, GivenAxisLandmarksAndFeaturePairsReplaceTheirStages)
   // a wrong pair that breaks the cyclic order: left out
   landmarks.emplace_back(loop_input_vertex(0.12), image(loop_input_vertex(0.65)));
   const SAC::Axis_alignment al = SAC::align_symmetry_axes_through_landmarks(sa, sb, landmarks);
-  EXPECT_EQ(al.vertex_pairs, al_good.vertex_pairs);
+  EXPECT_EQ(al.work_vertex_pairs, al_good.work_vertex_pairs);
   const SAC::Axis_alignment by_descriptors = SAC::align_symmetry_axes(sa.axis_descriptors(), sb.axis_descriptors());
   EXPECT_EQ(al.reversed, by_descriptors.reversed);
-  ASSERT_GT(al.input_vertex_pairs.size(), loop.size() / 2);
+  ASSERT_GT(al.vertex_pairs.size(), loop.size() / 2);
   const double scale = std::sqrt(PMP::area(b));
   double mean = 0, max = 0;
-  for (const auto& p : al.input_vertex_pairs) {
+  for (const auto& p : al.vertex_pairs) {
     const double d = std::sqrt(CGAL::squared_distance(deformed(a.point(Mesh::Vertex_index(Mesh::size_type(p.first)))),
                                                       b.point(Mesh::Vertex_index(Mesh::size_type(p.second))))) / scale;
-    mean += d / double(al.input_vertex_pairs.size());
+    mean += d / double(al.vertex_pairs.size());
     max = std::max(max, d);
   }
   // between landmarks the positions are interpolated by arc length, which the bend of the body
@@ -333,13 +333,13 @@ TEST(SurfaceCorrespondence, GivenAxisLandmarksAndFeaturePairsReplaceTheirStages)
     EXPECT_EQ(r.feature_pairs[k], std::make_pair(k, k));
     EXPECT_NE(r.features_1[k].side, 0);
   }
-  EXPECT_EQ(r.alignment.vertex_pairs, al.vertex_pairs);
+  EXPECT_EQ(r.alignment.work_vertex_pairs, al.work_vertex_pairs);
   const Errors e = euclidean_errors(r.map, a, [&](Mesh::Vertex_index v) { return deformed(a.point(v)); });
   const Errors flipped = euclidean_errors(r.map, a, [&](Mesh::Vertex_index v) {
     const Point& p = a.point(v);
     return deformed(Point(p.x(), -p.y(), p.z()));
   });
-  std::cout << "  alignment through " << landmarks.size() << " landmarks: " << al.input_vertex_pairs.size()
+  std::cout << "  alignment through " << landmarks.size() << " landmarks: " << al.vertex_pairs.size()
             << " pairs, error mean " << mean << " max " << max << "; map from them and the leg tips: error mean "
             << e.mean << " (against the mirror image " << flipped.mean << ")\n";
   EXPECT_LT(e.mean, 0.03);
@@ -456,24 +456,17 @@ TEST(SurfaceCorrespondenceRealData, BaselinePairs)
 {
   SYMAXIS_REQUIRE_DATA(pairs_file, "../baselines/pairs.tsv");
   const std::filesystem::path data = data_dir();
-  // Pairs where the method does not reach the original program yet (none left), with
-  // the figures measured here (with the Blended Intrinsic Maps fallback, which keeps the BIM map
-  // on all of these but dog0_dog1); asserted as regression floors 0.02 below. Without the
-  // fallback, the pairs with an intrinsic axis (000_005, 002_007, cat0_cat2, centaur0_centaur1,
-  // shrec07_human_1_5) depend on its quality: centaur1's axis is wrong (0.0025 within 0.05).
-  // The refinement by geodesic landmarks lifted dog0_dog1 (0.8475 -> 0.8925), horse0_horse5 and
-  // centaur0_centaur1 above the original program, and lowers lion_cat (0.745 -> 0.6825); the
-  // blend of the points no map is confident about lifted lion_cat's <= 0.25 (0.9775 -> 1). The
-  // rigid refit of the feature points' disks lifted the three SCAPE pairs (0.95 -> 1,
-  // 0.925 -> 0.965, 0.3725 -> 0.4075) and lowers dog0_dog1 (0.905 -> 0.885). The map's local
-  // scale in the refinement took lion_cat from 0.6825 to 0.735 (the original program: 0.735).
+  // Pairs where the method is below the original program (none), with the figures measured
+  // here, asserted as regression floors 0.02 below. Without the Blended Intrinsic Maps fallback,
+  // the pairs with an intrinsic axis (000_005, 002_007, cat0_cat2, centaur0_centaur1,
+  // shrec07_human_1_5) depend on its quality.
   const std::map<std::string, Pair_figures> below = {};
-  // Issue 7 also asks for no less than the package's own BIM mode (blended_intrinsic_map() on
+  // The method is also no lower than the package's own BIM mode (blended_intrinsic_map() on
   // the same work meshes and analyses, `symaxis map --method bim`) on every pair, within the
   // tolerance of the floors above. Where the fallback keeps the BIM map the two must be the
   // same map (asserted exactly); where it keeps the symmetry-axis map on a near tie of the
-  // confidences, the BIM map can be the better one. Pairs where the method is below its BIM mode, with the figures measured
-  // (2026-12-21), asserted as regression floors 0.02 below: on shrec07_human_1_5 the
+  // confidences, the BIM map can be the better one. Pairs where the method is below its BIM mode, with the figures measured,
+  // asserted as regression floors 0.02 below: on shrec07_human_1_5 the
   // symmetry-axis map is kept on confidence 0.68996 against 0.68932, and is 0.444 within 0.05
   // where the BIM map is 0.472.
   const std::map<std::string, Pair_figures> below_bim_mode = {{"shrec07_human_1_5", {0.444, 1.0}}};
@@ -539,12 +532,12 @@ TEST(SurfaceCorrespondenceRealData, BaselinePairs)
 
 // FAUST pairs with hands held near the symmetry plane, by the symmetry-axis map alone.
 // tr_reg_000 -> tr_reg_001: the target holds its hands together in front of the body; without
-// the persistence ratio in the feature pair costs a finger bump took a hand's partner (0.79
+// the persistence ratio in the feature pair costs a finger bump takes a hand's partner (0.79
 // within 0.05, 0.87 within 0.25 under `symaxis eval --geodesics dijkstra`). tr_reg_006 ->
-// tr_reg_008: the source holds its hands near the plane; while features within
-// on_plane_feature_distance of their mirror images could pair across sides the hands were
-// swapped (0.58 and 0.67). Measured with both (2026-12-22, this test's Dijkstra geodesics):
-// 0.92 and 1, 0.88 and 0.99.
+// tr_reg_008: the source holds its hands near the plane; if features within
+// on_plane_feature_distance of their mirror images could pair across sides the hands would be
+// swapped (0.58 and 0.67). With both (this test's Dijkstra geodesics): 0.92 and 1, 0.88 and
+// 0.99.
 TEST(SurfaceCorrespondenceRealData, HandsTogetherKeepTheirFeaturePairs)
 {
   SYMAXIS_REQUIRE_DATA(faust, "faust/tr_reg_000.ply");
@@ -584,9 +577,8 @@ TEST(SurfaceCorrespondenceRealData, HandsTogetherKeepTheirFeaturePairs)
 // lion -> cat (sumner data, a semantic vertex map as ground truth) by the symmetry-axis map
 // alone: the cat's loop runs along its tail, the lion's passes the tail's base, so the lion's
 // tail tip is a feature on the plane and the cat's an extremity on its loop. Without the
-// features on the axis the lion's tail went 1.0 sqrt(area) astray (0.965 within 0.25, 0.780
-// within 0.05 under `symaxis eval --geodesics dijkstra`); measured with them (2026-12-22, this
-// test): 0.795 and 1.
+// features on the axis the lion's tail goes 1.0 sqrt(area) astray (0.965 within 0.25, 0.780
+// within 0.05 under `symaxis eval --geodesics dijkstra`); with them (this test): 0.795 and 1.
 TEST(SurfaceCorrespondenceRealData, TailAlongOneLoopOnly)
 {
   SYMAXIS_REQUIRE_DATA(source_file, "sumner/lion-00.off");

@@ -1,4 +1,4 @@
-// Extrinsic reflective symmetry planes, symmetry maps and axis curves (issue 3).
+// Extrinsic reflective symmetry planes, symmetry maps and axis curves.
 #include "symmetric_shapes.h"
 #include "test_support.h"
 
@@ -339,7 +339,7 @@ TEST(SymmetryAxes, DeterministicAcrossThreadCounts)
 
 // A tube around two turns of a helix is chiral, so it has no reflective symmetry: no axis, and
 // every candidate scores above the acceptance threshold. (Star-shaped potatoes with random bumps
-// were tried first: their best plane scores only 0.01-0.035, below the threshold 0.04, because
+// would not do: their best plane scores only 0.01-0.035, below the threshold 0.04, because
 // delta forgives reflected points that slide along the surface.)
 TEST(SymmetryAxes, NoSymmetryNoAxis)
 {

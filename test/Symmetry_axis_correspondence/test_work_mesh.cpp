@@ -76,6 +76,41 @@ TEST(WorkMesh, RemeshedToTarget)
   EXPECT_NEAR(double(num_vertices(c.mesh())) / 200.0, 1.0, 0.15);
 }
 
+TEST(WorkMesh, SettingsAreReadOnceFromTheNamedParameters)
+{
+  const SAC::Work_mesh_settings d = SAC::Work_mesh_settings::from_named_parameters(CGAL::parameters::default_values());
+  const SAC::Work_mesh_settings e;
+  EXPECT_EQ(d.number_of_work_vertices, e.number_of_work_vertices);
+  EXPECT_EQ(d.number_of_work_vertices, SAC::Wrap_settings().number_of_work_vertices);
+  EXPECT_EQ(d.work_mesh_tolerance, e.work_mesh_tolerance);
+  EXPECT_EQ(d.number_of_remeshing_iterations, e.number_of_remeshing_iterations);
+  EXPECT_EQ(d.fill_holes, e.fill_holes);
+  EXPECT_EQ(d.allow_higher_genus, e.allow_higher_genus);
+  EXPECT_EQ(d.wrap_mode, e.wrap_mode);
+  EXPECT_EQ(d.wrap_method, e.wrap_method);
+  EXPECT_EQ(d.wrap_resolution, e.wrap_resolution);
+  const SAC::Work_mesh_settings s = SAC::Work_mesh_settings::from_named_parameters(
+    SAC::parameters::number_of_work_vertices(std::size_t(3000),
+      SAC::parameters::work_mesh_tolerance(0.1, SAC::parameters::wrap_mode(SAC::Wrap_mode::never,
+        SAC::parameters::wrap_resolution(40)))));
+  EXPECT_EQ(s.number_of_work_vertices, 3000u);
+  EXPECT_EQ(s.work_mesh_tolerance, 0.1);
+  EXPECT_EQ(s.wrap_mode, SAC::Wrap_mode::never);
+  EXPECT_EQ(s.wrap_resolution, 40);
+  EXPECT_EQ(s.fill_holes, e.fill_holes);
+  // the constructor from settings builds what the one from named parameters builds
+  const Mesh sphere = icosphere(3);
+  const SAC::Work_mesh<Mesh> a(sphere, SAC::parameters::number_of_work_vertices(std::size_t(3000)));
+  SAC::Work_mesh_settings t;
+  t.number_of_work_vertices = 3000;
+  const SAC::Work_mesh<Mesh> b(sphere, t);
+  EXPECT_EQ(b.settings().number_of_work_vertices, 3000u);
+  EXPECT_EQ(a.target_edge_length(), b.target_edge_length());
+  ASSERT_EQ(num_vertices(a.mesh()), num_vertices(b.mesh()));
+  for (auto v : a.mesh().vertices())
+    ASSERT_EQ(a.mesh().point(v), b.mesh().point(v)) << "vertex " << v.idx();
+}
+
 TEST(WorkMesh, HolesAreFilledKeepingTheInputVertices)
 {
   // a sphere with three holes cut out (one face, and two fans of faces)

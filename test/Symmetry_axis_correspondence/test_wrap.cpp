@@ -1,4 +1,4 @@
-// Genus-zero wrap (issue 8): wrap_genus_zero(), the Work_mesh wrap modes, and the wrap of the
+// Genus-zero wrap: wrap_genus_zero(), its internals, the Work_mesh wrap modes, and the wrap of the
 // soups of the shared data folder.
 #include "test_support.h"
 
@@ -286,6 +286,98 @@ TEST(WrapInternals, SelfIntersectionsAroundMovedVertices)
     ASSERT_FALSE(all.empty());
     EXPECT_EQ(as_set(around), as_set(all)) << "stride " << stride;
   }
+}
+
+TEST(Wrap, SettingsOverloadMatchesNamedParameters)
+{
+  std::vector<Point> p;
+  std::vector<Triangle> t;
+  chair_soup(p, t);
+  Mesh a, b;
+  const SAC::Wrap_report ra = SAC::wrap_genus_zero(
+    p, t, a,
+    SAC::parameters::wrap_method(SAC::Wrap_method::shrink_wrap,
+      SAC::parameters::wrap_resolution(48, SAC::parameters::number_of_work_vertices(std::size_t(2000)))));
+  SAC::Wrap_settings s;
+  EXPECT_EQ(s.wrap_method, SAC::Wrap_method::best);
+  EXPECT_EQ(s.wrap_resolution, 96);
+  EXPECT_EQ(s.number_of_work_vertices, std::size_t(10000));
+  s.wrap_method = SAC::Wrap_method::shrink_wrap;
+  s.wrap_resolution = 48;
+  s.number_of_work_vertices = 2000;
+  const SAC::Wrap_report rb = SAC::wrap_genus_zero(p, t, b, s);
+  EXPECT_EQ(ra.distance, rb.distance);
+  EXPECT_EQ(ra.enclosed_fraction, rb.enclosed_fraction);
+  ASSERT_EQ(num_vertices(a), num_vertices(b));
+  ASSERT_EQ(num_faces(a), num_faces(b));
+  for (auto v : a.vertices())
+    ASSERT_EQ(a.point(v), b.point(v)) << "vertex " << v.idx();
+}
+
+TEST(WrapInternals, RemeshToVertexCount)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  const Mesh sphere = icosphere(3); // 642 vertices
+  SAC::internal::Vertex_count_search search;
+  search.target = 2000;
+  search.area = PMP::area(sphere);
+  search.number_of_iterations = 3;
+  // one pass: the estimated edge length, scaled
+  search.length_factor = 0.7;
+  Mesh one;
+  const double l1 = SAC::internal::remesh_to_vertex_count(sphere, search, one);
+  EXPECT_EQ(l1, 0.7 * (1.08 * std::sqrt(2.0 * search.area / (std::sqrt(3.0) * 2000.0))));
+  EXPECT_EQ(num_vertices(one), std::size_t(std::distance(one.vertices().begin(), one.vertices().end())));
+  // the search: within 5% of the target, or the closest of 5 passes
+  search.length_factor = 1.0;
+  search.number_of_passes = 5;
+  search.tolerance = 0.05;
+  Mesh m;
+  const double l = SAC::internal::remesh_to_vertex_count(sphere, search, m);
+  EXPECT_GT(l, 0.0);
+  EXPECT_NEAR(double(num_vertices(m)) / 2000.0, 1.0, 0.1) << num_vertices(m) << " vertices";
+  EXPECT_TRUE(SAC::classify_mesh(m).is_closed_genus_zero_manifold());
+  EXPECT_EQ(m.number_of_removed_vertices(), 0u);
+}
+
+TEST(WrapInternals, SmoothingOnlyMovesTheFlaggedVertices)
+{
+  Mesh m = icosphere(2);
+  for (auto v : m.vertices()) // a bumpy sphere, so that smoothing moves every vertex
+    m.point(v) = CGAL::ORIGIN + (1.0 + 0.1 * double(v.idx() % 3)) * (m.point(v) - CGAL::ORIGIN);
+  const Mesh before = m;
+  std::vector<char> flag(num_vertices(m), 0);
+  for (auto v : m.vertices())
+    flag[v.idx()] = v.idx() % 2 == 0 ? 1 : 0;
+  SAC::internal::laplacian_smooth(m, 3, 0.5, &flag);
+  std::size_t moved = 0;
+  for (auto v : m.vertices()) {
+    if (!flag[v.idx()])
+      EXPECT_EQ(m.point(v), before.point(v)) << "vertex " << v.idx();
+    else
+      moved += m.point(v) != before.point(v) ? 1 : 0;
+  }
+  EXPECT_GT(moved, 0u);
+}
+
+TEST(WrapInternals, OutsideReachabilityOfAClosedBox)
+{
+  // a box with a smaller closed box inside: the outside reaches none of the inner box's voxels
+  std::vector<Point> p;
+  std::vector<Triangle> t;
+  box_soup(-1, -1, -1, 1, 1, 1, p, t);
+  box_soup(-0.4, -0.4, -0.4, 0.4, 0.4, 0.4, p, t);
+  auto in = SAC::internal::wrap_input_from_soup<Kernel>(p, t);
+  in.build();
+  SAC::internal::Voxel_grid grid;
+  ASSERT_TRUE(SAC::internal::voxel_distance_field(in, 32, grid));
+  EXPECT_EQ(grid.distance.size(), grid.size());
+  const SAC::internal::Reachability reach = SAC::internal::outside_reachability(grid);
+  ASSERT_EQ(reach.reached.size(), grid.size());
+  EXPECT_TRUE(reach.sees_outside(Point(1, 0.3, 0.2), in.tree));
+  EXPECT_FALSE(reach.sees_outside(Point(0.4, 0.1, 0.2), in.tree));
+  EXPECT_EQ(reach.reached[grid.index(grid.n[0] / 2, grid.n[1] / 2, grid.n[2] / 2)], 0);
+  EXPECT_EQ(reach.reached[grid.index(0, 0, 0)], 1);
 }
 
 TEST(WrapWorkMesh, Modes)

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Times each step of `symaxis axes` (the timings_s of axes.json) on the meshes of issue 3.
+"""Times each step of `symaxis axes` (the timings_s of axes.json) on 17 meshes of the data folder.
 
 usage: benchmark_axes.py BUILD_DIR [--runs 5] [--data DIR]
 Prints a markdown table of the medians over the runs, one row per mesh. The data folder is

@@ -239,7 +239,7 @@ int main(int argc, char** argv)
     data = SYMAXIS_DEFAULT_DATA_DIR;
 #endif
   int runs = 5;
-  std::size_t samples = 256;
+  std::size_t samples = SAC::Geodesic_feature_settings<Mesh::Vertex_index>().number_of_samples;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--data" && i + 1 < argc)

@@ -1,4 +1,4 @@
-// Time of each step of the intrinsic symmetry axes (issue 5) on 10k-vertex work meshes.
+// Time of each step of the intrinsic symmetry axes on 10k-vertex work meshes.
 //
 //   benchmark_intrinsic [--data DIR] [--runs N] [MESH ...]
 //

@@ -7,6 +7,9 @@
 #include "output.h"
 #include "render.h"
 
+#include <CGAL/Symmetry_axis_correspondence/Axis_alignment.h>
+#include <CGAL/Symmetry_axis_correspondence/Axis_descriptors.h>
+#include <CGAL/Symmetry_axis_correspondence/Symmetry_axis.h>
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
 #include <CGAL/align_symmetry_axes.h>
@@ -38,8 +41,7 @@ struct Aligned_input
 };
 
 inline void load(Aligned_input& in, std::size_t target, double threshold,
-                 std::vector<std::pair<std::string, double>>& timings, const std::string& tag,
-                 SAC::Wrap_mode wrap = SAC::Wrap_mode::automatic)
+                 std::vector<std::pair<std::string, double>>& timings, const std::string& tag, SAC::Wrap_mode wrap)
 {
   CGAL::Real_timer timer;
   timer.start();
@@ -65,34 +67,28 @@ inline int run_align(const std::vector<std::string>& argv)
   Pictures pictures(args);
   if (args.positional().size() != 2)
     throw Usage_error("usage: symaxis align A B [--out DIR] [--vertices N] [--threshold T] [--samples N] [--gap G] "
-                      "[--quality-exponent E]");
-  const long target = args.get_integer("vertices", 10000);
-  if (target < 4)
-    throw Usage_error("--vertices must be at least 4");
-  const long n_samples = args.get_integer("samples", 200);
+                      "[--quality-exponent E] [--wrap always|auto|never] [--threads N] [--png [--size WxH]]");
+  const std::size_t target = work_vertex_count(args);
+  const SAC::Wrap_mode wrap = wrap_mode(args);
+  const SAC::Axis_alignment_settings alignment_defaults;
+  const long n_samples =
+    args.get_integer("samples", long(SAC::Axis_descriptor_settings().number_of_axis_samples));
   if (n_samples < 3)
     throw Usage_error("--samples must be at least 3");
-  double threshold = 0.012, gap = 0.5;
-  if (args.has("threshold")) {
-    threshold = std::atof(args.get("threshold", "").c_str());
-    if (!(threshold > 0))
-      throw Usage_error("--threshold expects a positive number");
-  }
-  if (args.has("gap")) {
-    gap = std::atof(args.get("gap", "").c_str());
-    if (!(gap > 0))
-      throw Usage_error("--gap expects a positive number");
-  }
-  const double quality_exponent = non_negative_option(args, "quality-exponent", 0.5); // 1: the paper's score
+  const double threshold = positive_option(args, "threshold", SAC::Symmetry_axes_settings().symmetry_threshold);
+  const double gap = positive_option(args, "gap", alignment_defaults.gap_cost);
+  // the exponent of the two axes' quality in the score (1: the paper's score)
+  const double quality_exponent =
+    non_negative_option(args, "quality-exponent", alignment_defaults.axis_quality_exponent);
   Aligned_input a, b;
   a.file = args.positional()[0];
   b.file = args.positional()[1];
-  const std::filesystem::path out_dir = args.get(
-    "out", std::filesystem::path(a.file).stem().string() + "-" + std::filesystem::path(b.file).stem().string());
+  const std::filesystem::path out_dir = output_directory(
+    args, std::filesystem::path(a.file).stem().string() + "-" + std::filesystem::path(b.file).stem().string());
 
   std::vector<std::pair<std::string, double>> timings;
-  align_detail::load(a, std::size_t(target), threshold, timings, "A", wrap_mode(args));
-  align_detail::load(b, std::size_t(target), threshold, timings, "B", wrap_mode(args));
+  align_detail::load(a, target, threshold, timings, "A", wrap);
+  align_detail::load(b, target, threshold, timings, "B", wrap);
   for (const Aligned_input* in : {&a, &b})
     if (in->axes.empty()) {
       std::cout << "no reflective symmetry on " << in->file << " (threshold " << threshold << ")\n";
@@ -114,15 +110,15 @@ inline int run_align(const std::vector<std::string>& argv)
   {
     std::vector<std::array<int, 3>> ca(num_vertices(a.input), std::array<int, 3>{190, 190, 190});
     std::vector<std::array<int, 3>> cb(num_vertices(b.input), std::array<int, 3>{190, 190, 190});
-    for (std::size_t k = 0; k < al.input_vertex_pairs.size(); ++k) {
+    for (std::size_t k = 0; k < al.vertex_pairs.size(); ++k) {
       // the colour of the pair: its position along the first axis (pairs are in axis order)
-      const auto c = ramp_colour(double(k) / double(std::max<std::size_t>(1, al.input_vertex_pairs.size())));
-      paint_around(a.input, al.input_vertex_pairs[k].first, c, 1, ca);
-      paint_around(b.input, al.input_vertex_pairs[k].second, c, 1, cb);
+      const auto c = ramp_colour(double(k) / double(std::max<std::size_t>(1, al.vertex_pairs.size())));
+      paint_around(a.input, al.vertex_pairs[k].first, c, 1, ca);
+      paint_around(b.input, al.vertex_pairs[k].second, c, 1, cb);
     }
     pictures.add(out_dir / "alignment.ply",
                  write_side_by_side_ply((out_dir / "alignment.ply").string(), a.input, b.input, ca, cb,
-                                        al.input_vertex_pairs));
+                                        al.vertex_pairs));
   }
   timings.emplace_back("write", timer.time());
   {
@@ -146,9 +142,9 @@ inline int run_align(const std::vector<std::string>& argv)
     for (std::size_t k = 0; k < al.sample_pairs.size(); ++k)
       js << (k ? ", " : "") << "[" << al.sample_pairs[k].first << ", " << al.sample_pairs[k].second << "]";
     js << "],\n  \"vertex_pairs\": [";
-    for (std::size_t k = 0; k < al.input_vertex_pairs.size(); ++k)
-      js << (k ? ", " : "") << "[" << a.file_id[al.input_vertex_pairs[k].first] << ", "
-         << b.file_id[al.input_vertex_pairs[k].second] << "]";
+    for (std::size_t k = 0; k < al.vertex_pairs.size(); ++k)
+      js << (k ? ", " : "") << "[" << a.file_id[al.vertex_pairs[k].first] << ", "
+         << b.file_id[al.vertex_pairs[k].second] << "]";
     js << "],\n  \"timings_s\": {";
     for (std::size_t k = 0; k < timings.size(); ++k)
       js << (k ? ", " : "") << json_string(timings[k].first) << ": " << json_number(timings[k].second);
@@ -159,7 +155,7 @@ inline int run_align(const std::vector<std::string>& argv)
             << b.axes.size() << (b.axes.size() == 1 ? " axis" : " axes") << "\n";
   std::cout << "best alignment: axis " << al.axis_1 << " of A to axis " << al.axis_2 << " of B, "
             << (al.reversed ? "backwards" : "forwards") << ", start " << al.start << ", cost " << al.cost
-            << ", " << al.input_vertex_pairs.size() << " vertex pairs\n";
+            << ", " << al.vertex_pairs.size() << " vertex pairs\n";
   std::cout << "timings:\n";
   print_timings(std::cout, timings, "");
   std::cout << "wrote " << (out_dir / "alignment.json").string() << ", alignment.ply in " << out_dir.string()

@@ -18,7 +18,6 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
-#include <optional>
 
 namespace symaxis {
 
@@ -42,7 +41,7 @@ inline int run_axes(const std::vector<std::string>& argv)
   const long target = args.get_integer("vertices", 10000);
   if (target < 4)
     throw Usage_error("--vertices must be at least 4");
-  double threshold = 0.012;
+  double threshold = SAC::Symmetry_axes_settings().symmetry_threshold;
   if (args.has("threshold")) {
     threshold = std::atof(args.get("threshold", "").c_str());
     if (!(threshold > 0))
@@ -59,46 +58,28 @@ inline int run_axes(const std::vector<std::string>& argv)
   timings.emplace_back("read", timer.time());
   timer.reset();
   const SAC::Wrap_mode wrap = wrap_mode(args);
-  std::optional<SAC::Work_mesh<Mesh>> work_storage;
-  work_storage.emplace(input, SAC::parameters::number_of_work_vertices(
-                                std::size_t(target), SAC::parameters::allow_higher_genus(true, SAC::parameters::wrap_mode(wrap))));
-  timings.emplace_back("work mesh", timer.time());
-  timer.reset();
-
-  std::vector<SAC::Symmetry_axis<Point>> axes;
-  std::vector<SAC::Symmetry_plane> candidates;
-  auto extract = [&]() {
-    std::vector<std::pair<std::string, double>> steps;
-    axes.clear();
-    candidates.clear();
-    SAC::extract_symmetry_axes(
-      *work_storage, std::back_inserter(axes),
-      SAC::parameters::symmetry_threshold(threshold,
-        SAC::parameters::plane_candidates_output(std::back_inserter(candidates),
-          SAC::parameters::timings_output(std::back_inserter(steps),
-            SAC::parameters::symmetry_kind_selection(kind)))));
-    for (const auto& st : steps) {
-      auto it = std::find_if(timings.begin(), timings.end(), [&](const auto& t) { return t.first == st.first; });
-      if (it == timings.end())
-        timings.push_back(st);
-      else
-        it->second += st.second;
-    }
-  };
-  extract();
-  // as extract_symmetry_axes() on a mesh: no plane on a surface of higher genus, search on its wrap
-  const int input_genus = work_storage->genus();
-  if (SAC::internal::search_again_on_wrap(!axes.empty(), input_genus, wrap, kind)) {
-    timer.reset();
-    std::cout << file << ": no symmetry plane on the genus-" << input_genus
-              << " surface; searching intrinsic symmetry on its genus-zero wrap\n";
-    work_storage.emplace(input, SAC::parameters::number_of_work_vertices(
-                                  std::size_t(target), SAC::parameters::wrap_mode(SAC::Wrap_mode::always)));
-    timings.emplace_back("genus-zero wrap", timer.time());
-    timer.reset();
-    extract();
+  // the work mesh and the axes; with no plane on a surface of higher genus, the search goes on
+  // on its genus-zero wrap
+  std::vector<std::pair<std::string, double>> steps;
+  const SAC::Surface_symmetry_axes<Mesh> found = SAC::extract_surface_symmetry_axes(
+    input, SAC::parameters::number_of_work_vertices(std::size_t(target),
+             SAC::parameters::wrap_mode(wrap,
+               SAC::parameters::symmetry_threshold(threshold,
+                 SAC::parameters::timings_output(std::back_inserter(steps),
+                   SAC::parameters::symmetry_kind_selection(kind))))));
+  for (const auto& st : steps) {
+    auto it = std::find_if(timings.begin(), timings.end(), [&](const auto& t) { return t.first == st.first; });
+    if (it == timings.end())
+      timings.push_back(st);
+    else
+      it->second += st.second;
   }
-  const SAC::Work_mesh<Mesh>& work = *work_storage;
+  if (found.searched_on_wrap)
+    std::cout << file << ": no symmetry plane on the genus-" << found.surface_genus
+              << " surface; searching intrinsic symmetry on its genus-zero wrap\n";
+  const std::vector<SAC::Symmetry_axis<Point>>& axes = found.axes;
+  const std::vector<SAC::Symmetry_plane>& candidates = found.plane_candidates;
+  const SAC::Work_mesh<Mesh>& work = *found.work_mesh;
   timer.reset();
 
   const double sqrt_area = std::sqrt(report.area);

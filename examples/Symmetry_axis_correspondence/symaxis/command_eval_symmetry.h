@@ -10,7 +10,7 @@
 #include <CGAL/Symmetry_axis_correspondence/Ground_truth.h>
 #include <CGAL/Symmetry_axis_correspondence/Input_error.h>
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
-#include <CGAL/Symmetry_axis_correspondence/internal/intrinsic_symmetry.h>
+#include <CGAL/Symmetry_axis_correspondence/evaluate_correspondence.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
 #include <CGAL/extract_symmetry_axes.h>
 
@@ -113,8 +113,7 @@ inline int run_eval_symmetry(const std::vector<std::string>& argv)
     what = std::string("best ") + (axes.front().plane ? "extrinsic" : "intrinsic") + " axis of " +
            std::to_string(axes.size()) + " (quality " + std::to_string(axes.front().quality) + ")";
   }
-  const SAC::internal::Symmetry_evaluation e =
-    SAC::internal::evaluate_symmetry(work, surface.solver(), map, loop, gt);
+  const SAC::Symmetry_evaluation e = SAC::evaluate_symmetry(work, surface.solver(), map, loop, gt);
   const double seconds = timer.time();
 
   std::cout << file << ": " << what << "\n";

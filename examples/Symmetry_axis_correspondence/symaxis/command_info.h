@@ -63,10 +63,9 @@ inline int run_info(const std::vector<std::string>& argv)
   namespace SAC = CGAL::Symmetry_axis_correspondence;
   const Arguments args(argv, {}, {"vertices", "wrap"});
   if (args.positional().size() != 1)
-    throw Usage_error("usage: symaxis info MESH [--vertices N]");
-  const long target = args.get_integer("vertices", 10000);
-  if (target < 4)
-    throw Usage_error("--vertices must be at least 4");
+    throw Usage_error("usage: symaxis info MESH [--vertices N] [--wrap always|auto|never] [--threads N]");
+  const std::size_t target = work_vertex_count(args);
+  const SAC::Wrap_mode wrap = wrap_mode(args);
 
   Mesh input;
   const SAC::Input_report report = SAC::read_input(args.positional()[0], input);
@@ -74,9 +73,8 @@ inline int run_info(const std::vector<std::string>& argv)
 
   std::cout << "work mesh: ";
   try {
-    const SAC::Work_mesh<Mesh> work(input,
-                                    SAC::parameters::number_of_work_vertices(std::size_t(target),
-                                      SAC::parameters::wrap_mode(wrap_mode(args))));
+    const SAC::Work_mesh<Mesh> work(
+      input, SAC::parameters::number_of_work_vertices(target, SAC::parameters::wrap_mode(wrap)));
     std::cout << num_vertices(work.mesh()) << " vertices, " << num_faces(work.mesh())
               << " triangles ("
               << (work.is_wrapped() ? "genus-zero wrap (" + std::string(SAC::to_string(work.wrap_report().method)) +

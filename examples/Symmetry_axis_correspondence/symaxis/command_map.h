@@ -6,7 +6,7 @@
 #include "output.h"
 #include "render.h"
 
-#include <CGAL/Symmetry_axis_correspondence/Conformal_surface.h>
+#include <CGAL/Symmetry_axis_correspondence/Blended_map.h>
 #include <CGAL/Symmetry_axis_correspondence/Ground_truth.h>
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
@@ -72,14 +72,14 @@ read_vertex_pairs(const std::string& file, const SAC::Input_report& report_a, co
     double i, j;
     if (!(ls >> i)) {
       if (text.find_first_not_of(" \t\r") != std::string::npos)
-        SAC::internal::ground_truth_fail(file, SAC::Input_problem::unreadable_file, line, "expected two vertex ids");
+        SAC::ground_truth_fail(file, SAC::Input_problem::unreadable_file, line, "expected two vertex ids");
       continue;
     }
     std::string rest;
     if (!(ls >> j) || (ls >> rest))
-      SAC::internal::ground_truth_fail(file, SAC::Input_problem::unreadable_file, line, "expected two vertex ids");
-    const std::size_t a = SAC::internal::ground_truth_index(i, report_a.input_points.size(), file, line, "vertex of A");
-    const std::size_t b = SAC::internal::ground_truth_index(j, report_b.input_points.size(), file, line, "vertex of B");
+      SAC::ground_truth_fail(file, SAC::Input_problem::unreadable_file, line, "expected two vertex ids");
+    const std::size_t a = SAC::ground_truth_index(i, report_a.input_points.size(), file, line, "vertex of A");
+    const std::size_t b = SAC::ground_truth_index(j, report_b.input_points.size(), file, line, "vertex of B");
     pairs.emplace_back(mesh_vertex_of_file_vertex(report_a, mesh_a, a), mesh_vertex_of_file_vertex(report_b, mesh_b, b));
   }
   return pairs;
@@ -158,7 +158,7 @@ struct Progress
 // --refinement N: rounds of refinement of the blended map by geodesic landmarks (0: none)
 inline std::size_t refinement_iterations(const Arguments& args)
 {
-  const long n = args.get_integer("refinement", 2);
+  const long n = args.get_integer("refinement", long(SAC::Dense_map_settings().number_of_refinement_iterations));
   if (n < 0)
     throw Usage_error("--refinement must be 0 or more");
   return std::size_t(n);
@@ -169,7 +169,7 @@ inline std::size_t refinement_iterations(const Arguments& args)
 inline double refinement_stiffness(const Arguments& args)
 {
   if (!args.has("refinement-stiffness"))
-    return std::numeric_limits<double>::infinity();
+    return SAC::Dense_map_settings().refinement_scale_stiffness;
   const std::string text = args.get("refinement-stiffness", "");
   char* end = nullptr;
   const double s = std::strtod(text.c_str(), &end);
@@ -179,14 +179,27 @@ inline double refinement_stiffness(const Arguments& args)
 }
 
 // --extremity-refit R: radius (fraction of sqrt(area)) of the disks around the feature points
-// refitted rigidly before the refinement (default 0.08, 0: none)
-inline double extremity_refit_radius(const Arguments& args) { return non_negative_option(args, "extremity-refit", 0.08); }
+// refitted rigidly before the refinement (0: none)
+inline double extremity_refit_radius(const Arguments& args)
+{
+  return non_negative_option(args, "extremity-refit", SAC::Dense_map_settings().extremity_refit_radius);
+}
 
 // --refinement-scale-radius R: radius (fraction of sqrt(area)) over which the refinement averages
-// the map's local scale (default 0.07, 0: scale 1, isometric surfaces)
+// the map's local scale (0: scale 1, isometric surfaces)
 inline double refinement_scale_radius(const Arguments& args)
 {
-  return non_negative_option(args, "refinement-scale-radius", 0.07);
+  return non_negative_option(args, "refinement-scale-radius", SAC::Dense_map_settings().refinement_scale_radius);
+}
+
+// --candidates N: the number of candidate triplet maps of the Blended Intrinsic Maps evaluated
+inline std::size_t candidate_maps(const Arguments& args)
+{
+  const long n =
+    args.get_integer("candidates", long(SAC::Blended_intrinsic_map_settings().maximum_number_of_candidate_maps));
+  if (n < 1)
+    throw Usage_error("--candidates must be at least 1");
+  return std::size_t(n);
 }
 
 // the named parameters of the refinement given on the command line
@@ -202,52 +215,34 @@ inline auto refinement_parameters(const Arguments& args)
 
 inline int run_map_bim(const std::string& file_a, const std::string& file_b, const Mesh& mesh_a,
                        const SAC::Input_report& report_a, const Mesh& mesh_b, const SAC::Input_report& report_b,
-                       const Arguments& args, const std::filesystem::path& out_dir, long target,
+                       const Arguments& args, const std::filesystem::path& out_dir, std::size_t target,
                        std::vector<std::pair<std::string, double>>& timings, Progress& progress,
                        Pictures& pictures)
 {
-  const long candidates = args.get_integer("candidates", 1000);
-  if (candidates < 1)
-    throw Usage_error("--candidates must be at least 1");
   const std::string stem_a = std::filesystem::path(file_a).stem().string();
   const std::string stem_b = std::filesystem::path(file_b).stem().string();
-  CGAL::Real_timer timer, total;
-  timer.start();
-  total.start();
-  const auto np = SAC::parameters::number_of_work_vertices(std::size_t(target), SAC::parameters::wrap_mode(wrap_mode(args)));
-  progress("work meshes");
-  std::optional<SAC::Work_mesh<Mesh>> work_mesh_a, work_mesh_b;
-  SAC::internal::run_both([&] { work_mesh_a.emplace(mesh_a, np); }, [&] { work_mesh_b.emplace(mesh_b, np); });
-  const SAC::Work_mesh<Mesh>& work_a = *work_mesh_a;
-  const SAC::Work_mesh<Mesh>& work_b = *work_mesh_b;
-  timings.emplace_back("work meshes", timer.time());
-  timer.reset();
-  progress("geodesics and flattening");
-  std::optional<SAC::Conformal_surface<Mesh>> conformal_a, conformal_b;
-  SAC::internal::run_both([&] { conformal_a.emplace(work_a.mesh()); }, [&] { conformal_b.emplace(work_b.mesh()); });
-  const SAC::Conformal_surface<Mesh>& surface_a = *conformal_a;
-  const SAC::Conformal_surface<Mesh>& surface_b = *conformal_b;
-  timings.emplace_back("geodesics and flattening", timer.time());
-  timer.reset();
-  progress("blended intrinsic maps");
+  progress("blended intrinsic maps: work meshes, geodesics, flattening, candidate maps, blend, refinement");
   const SAC::Blended_map<Mesh> result = SAC::blended_intrinsic_map(
-    work_a, surface_a, work_b, surface_b,
-    SAC::parameters::maximum_number_of_candidate_maps(
-      std::size_t(candidates), refinement_parameters(args)));
+    mesh_a, mesh_b,
+    SAC::parameters::number_of_work_vertices(
+      target, SAC::parameters::wrap_mode(
+                wrap_mode(args), SAC::parameters::maximum_number_of_candidate_maps(candidate_maps(args),
+                                                                                    refinement_parameters(args)))));
   for (const auto& t : result.timings)
     timings.push_back(t);
-  timer.reset();
+  CGAL::Real_timer timer;
+  timer.start();
   progress("writing");
   write_map_files(out_dir, result.map, report_a, mesh_a, report_b, mesh_b, stem_a, stem_b, pictures);
   timings.emplace_back("write", timer.time());
 
   const std::vector<std::size_t>& ids_a = file_ids(report_a, mesh_a);
   const std::vector<std::size_t>& ids_b = file_ids(report_b, mesh_b);
-  auto triplet_ids = [&](const std::array<std::size_t, 3>& t, const SAC::Work_mesh<Mesh>& work,
-                         const std::vector<std::size_t>& ids) {
+  // a triplet of input vertices in file vertex ids
+  auto triplet_ids = [&](const std::array<std::size_t, 3>& t, const std::vector<std::size_t>& ids) {
     std::string s = "[";
     for (int k = 0; k < 3; ++k)
-      s += (k ? ", " : "") + std::to_string(ids[work.input_vertex(t[k])]);
+      s += (k ? ", " : "") + std::to_string(ids[t[k]]);
     return s + "]";
   };
   {
@@ -255,7 +250,7 @@ inline int run_map_bim(const std::string& file_a, const std::string& file_b, con
     js << "{\n  \"method\": \"bim\",\n  \"source\": " << json_string(file_a) << ",\n  \"target\": "
        << json_string(file_b) << ",\n  \"source_vertices\": " << report_a.input_points.size()
        << ",\n  \"target_vertices\": " << report_b.input_points.size() << ",\n  \"work_vertices\": ["
-       << num_vertices(work_a.mesh()) << ", " << num_vertices(work_b.mesh())
+       << result.number_of_work_vertices[0] << ", " << result.number_of_work_vertices[1]
        << "],\n  \"number_of_candidate_triplets\": " << result.number_of_candidate_triplets
        << ",\n  \"number_of_candidate_maps\": " << result.number_of_evaluated_maps
        << ",\n  \"refitted_extremities\": " << result.number_of_refitted_extremities
@@ -263,8 +258,8 @@ inline int run_map_bim(const std::string& file_a, const std::string& file_b, con
        << ",\n  \"mean_confidence\": " << json_number(result.mean_confidence)
        << ",\n  \"confidence\": " << json_number(result.mean_confidence) << ",\n  \"blended\": [";
     for (std::size_t k = 0; k < result.blended_triplets.size(); ++k)
-      js << (k ? "," : "") << "\n    {\"source\": " << triplet_ids(result.blended_triplets[k].source, work_a, ids_a)
-         << ", \"target\": " << triplet_ids(result.blended_triplets[k].target, work_b, ids_b)
+      js << (k ? "," : "") << "\n    {\"source\": " << triplet_ids(result.blended_triplets[k].source, ids_a)
+         << ", \"target\": " << triplet_ids(result.blended_triplets[k].target, ids_b)
          << ", \"confidence\": " << json_number(result.blended_confidences[k]) << "}";
     js << "\n  ],\n  \"timings_s\": {";
     for (std::size_t k = 0; k < timings.size(); ++k)
@@ -272,9 +267,9 @@ inline int run_map_bim(const std::string& file_a, const std::string& file_b, con
     js << "}\n}\n";
   }
   std::cout << file_a << " -> " << file_b << " (method bim)\n"
-            << "  work meshes " << num_vertices(work_a.mesh()) << " / " << num_vertices(work_b.mesh())
-            << " vertices, feature points " << surface_a.feature_points().size() << " / "
-            << surface_b.feature_points().size() << "\n"
+            << "  work meshes " << result.number_of_work_vertices[0] << " / " << result.number_of_work_vertices[1]
+            << " vertices, feature points " << result.number_of_feature_points[0] << " / "
+            << result.number_of_feature_points[1] << "\n"
             << "  candidate triplets " << result.number_of_candidate_triplets << ", maps evaluated "
             << result.number_of_evaluated_maps << ", blended " << result.blended_triplets.size()
             << ", mean confidence " << result.mean_confidence << "\n  time";
@@ -288,7 +283,7 @@ inline int run_map_bim(const std::string& file_a, const std::string& file_b, con
 
 inline int run_map_symaxis(const std::string& file_a, const std::string& file_b, const Mesh& mesh_a,
                            const SAC::Input_report& report_a, const Mesh& mesh_b, const SAC::Input_report& report_b,
-                           const Arguments& args, const std::filesystem::path& out_dir, long target,
+                           const Arguments& args, const std::filesystem::path& out_dir, std::size_t target,
                            std::vector<std::pair<std::string, double>>& timings, Progress& progress,
                            Pictures& pictures)
 {
@@ -306,10 +301,10 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
     feature_pairs = read_vertex_pairs(args.get("feature-pairs", ""), report_a, mesh_a, report_b, mesh_b);
   CGAL::Real_timer timer;
   timer.start();
-  const auto np = SAC::parameters::number_of_work_vertices(std::size_t(target), SAC::parameters::wrap_mode(wrap_mode(args)));
+  const auto np = SAC::parameters::number_of_work_vertices(target, SAC::parameters::wrap_mode(wrap_mode(args)));
   progress("analysing " + file_a + " and " + file_b + ": work meshes, geodesics, flattening, symmetry axes");
   std::optional<SAC::Surface_analysis<Mesh>> analysis_a, analysis_b;
-  SAC::internal::run_both([&] { analysis_a.emplace(mesh_a, np); }, [&] { analysis_b.emplace(mesh_b, np); });
+  run_both([&] { analysis_a.emplace(mesh_a, np); }, [&] { analysis_b.emplace(mesh_b, np); });
   const SAC::Surface_analysis<Mesh>& a = *analysis_a;
   const SAC::Surface_analysis<Mesh>& b = *analysis_b;
   for (const auto* s : {&a, &b})
@@ -345,29 +340,26 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
   {
     std::vector<std::array<int, 3>> ca(num_vertices(mesh_a), std::array<int, 3>{190, 190, 190});
     std::vector<std::array<int, 3>> cb(num_vertices(mesh_b), std::array<int, 3>{190, 190, 190});
-    for (std::size_t k = 0; k < al.input_vertex_pairs.size(); ++k) {
-      const auto c = ramp_colour(double(k) / double(std::max<std::size_t>(1, al.input_vertex_pairs.size())));
-      paint_around(mesh_a, al.input_vertex_pairs[k].first, c, 1, ca);
-      paint_around(mesh_b, al.input_vertex_pairs[k].second, c, 1, cb);
+    for (std::size_t k = 0; k < al.vertex_pairs.size(); ++k) {
+      const auto c = ramp_colour(double(k) / double(std::max<std::size_t>(1, al.vertex_pairs.size())));
+      paint_around(mesh_a, al.vertex_pairs[k].first, c, 1, ca);
+      paint_around(mesh_b, al.vertex_pairs[k].second, c, 1, cb);
     }
     const std::array<std::array<int, 3>, 6> palette{
       {{230, 25, 75}, {60, 180, 75}, {255, 225, 25}, {0, 130, 200}, {245, 130, 48}, {145, 30, 180}}};
     for (std::size_t k = 0; k < result.feature_pairs.size(); ++k) {
       const auto& c = palette[k % palette.size()];
       const int rings = 3 + int(k / palette.size()); // later pairs repeat a colour with a larger disc
-      paint_around(mesh_a, a.work_mesh().input_vertex(result.features_1[result.feature_pairs[k].first].vertex),
+      paint_around(mesh_a, result.features_1[result.feature_pairs[k].first].vertex,
                    c, rings, ca);
-      paint_around(mesh_b, b.work_mesh().input_vertex(result.features_2[result.feature_pairs[k].second].vertex),
+      paint_around(mesh_b, result.features_2[result.feature_pairs[k].second].vertex,
                    c, rings, cb);
     }
     pictures.add(out_dir / "axes.ply", write_side_by_side_ply((out_dir / "axes.ply").string(), mesh_a, mesh_b, ca,
-                                                              cb, al.input_vertex_pairs));
+                                                              cb, al.vertex_pairs));
   }
   timings.emplace_back("write", timer.time());
 
-  auto input_id = [&](const SAC::Surface_analysis<Mesh>& s, const std::vector<std::size_t>& ids, std::size_t w) {
-    return ids[s.work_mesh().input_vertex(w)];
-  };
   {
     std::ofstream js((out_dir / "summary.json").string());
     js << "{\n  \"method\": \"symaxis\",\n  \"source\": " << json_string(file_a) << ",\n  \"target\": "
@@ -382,20 +374,20 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
        << ",\n  \"alignment_cost\": " << json_number(al.cost)
        << ",\n  \"given_axis_pairs\": " << axis_pairs.size()
        << ",\n  \"given_feature_pairs\": " << feature_pairs.size()
-       << ",\n  \"number_of_axis_correspondences\": " << al.vertex_pairs.size()
+       << ",\n  \"number_of_axis_correspondences\": " << al.work_vertex_pairs.size()
        << ",\n  \"number_of_features\": [" << result.features_1.size() << ", " << result.features_2.size()
        << "],\n  \"number_of_feature_correspondences\": " << result.feature_pairs.size()
        << ",\n  \"feature_correspondences\": [";
     for (std::size_t k = 0; k < result.feature_pairs.size(); ++k)
-      js << (k ? ", " : "") << "{\"source\": " << input_id(a, ids_a, result.features_1[result.feature_pairs[k].first].vertex)
-         << ", \"target\": " << input_id(b, ids_b, result.features_2[result.feature_pairs[k].second].vertex)
+      js << (k ? ", " : "") << "{\"source\": " << ids_a[result.features_1[result.feature_pairs[k].first].vertex]
+         << ", \"target\": " << ids_b[result.features_2[result.feature_pairs[k].second].vertex]
          << ", \"cost\": " << json_number(result.feature_pair_costs[k]) << "}";
     js << "],\n  \"axis_correspondences\": [";
-    for (std::size_t k = 0; k < al.input_vertex_pairs.size(); ++k)
-      js << (k ? ", " : "") << "[" << ids_a[al.input_vertex_pairs[k].first] << ", "
-         << ids_b[al.input_vertex_pairs[k].second] << "]";
+    for (std::size_t k = 0; k < al.vertex_pairs.size(); ++k)
+      js << (k ? ", " : "") << "[" << ids_a[al.vertex_pairs[k].first] << ", "
+         << ids_b[al.vertex_pairs[k].second] << "]";
     js << "],\n  \"number_of_triplets\": " << result.number_of_triplets
-       << ",\n  \"number_of_blended_maps\": " << result.blended_triplets.size()
+       << ",\n  \"number_of_blended_maps\": " << result.blended_work_triplets.size()
        << ",\n  \"confidence\": " << json_number(result.confidence)
        << ",\n  \"map_method\": " << json_string(from_bim ? "bim" : "symaxis")
        << ",\n  \"symmetry_axis_confidence\": " << json_number(result.symmetry_axis_confidence)
@@ -415,9 +407,9 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
             << " vertices; axes " << a.axes().size() << " / " << b.axes().size() << ", aligned axis " << al.axis_1
             << " with axis " << al.axis_2 << " " << (al.reversed ? "backwards" : "forwards") << ", cost "
             << std::setprecision(4) << al.cost << "\n"
-            << "  axis correspondences " << al.vertex_pairs.size() << ", features " << result.features_1.size()
+            << "  axis correspondences " << al.work_vertex_pairs.size() << ", features " << result.features_1.size()
             << " / " << result.features_2.size() << ", feature correspondences " << result.feature_pairs.size()
-            << "\n  triplets " << result.number_of_triplets << ", blended " << result.blended_triplets.size()
+            << "\n  triplets " << result.number_of_triplets << ", blended " << result.blended_work_triplets.size()
             << ", confidence " << result.symmetry_axis_confidence;
   if (result.blended_intrinsic_map_confidence >= 0)
     std::cout << "; Blended Intrinsic Maps confidence " << result.blended_intrinsic_map_confidence << ": "
@@ -444,7 +436,7 @@ inline int run_map(const std::vector<std::string>& argv)
     throw Usage_error("usage: symaxis map A B [--method symaxis|bim] [--out DIR] [--vertices N] [--candidates N] "
                       "[--wrap always|auto|never] [--no-fallback] [--axis-pairs FILE] [--feature-pairs FILE] "
                       "[--refinement N] [--refinement-stiffness S] [--refinement-scale-radius R] [--extremity-refit R] "
-                      "[--quiet] [--png [--size WxH]]");
+                      "[--threads N] [--quiet] [--png [--size WxH]]");
   for (const char* option : {"no-fallback", "axis-pairs", "feature-pairs"})
     if (args.has(option) && args.get("method", "symaxis") != "symaxis")
       throw Usage_error(std::string("--") + option + " is an option of --method symaxis");
@@ -455,17 +447,17 @@ inline int run_map(const std::vector<std::string>& argv)
   if (method == "symaxis" && args.has("candidates"))
     throw Usage_error("--candidates is an option of --method bim");
   const std::string file_a = args.positional()[0], file_b = args.positional()[1];
-  const long target = args.get_integer("vertices", 10000);
-  if (target < 4)
-    throw Usage_error("--vertices must be at least 4");
+  const std::size_t target = work_vertex_count(args);
   wrap_mode(args); // validates --wrap before the long steps
+  if (method == "bim")
+    candidate_maps(args);
   refinement_iterations(args);
   refinement_stiffness(args);
   refinement_scale_radius(args);
   extremity_refit_radius(args);
   const std::string stem_a = std::filesystem::path(file_a).stem().string();
   const std::string stem_b = std::filesystem::path(file_b).stem().string();
-  const std::filesystem::path out_dir = args.get("out", stem_a + "_to_" + stem_b);
+  const std::filesystem::path out_dir = output_directory(args, stem_a + "_to_" + stem_b);
 
   Progress progress(args.has("quiet"));
   std::vector<std::pair<std::string, double>> timings;

@@ -23,22 +23,25 @@ inline int run_wrap(const std::vector<std::string>& argv)
   const Arguments args(argv, {}, {"vertices", "method", "resolution"});
   if (args.positional().size() != 2)
     throw Usage_error("usage: symaxis wrap IN OUT [--vertices N] [--method best|shrink|alpha] "
-                      "[--resolution N]");
+                      "[--resolution N] [--threads N]");
   const std::string in_file = args.positional()[0], out_file = args.positional()[1];
-  const long target = args.get_integer("vertices", 10000);
-  if (target < 4)
-    throw Usage_error("--vertices must be at least 4");
-  const long resolution = args.get_integer("resolution", 96);
+  const SAC::Wrap_settings defaults;
+  const std::size_t target = work_vertex_count(args);
+  const long resolution = args.get_integer("resolution", long(defaults.wrap_resolution));
   if (resolution < 8 || resolution > 1024)
     throw Usage_error("--resolution must be between 8 and 1024");
-  const std::string m = args.get("method", "best");
-  SAC::Wrap_method method = SAC::Wrap_method::best;
-  if (m == "shrink")
-    method = SAC::Wrap_method::shrink_wrap;
-  else if (m == "alpha")
-    method = SAC::Wrap_method::alpha_wrap;
-  else if (m != "best")
-    throw Usage_error("unknown --method '" + m + "' (best, shrink, alpha)");
+  SAC::Wrap_method method = defaults.wrap_method;
+  if (args.has("method")) {
+    const std::string m = args.get("method", "");
+    if (m == "best")
+      method = SAC::Wrap_method::best;
+    else if (m == "shrink")
+      method = SAC::Wrap_method::shrink_wrap;
+    else if (m == "alpha")
+      method = SAC::Wrap_method::alpha_wrap;
+    else
+      throw Usage_error("unknown --method '" + m + "' (best, shrink, alpha)");
+  }
   std::string ext = std::filesystem::path(out_file).extension().string();
   for (char& c : ext)
     c = char(std::tolower(static_cast<unsigned char>(c)));
@@ -51,7 +54,7 @@ inline int run_wrap(const std::vector<std::string>& argv)
     input, wrap,
     SAC::parameters::wrap_method(method,
       SAC::parameters::wrap_resolution(int(resolution),
-        SAC::parameters::number_of_work_vertices(std::size_t(target)))));
+        SAC::parameters::number_of_work_vertices(target))));
   if (!CGAL::IO::write_polygon_mesh(out_file, wrap, CGAL::parameters::stream_precision(17)))
     throw SAC::Input_error(out_file, SAC::Input_problem::unreadable_file, "cannot write the wrap");
 

@@ -1,23 +1,30 @@
-// Shared pieces of the symaxis subcommands: types, argument parsing, exit codes.
+// Shared pieces of the symaxis subcommands: types, exit codes, argument parsing and the options
+// that several subcommands share (--threads on every one; --vertices, --out, --wrap), each
+// default taken from the library's settings structs.
 #ifndef SYMAXIS_COMMON_H
 #define SYMAXIS_COMMON_H
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/Symmetry_axis_correspondence/internal/run_both.h>
+#include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
 #include <CGAL/wrap_genus_zero.h>
 
+#include <tbb/global_control.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace symaxis {
@@ -42,12 +49,18 @@ struct Usage_error : std::runtime_error
 };
 
 /// Command-line arguments: positional ones, and options "--name value" or "--flag".
+///
+/// Every subcommand accepts `--threads N` besides its own options: N >= 1 limits the threads
+/// of TBB (`tbb::global_control`, `max_allowed_parallelism`) for as long as the `Arguments`
+/// object lives, which is the whole run of the subcommand that parsed it. The results do not
+/// depend on it.
 class Arguments
 {
 public:
   Arguments(const std::vector<std::string>& args, const std::vector<std::string>& flags,
-            const std::vector<std::string>& options)
+            std::vector<std::string> options)
   {
+    options.push_back("threads");
     for (std::size_t i = 0; i < args.size(); ++i) {
       const std::string& a = args[i];
       if (a.size() > 2 && a.compare(0, 2, "--") == 0) {
@@ -62,6 +75,13 @@ public:
           throw Usage_error("unknown option " + a);
       } else
         m_positional.push_back(a);
+    }
+    if (has("threads")) {
+      const long n = get_integer("threads", 0);
+      if (n < 1)
+        throw Usage_error("--threads must be at least 1");
+      m_thread_limit = std::make_shared<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                             std::size_t(n));
     }
   }
   const std::vector<std::string>& positional() const { return m_positional; }
@@ -86,6 +106,7 @@ public:
 private:
   std::vector<std::string> m_positional;
   std::map<std::string, std::string> m_values;
+  std::shared_ptr<tbb::global_control> m_thread_limit; // --threads, for the object's lifetime
 };
 
 /// --NAME X: a finite number >= 0, `fallback` when the option is not given
@@ -101,12 +122,36 @@ inline double non_negative_option(const Arguments& args, const std::string& name
   return r;
 }
 
-/// The value of --wrap always|auto|never (default auto): when the work mesh is the genus-zero
-/// wrap of the input.
+/// --NAME X: a number > 0, `fallback` when the option is not given
+inline double positive_option(const Arguments& args, const std::string& name, double fallback)
+{
+  if (!args.has(name))
+    return fallback;
+  const double r = std::atof(args.get(name, "").c_str());
+  if (!(r > 0))
+    throw Usage_error("--" + name + " expects a positive number");
+  return r;
+}
+
+/// The value of --vertices N, the vertex count of the work meshes (N >= 4; default
+/// `Work_mesh_settings::number_of_work_vertices`).
+inline std::size_t work_vertex_count(const Arguments& args)
+{
+  const long n = args.get_integer(
+    "vertices", long(CGAL::Symmetry_axis_correspondence::Work_mesh_settings().number_of_work_vertices));
+  if (n < 4)
+    throw Usage_error("--vertices must be at least 4");
+  return std::size_t(n);
+}
+
+/// The value of --wrap always|auto|never: when the work mesh is the genus-zero wrap of the input
+/// (default `Work_mesh_settings::wrap_mode`, auto).
 inline CGAL::Symmetry_axis_correspondence::Wrap_mode wrap_mode(const Arguments& args)
 {
   using CGAL::Symmetry_axis_correspondence::Wrap_mode;
-  const std::string v = args.get("wrap", "auto");
+  if (!args.has("wrap"))
+    return CGAL::Symmetry_axis_correspondence::Work_mesh_settings().wrap_mode;
+  const std::string v = args.get("wrap", "");
   if (v == "auto")
     return Wrap_mode::automatic;
   if (v == "always")
@@ -114,6 +159,40 @@ inline CGAL::Symmetry_axis_correspondence::Wrap_mode wrap_mode(const Arguments& 
   if (v == "never")
     return Wrap_mode::never;
   throw Usage_error("--wrap expects always, auto or never, got '" + v + "'");
+}
+
+/// The value of --out DIR, the folder of the output files, `fallback` when it is not given.
+inline std::filesystem::path output_directory(const Arguments& args, const std::string& fallback)
+{
+  return args.get("out", fallback);
+}
+
+/// Runs two independent tasks at once (the two surfaces of a pair). When both throw, the first
+/// task's exception is the one rethrown, whichever failed first, so that the error reported
+/// does not depend on timing.
+template <class First, class Second>
+void run_both(First&& first, Second&& second)
+{
+  std::exception_ptr error_first, error_second;
+  tbb::parallel_invoke(
+    [&] {
+      try {
+        first();
+      } catch (...) {
+        error_first = std::current_exception();
+      }
+    },
+    [&] {
+      try {
+        second();
+      } catch (...) {
+        error_second = std::current_exception();
+      }
+    });
+  if (error_first)
+    std::rethrow_exception(error_first);
+  if (error_second)
+    std::rethrow_exception(error_second);
 }
 
 /// Reads two input files at once (`read_input()` on each, on two threads). A bad first file is
@@ -124,9 +203,8 @@ read_two_inputs(const std::string& file_a, Mesh& mesh_a, const std::string& file
 {
   using CGAL::Symmetry_axis_correspondence::Input_report;
   std::optional<Input_report> a, b;
-  CGAL::Symmetry_axis_correspondence::internal::run_both(
-    [&] { a = CGAL::Symmetry_axis_correspondence::read_input(file_a, mesh_a); },
-    [&] { b = CGAL::Symmetry_axis_correspondence::read_input(file_b, mesh_b); });
+  run_both([&] { a = CGAL::Symmetry_axis_correspondence::read_input(file_a, mesh_a); },
+           [&] { b = CGAL::Symmetry_axis_correspondence::read_input(file_b, mesh_b); });
   return {std::move(*a), std::move(*b)};
 }
 

@@ -4,6 +4,8 @@
 #ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_AXIS_ALIGNMENT_H
 #define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_AXIS_ALIGNMENT_H
 
+#include <CGAL/Symmetry_axis_correspondence/parameters.h>
+
 #include <cstddef>
 #include <string>
 #include <utility>
@@ -23,6 +25,36 @@ enum class Cyclic_alignment {
   /// the dynamic time warping of every start point, sixteen at a time by a vectorised kernel,
   /// O(N^3) per pair of axes (the paper's algorithm)
   every_start
+};
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief The settings of the cyclic alignment of `align_symmetry_axes()`; each member's initial
+/// value is the default of the named parameter of the same name.
+struct Axis_alignment_settings
+{
+  /// the cost of an unmatched sample
+  double gap_cost = 0.5;
+  /// the exponent a of the product of the two axes' QAxis in the score Q (1: the paper's Q)
+  double axis_quality_exponent = 0.5;
+  /// how the start points of each cyclic alignment are searched (both give the same alignment)
+  Cyclic_alignment cyclic_alignment = Cyclic_alignment::divide_and_conquer;
+
+  /// \brief reads the named parameters of the alignment, each absent one taking the member's
+  /// initial value.
+  /// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+  /// \param np the named parameters
+  /// \returns the settings
+  template <class NamedParameters>
+  static Axis_alignment_settings from_named_parameters(const NamedParameters& np)
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    Axis_alignment_settings s;
+    s.gap_cost = choose_parameter(get_parameter(np, internal_np::gap_cost), s.gap_cost);
+    s.axis_quality_exponent = choose_parameter(get_parameter(np, internal_np::axis_quality_exponent), s.axis_quality_exponent);
+    s.cyclic_alignment = choose_parameter(get_parameter(np, internal_np::cyclic_alignment), s.cyclic_alignment);
+    return s;
+  }
 };
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
@@ -58,11 +90,13 @@ struct Axis_alignment
   std::vector<std::pair<std::size_t, std::size_t>> sample_pairs;
   /// every (sample, sample) pair of the warping path (before the runs are collapsed)
   std::vector<std::pair<std::size_t, std::size_t>> warping_pairs;
-  /// the sample pairs as work-mesh vertex pairs (nearest vertices), duplicates removed
+  /// the sample pairs as work-mesh vertex pairs (nearest vertices), duplicates removed: the axis
+  /// correspondences cC
+  std::vector<std::pair<std::size_t, std::size_t>> work_vertex_pairs;
+  /// the same pairs as input vertex pairs (`Work_mesh::input_vertex()`), kept one-to-one (a pair
+  /// whose input vertex on either side is already taken is dropped); empty when the alignment
+  /// was computed from descriptors alone, without the work meshes
   std::vector<std::pair<std::size_t, std::size_t>> vertex_pairs;
-  /// the same pairs as input-mesh vertex pairs (empty when the meshes given were not
-  /// `Work_mesh` objects; then the work meshes are the input)
-  std::vector<std::pair<std::size_t, std::size_t>> input_vertex_pairs;
 
   /// the best cost found for each candidate: `(axis of mesh 1, axis of mesh 2, reversed, start,
   /// cost, score)`, one entry per pair of axes and direction

@@ -85,6 +85,42 @@ struct Axis_descriptors
 };
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief The settings of the axis descriptors (`compute_axis_descriptors()`): each member's
+/// initial value is the default of the named parameter of the same name.
+struct Axis_descriptor_settings
+{
+  /// the number N of uniformly spaced samples an axis curve is resampled to
+  std::size_t number_of_axis_samples = 200;
+  /// the weight of the geodesic-distance histogram block
+  double histogram_weight = 1.0;
+  /// the weight of the curvature profile of the axis curve
+  double axis_curvature_weight = 1.0;
+  /// the weight of the curvature profile of the surface across the curve
+  double surface_curvature_weight = 1.0;
+
+  /// \brief reads the named parameters of the axis descriptors, each absent one taking the
+  /// member's initial value.
+  /// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+  /// \param np the named parameters
+  /// \returns the settings
+  template <class NamedParameters>
+  static Axis_descriptor_settings from_named_parameters(const NamedParameters& np)
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    Axis_descriptor_settings s;
+    s.number_of_axis_samples =
+      choose_parameter(get_parameter(np, internal_np::number_of_axis_samples), s.number_of_axis_samples);
+    s.histogram_weight = choose_parameter(get_parameter(np, internal_np::histogram_weight), s.histogram_weight);
+    s.axis_curvature_weight =
+      choose_parameter(get_parameter(np, internal_np::axis_curvature_weight), s.axis_curvature_weight);
+    s.surface_curvature_weight =
+      choose_parameter(get_parameter(np, internal_np::surface_curvature_weight), s.surface_curvature_weight);
+    return s;
+  }
+};
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief resamples the axes of a work mesh and computes their descriptors.
 ///
 /// The geodesic distances come from the distance fields of `samples` (no new solve): the
@@ -132,17 +168,35 @@ Axis_descriptors<Point> compute_axis_descriptors(const TriangleMesh& tm,
                                                  const Geodesic_samples& samples,
                                                  const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
+  return compute_axis_descriptors(tm, axes, samples, Axis_descriptor_settings::from_named_parameters(np));
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief resamples the axes of a work mesh and computes their descriptors as the overload
+/// taking named parameters, with the settings `settings`.
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam Point the point type of the mesh.
+/// \param tm the work mesh the axes were extracted on.
+/// \param axes its axes
+/// \param samples farthest-point samples of `tm` with their distance fields.
+/// \param settings the settings
+/// \pre every axis has a polyline of at least 3 points and `settings.number_of_axis_samples >= 3`.
+/// \returns the resampled axes and their descriptors
+template <class TriangleMesh, class Point>
+Axis_descriptors<Point> compute_axis_descriptors(const TriangleMesh& tm,
+                                                 const std::vector<Symmetry_axis<Point>>& axes,
+                                                 const Geodesic_samples& samples,
+                                                 const Axis_descriptor_settings& settings)
+{
   using K = typename CGAL::Kernel_traits<Point>::Kernel;
   using V3 = Eigen::Vector3d;
   using Result = Axis_descriptors<Point>;
   constexpr std::size_t B = Result::histogram_bins, S = Result::curvature_scales, D = Result::dimension;
 
-  const std::size_t N = choose_parameter(get_parameter(np, internal_np::number_of_axis_samples), std::size_t(200));
-  const double wh = choose_parameter(get_parameter(np, internal_np::histogram_weight), 1.0) / std::sqrt(double(B));
-  const double wc = choose_parameter(get_parameter(np, internal_np::axis_curvature_weight), 1.0) / std::sqrt(double(S));
-  const double ws = choose_parameter(get_parameter(np, internal_np::surface_curvature_weight), 1.0) / std::sqrt(double(S));
+  const std::size_t N = settings.number_of_axis_samples;
+  const double wh = settings.histogram_weight / std::sqrt(double(B));
+  const double wc = settings.axis_curvature_weight / std::sqrt(double(S));
+  const double ws = settings.surface_curvature_weight / std::sqrt(double(S));
   if (N < 3)
     throw std::invalid_argument("compute_axis_descriptors: number_of_axis_samples must be >= 3");
 

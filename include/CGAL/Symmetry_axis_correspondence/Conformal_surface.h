@@ -37,15 +37,27 @@ public:
   using Solver = Geodesic_distance_solver<TriangleMesh>;
   /// the flattening type
   using Flattening = Mid_edge_flattening<TriangleMesh>;
+  /// the settings of the geodesic features
+  using Feature_settings = Geodesic_feature_settings<typename Solver::vertex_descriptor>;
 
   /// \brief analyses `mesh`, which must outlive the object.
   /// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
   /// \param mesh a closed genus-zero triangle mesh (a work mesh)
-  /// \param np optional named parameters of `compute_geodesic_features()`: `number_of_samples`
-  ///   (default 256), `first_sample`, `maximum_number_of_features` (default 10), `feature_radius`
+  /// \param np optional named parameters of `compute_geodesic_features()`: `number_of_samples`,
+  ///   `first_sample`, `maximum_number_of_features`, `feature_radius` (see
+  ///   `Geodesic_feature_settings` for their defaults)
   template <class CGAL_NP_TEMPLATE_PARAMETERS>
   explicit Conformal_surface(const TriangleMesh& mesh, const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
-    : m_mesh(mesh), m_solver(mesh), m_features(timed("geodesic features", [&] { return compute_geodesic_features(m_solver, np); })),
+    : Conformal_surface(mesh, Feature_settings::from_named_parameters(np))
+  {}
+
+  /// \brief analyses `mesh`, which must outlive the object, with the settings `settings` of its
+  /// geodesic features.
+  /// \param mesh a closed genus-zero triangle mesh (a work mesh)
+  /// \param settings the settings of `compute_geodesic_features()`
+  Conformal_surface(const TriangleMesh& mesh, const Feature_settings& settings)
+    : m_mesh(mesh), m_solver(mesh),
+      m_features(timed("geodesic features", [&] { return compute_geodesic_features(m_solver, settings); })),
       m_flattening(timed_flattening())
   {
     m_timings.emplace_back("flattening", m_flattening_timer.time());

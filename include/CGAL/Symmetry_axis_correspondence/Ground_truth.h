@@ -55,13 +55,48 @@ struct Ground_truth
   }
 };
 
-namespace internal {
-
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief throws the `Input_error` of a wrong line of a ground-truth file, e.g. of a
+/// correspondence file the user gives.
+/// \param file the file
+/// \param p the kind of problem
+/// \param line the 1-based line number
+/// \param what what is wrong with the line
+/// \throws Input_error of kind `p` naming `file`, with the message "line `line`: `what`"
 [[noreturn]] inline void ground_truth_fail(const std::string& file, Input_problem p, std::size_t line,
                                            const std::string& what)
 {
   throw Input_error(file, p, "line " + std::to_string(line) + ": " + what);
 }
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief a vertex (or row) index read as a number from a line of a ground-truth file, checked.
+/// \param value the number read
+/// \param bound the number of vertices (or rows): the index must be below it
+/// \param file the file, for the error
+/// \param line the 1-based line number, for the error
+/// \param what what the index designates (e.g. "vertex"), for the error
+/// \throws Input_error of kind `Input_problem::unreadable_file` when `value` is not a
+///   non-negative integer, of kind `Input_problem::index_out_of_range` when it is not below `bound`
+/// \returns the index
+inline std::size_t ground_truth_index(double value, std::size_t bound, const std::string& file,
+                                      std::size_t line, const char* what)
+{
+  if (!(value >= 0.0) || value != std::floor(value))
+    ground_truth_fail(file, Input_problem::unreadable_file, line,
+                      std::string(what) + " " + std::to_string(value) + " is not a non-negative integer");
+  if (value >= static_cast<double>(bound))
+    ground_truth_fail(file, Input_problem::index_out_of_range, line,
+                      std::string(what) + " " + std::to_string(static_cast<long long>(value)) +
+                        " is outside [0, " + std::to_string(bound) + ")");
+  return static_cast<std::size_t>(value);
+}
+
+namespace internal {
+
+// the two functions above, also named through internal::
+using Symmetry_axis_correspondence::ground_truth_fail;
+using Symmetry_axis_correspondence::ground_truth_index;
 
 // The numbers of each non-blank line of `file`, with its line number.
 struct Numbered_row
@@ -94,19 +129,6 @@ inline std::vector<Numbered_row> read_number_rows(const std::string& file)
       rows.push_back(std::move(row));
   }
   return rows;
-}
-
-inline std::size_t ground_truth_index(double value, std::size_t bound, const std::string& file,
-                                      std::size_t line, const char* what)
-{
-  if (!(value >= 0.0) || value != std::floor(value))
-    ground_truth_fail(file, Input_problem::unreadable_file, line,
-                      std::string(what) + " " + std::to_string(value) + " is not a non-negative integer");
-  if (value >= static_cast<double>(bound))
-    ground_truth_fail(file, Input_problem::index_out_of_range, line,
-                      std::string(what) + " " + std::to_string(static_cast<long long>(value)) +
-                        " is outside [0, " + std::to_string(bound) + ")");
-  return static_cast<std::size_t>(value);
 }
 
 // First column of every row: .pid (`id 0 0 0`), .vts (`id x y z`) files.
@@ -193,16 +215,16 @@ inline Ground_truth read_vertex_map_ground_truth(const std::string& file,
   gt.description = "vertex_map " + file;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (rows[i].values.size() != 1)
-      internal::ground_truth_fail(file, Input_problem::unreadable_file, rows[i].line,
+      ground_truth_fail(file, Input_problem::unreadable_file, rows[i].line,
                                   "has " + std::to_string(rows[i].values.size()) +
                                     " numbers, expected one target vertex");
     if (i >= number_of_source_vertices)
-      internal::ground_truth_fail(file, Input_problem::index_out_of_range, rows[i].line,
+      ground_truth_fail(file, Input_problem::index_out_of_range, rows[i].line,
                                   "is one more than the " + std::to_string(number_of_source_vertices) +
                                     " source vertices");
     Ground_truth_pair p;
     p.source = i;
-    p.target = internal::ground_truth_index(rows[i].values[0], number_of_target_vertices, file,
+    p.target = ground_truth_index(rows[i].values[0], number_of_target_vertices, file,
                                             rows[i].line, "vertex");
     gt.pairs.push_back(p);
   }
@@ -223,12 +245,12 @@ inline void read_symmetry_ground_truth(const std::string& file, Ground_truth& gt
 {
   for (const internal::Numbered_row& r : internal::read_number_rows(file)) {
     if (r.values.size() > 2)
-      internal::ground_truth_fail(file, Input_problem::unreadable_file, r.line,
+      ground_truth_fail(file, Input_problem::unreadable_file, r.line,
                                   "has " + std::to_string(r.values.size()) +
                                     " numbers, expected one (on the axis) or two (mirror rows)");
-    const std::size_t i = internal::ground_truth_index(r.values[0], gt.size(), file, r.line, "row");
+    const std::size_t i = ground_truth_index(r.values[0], gt.size(), file, r.line, "row");
     const std::size_t j = r.values.size() == 2
-                            ? internal::ground_truth_index(r.values[1], gt.size(), file, r.line, "row")
+                            ? ground_truth_index(r.values[1], gt.size(), file, r.line, "row")
                             : i;
     gt.pairs[i].mirror = gt.pairs[j].target;
     gt.pairs[j].mirror = gt.pairs[i].target;
@@ -256,10 +278,10 @@ inline void read_symmetry_map(const std::string& file, Ground_truth& gt,
   std::vector<std::size_t> mirror(rows.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (rows[i].values.size() != 1)
-      internal::ground_truth_fail(file, Input_problem::unreadable_file, rows[i].line,
+      ground_truth_fail(file, Input_problem::unreadable_file, rows[i].line,
                                   "has " + std::to_string(rows[i].values.size()) +
                                     " numbers, expected one vertex");
-    mirror[i] = internal::ground_truth_index(rows[i].values[0], number_of_target_vertices, file,
+    mirror[i] = ground_truth_index(rows[i].values[0], number_of_target_vertices, file,
                                              rows[i].line, "vertex");
   }
   for (Ground_truth_pair& p : gt.pairs)

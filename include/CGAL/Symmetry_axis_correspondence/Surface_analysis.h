@@ -8,7 +8,7 @@
 #include <CGAL/Symmetry_axis_correspondence/Conformal_surface.h>
 #include <CGAL/Symmetry_axis_correspondence/Symmetry_axis.h>
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
-#include <CGAL/Symmetry_axis_correspondence/internal/map_blending.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/vertex_neighbours.h>
 #include <CGAL/extract_symmetry_axes.h>
 
 #include <CGAL/Real_timer.h>
@@ -54,19 +54,27 @@ public:
   template <class CGAL_NP_TEMPLATE_PARAMETERS>
   explicit Surface_analysis(const TriangleMesh& input, const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
   {
+    const Work_mesh_settings work_settings = Work_mesh_settings::from_named_parameters(np);
+    const typename Conformal_surface<TriangleMesh>::Feature_settings features =
+      Conformal_surface<TriangleMesh>::Feature_settings::from_named_parameters(np);
+    const Symmetry_axes_settings axes_settings = Symmetry_axes_settings::from_named_parameters(np);
+    auto outputs = internal::Symmetry_axes_outputs<CGAL_NP_CLASS>::from_named_parameters(np);
+    const Axis_descriptor_settings descriptor_settings = Axis_descriptor_settings::from_named_parameters(np);
     CGAL::Real_timer timer;
     timer.start();
-    m_work = std::make_unique<Work_mesh<TriangleMesh>>(input, np);
+    m_work = std::make_unique<Work_mesh<TriangleMesh>>(input, work_settings);
     m_timings.emplace_back("work mesh", timer.time());
     timer.reset();
-    m_surface = std::make_unique<Conformal_surface<TriangleMesh>>(m_work->mesh(), np);
+    m_surface = std::make_unique<Conformal_surface<TriangleMesh>>(m_work->mesh(), features);
     m_timings.emplace_back("geodesics, features and flattening", timer.time());
     timer.reset();
-    extract_symmetry_axes(*m_work, *m_surface, std::back_inserter(m_axes), np);
+    internal::symmetry_axes(*m_work, m_surface.get(), std::back_inserter(m_axes), axes_settings, features,
+                            outputs.plane_candidates, outputs.timings);
     m_timings.emplace_back("symmetry axes", timer.time());
     timer.reset();
     if (!m_axes.empty())
-      m_descriptors = compute_axis_descriptors(m_work->mesh(), m_axes, m_surface->features().samples, np);
+      m_descriptors =
+        compute_axis_descriptors(m_work->mesh(), m_axes, m_surface->features().samples, descriptor_settings);
     m_neighbours = internal::vertex_neighbours(m_work->mesh());
     m_timings.emplace_back("axis descriptors", timer.time());
   }

@@ -6,8 +6,11 @@
 
 #include <CGAL/Symmetry_axis_correspondence/Axis_alignment.h>
 #include <CGAL/Symmetry_axis_correspondence/Surface_map.h>
-#include <CGAL/blended_intrinsic_map.h>
+#include <CGAL/Symmetry_axis_correspondence/Blended_map.h>
 
+#include <CGAL/Symmetry_axis_correspondence/parameters.h>
+
+#include <cmath>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -57,7 +60,7 @@ inline const char* to_string(Correspondence_method m)
 /// of the surface on the axis (see `side`).
 struct Axis_feature
 {
-  /// the work-mesh vertex
+  /// the input vertex of the feature (`Work_mesh::input_vertex()` of `work_vertex`)
   std::size_t vertex = 0;
   /// its geodesic distance from the axis, over sqrt(area)
   double axis_distance = 0;
@@ -70,6 +73,65 @@ struct Axis_feature
   /// the distance between the feature and its image by the axis's symmetry map, over
   /// sqrt(area): small for a feature on the symmetry plane (a tail), whose side means little
   double mirror_distance = 0;
+  /// the work-mesh vertex of the feature
+  std::size_t work_vertex = 0;
+};
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief The settings of `extrapolate_correspondences()`; each member's initial value is the
+/// default of the named parameter of the same name.
+struct Extrapolation_settings
+{
+  /// smallest persistence, as a fraction of sqrt(area), of a feature point
+  double feature_persistence = 0.05;
+  /// largest number of feature points per surface
+  std::size_t maximum_number_of_axis_features = 16;
+  /// largest cost of a feature pair
+  double maximum_feature_pair_cost = 0.15;
+  /// weight of |ln(p1 / p2)| of the two features' persistences in the cost of a pair
+  double feature_persistence_ratio_weight = 0.01;
+  /// distance, as a fraction of sqrt(area), beyond which a map breaks a feature pair
+  double feature_break_radius = 0.1;
+  /// distance, as a fraction of sqrt(area), under which a feature lies on the symmetry plane
+  double on_plane_feature_distance = 0.05;
+  /// the number M of axis points the triplets are built on
+  std::size_t number_of_triplet_axis_points = 50;
+  /// distance along the axis between the two axis points of a triplet, as a fraction of it
+  double triplet_axis_spacing = 0.1;
+  /// feature correspondences given in place of cF, as input vertex pairs (empty: found)
+  std::vector<std::pair<std::size_t, std::size_t>> given_feature_pairs;
+
+  /// \brief reads the named parameters of the extrapolation, each absent one taking the
+  /// member's initial value.
+  /// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+  /// \param np the named parameters
+  /// \returns the settings
+  /// \throws std::invalid_argument when `feature_persistence_ratio_weight` is negative or not finite
+  template <class NamedParameters>
+  static Extrapolation_settings from_named_parameters(const NamedParameters& np)
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    Extrapolation_settings s;
+    s.feature_persistence = choose_parameter(get_parameter(np, internal_np::feature_persistence), s.feature_persistence);
+    s.maximum_number_of_axis_features = choose_parameter(
+      get_parameter(np, internal_np::maximum_number_of_axis_features), s.maximum_number_of_axis_features);
+    s.maximum_feature_pair_cost =
+      choose_parameter(get_parameter(np, internal_np::maximum_feature_pair_cost), s.maximum_feature_pair_cost);
+    s.feature_persistence_ratio_weight = choose_parameter(
+      get_parameter(np, internal_np::feature_persistence_ratio_weight), s.feature_persistence_ratio_weight);
+    s.feature_break_radius = choose_parameter(get_parameter(np, internal_np::feature_break_radius), s.feature_break_radius);
+    s.on_plane_feature_distance =
+      choose_parameter(get_parameter(np, internal_np::on_plane_feature_distance), s.on_plane_feature_distance);
+    s.number_of_triplet_axis_points = choose_parameter(
+      get_parameter(np, internal_np::number_of_triplet_axis_points), s.number_of_triplet_axis_points);
+    s.triplet_axis_spacing = choose_parameter(get_parameter(np, internal_np::triplet_axis_spacing), s.triplet_axis_spacing);
+    s.given_feature_pairs = choose_parameter(get_parameter(np, internal_np::given_feature_pairs), s.given_feature_pairs);
+    if (!(s.feature_persistence_ratio_weight >= 0.0) || !std::isfinite(s.feature_persistence_ratio_weight))
+      throw std::invalid_argument("extrapolate_correspondences: feature_persistence_ratio_weight must be finite and "
+                                  "not negative");
+    return s;
+  }
 };
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
@@ -82,8 +144,8 @@ struct Surface_correspondence
 {
   /// the dense map: every vertex of the first input mesh to a point of the second
   Surface_map<TriangleMesh> map;
-  /// the alignment of the chosen pair of axes; its `vertex_pairs` are the axis
-  /// correspondences cC
+  /// the alignment of the chosen pair of axes; its `work_vertex_pairs` are the axis
+  /// correspondences cC, its `vertex_pairs` the same on the input vertices
   Axis_alignment alignment;
   ///@{
   /// the feature points of the first and of the second surface
@@ -97,8 +159,10 @@ struct Surface_correspondence
   std::vector<double> feature_pair_costs;
   /// the number of triplets the dense map was built from
   std::size_t number_of_triplets = 0;
-  /// the triplets of the blended conformal maps and their mean confidences
+  /// the triplets of the blended conformal maps, in input vertex indices
   std::vector<Triplet_correspondence> blended_triplets;
+  /// the triplets of the blended conformal maps, in work-mesh vertex indices
+  std::vector<Triplet_correspondence> blended_work_triplets;
   /// the mean confidence of each blended map
   std::vector<double> blended_confidences;
   /// the area-weighted mean confidence of the blended map on the first work mesh, in [0, 1]

@@ -6,45 +6,114 @@
 
 #include <CGAL/Symmetry_axis_correspondence/Input_error.h>
 #include <CGAL/Symmetry_axis_correspondence/Mesh_classification.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/inner_vertex_interpolation.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/nearest_vertex.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/remesh_to_vertex_count.h>
 #include <CGAL/Symmetry_axis_correspondence/parameters.h>
 #include <CGAL/wrap_genus_zero.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
-#include <CGAL/Polygon_mesh_processing/border.h>
-#include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
-#include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Real_timer.h>
-#include <CGAL/Search_traits_3.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
-#include <Eigen/Dense>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <iterator>
-#ifdef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_VERBOSE
-#include <iostream>
-#endif
 #include <cstddef>
-#include <map>
+#include <iterator>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <utility>
-#include <memory>
 #include <vector>
+
+/// \file Work_mesh.h
+/// The mesh every stage works on (`Work_mesh`), its settings (`Work_mesh_settings`) and when it
+/// is a genus-zero wrap of the input (`Wrap_mode`).
 
 namespace CGAL {
 namespace Symmetry_axis_correspondence {
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// When `Work_mesh` works on a genus-zero wrap of its input rather than on the input itself.
+enum class Wrap_mode {
+  never,     ///< never: inputs that are not usable as they are raise `Input_error`
+  automatic, ///< when the input is not usable as it is (not a closed connected manifold of genus
+             ///< zero, after filling small holes; of any genus with `allow_higher_genus`)
+  always     ///< always, even for closed genus-zero manifolds
+};
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// A short name of `m` ("never", "auto", "always").
+/// \param m the wrap mode
+/// \returns the name, a string literal
+inline const char* to_string(Wrap_mode m)
+{
+  switch (m) {
+  case Wrap_mode::never: return "never";
+  case Wrap_mode::automatic: return "auto";
+  case Wrap_mode::always: return "always";
+  }
+  return "unknown";
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief The settings of `Work_mesh`, each member initialized to its default: those of the
+/// genus-zero wrap (the base `Wrap_settings`, whose `number_of_work_vertices` is the vertex
+/// count of the work mesh, wrapped or not) and the following.
+///
+/// `from_named_parameters()` reads them from the named parameters of the `Work_mesh`
+/// constructor.
+struct Work_mesh_settings : Wrap_settings
+{
+  /// inputs within this relative difference of `number_of_work_vertices` are used untouched
+  /// (named parameter `work_mesh_tolerance`)
+  double work_mesh_tolerance = 0.3;
+  /// iterations of each isotropic remeshing pass of the work mesh (named parameter
+  /// `number_of_remeshing_iterations`)
+  unsigned int number_of_remeshing_iterations = 3;
+  /// whether a connected manifold genus-zero input with holes has them filled (named parameter
+  /// `fill_holes`)
+  bool fill_holes = true;
+  /// whether a closed connected manifold of genus above zero is accepted as it is (named
+  /// parameter `allow_higher_genus`)
+  bool allow_higher_genus = false;
+  /// when the work mesh is the genus-zero wrap of the input (named parameter `wrap_mode`)
+  Wrap_mode wrap_mode = Wrap_mode::automatic;
+
+  /// reads the named parameters of `Work_mesh` (those of `Wrap_settings::from_named_parameters()`
+  /// too), each default being the member's initial value.
+  /// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+  /// \param np the named parameters
+  /// \returns the settings
+  template <class NamedParameters>
+  static Work_mesh_settings from_named_parameters(const NamedParameters& np)
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    Work_mesh_settings s;
+    static_cast<Wrap_settings&>(s) = Wrap_settings::from_named_parameters(np);
+    s.work_mesh_tolerance =
+      choose_parameter(get_parameter(np, internal_np::work_mesh_tolerance), s.work_mesh_tolerance);
+    s.number_of_remeshing_iterations = choose_parameter(
+      get_parameter(np, internal_np::number_of_remeshing_iterations), s.number_of_remeshing_iterations);
+    s.fill_holes = choose_parameter(get_parameter(np, internal_np::fill_holes), s.fill_holes);
+    s.allow_higher_genus =
+      choose_parameter(get_parameter(np, internal_np::allow_higher_genus), s.allow_higher_genus);
+    s.wrap_mode = choose_parameter(get_parameter(np, internal_np::wrap_mode), s.wrap_mode);
+    return s;
+  }
+};
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief The mesh every stage of the pipeline works on, with the correspondence between its
@@ -85,8 +154,9 @@ public:
 
   /// \brief builds the work mesh of `input`.
   /// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters".
-  /// \param input a connected manifold genus-zero triangle mesh, closed or with holes.
-  /// \param np optional named parameters among the following:
+  /// \param input the input mesh (a reference is kept: it must outlive this object)
+  /// \param np optional named parameters among the following (read into a
+  ///   `Work_mesh_settings`):
   /// \cgalNamedParamsBegin
   ///   \cgalParamNBegin{number_of_work_vertices}
   ///     \cgalParamDescription{the number of vertices to remesh to}
@@ -131,36 +201,26 @@ public:
   template <class CGAL_NP_TEMPLATE_PARAMETERS>
   explicit Work_mesh(const TriangleMesh& input,
                      const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
-    : m_input(input)
+    : Work_mesh(input, Work_mesh_settings::from_named_parameters(np))
+  {}
+
+  /// \brief builds the work mesh of `input` with the settings `settings`; see the constructor
+  /// with named parameters.
+  /// \param input the input mesh (a reference is kept: it must outlive this object)
+  /// \param settings the settings
+  /// \throws Input_error when `input` is not usable as it is and `settings.wrap_mode` is
+  ///   `Wrap_mode::never`, or when no valid wrap is found.
+  Work_mesh(const TriangleMesh& input, const Work_mesh_settings& settings)
+    : m_input(input), m_settings(settings)
   {
-    using CGAL::parameters::choose_parameter;
-    using CGAL::parameters::get_parameter;
-    namespace PMP = CGAL::Polygon_mesh_processing;
-
-    m_target = choose_parameter(get_parameter(np, internal_np::number_of_work_vertices),
-                                std::size_t(10000));
-    const double tolerance =
-      choose_parameter(get_parameter(np, internal_np::work_mesh_tolerance), 0.3);
-    const unsigned int iterations =
-      choose_parameter(get_parameter(np, internal_np::number_of_remeshing_iterations), 3u);
-    const bool fill_holes = choose_parameter(get_parameter(np, internal_np::fill_holes), true);
-    const bool any_genus =
-      choose_parameter(get_parameter(np, internal_np::allow_higher_genus), false);
-    const Wrap_mode wrap =
-      choose_parameter(get_parameter(np, internal_np::wrap_mode), Wrap_mode::automatic);
-
     CGAL::Real_timer timer;
     timer.start();
     const Mesh_classification c = classify_mesh(input);
-    const bool fillable = fill_holes && c.number_of_faces > 0 && c.is_connected() &&
-                          c.is_manifold() && c.genus == 0;
-    const bool closed_manifold_of_some_genus = any_genus && c.number_of_faces > 0 &&
-                                               c.is_closed() && c.is_connected() &&
-                                               c.is_manifold() && c.genus > 0;
     m_genus = c.genus;
-    const bool usable = c.is_closed_genus_zero_manifold() || fillable || closed_manifold_of_some_genus;
-    if (wrap == Wrap_mode::always || (wrap == Wrap_mode::automatic && !usable)) {
-      build_wrap(np);
+    const bool usable = usable_as_it_is(c);
+    if (m_settings.wrap_mode == Wrap_mode::always ||
+        (m_settings.wrap_mode == Wrap_mode::automatic && !usable)) {
+      build_wrap();
       return;
     }
     if (!usable)
@@ -171,173 +231,28 @@ public:
                           std::to_string(c.number_of_non_manifold_edges) +
                           " non-manifold edges, genus " + std::to_string(c.genus) +
                           "): it needs the genus-zero shrink-wrap");
-    m_area = CGAL::to_double(PMP::area(input));
+    m_area = CGAL::to_double(CGAL::Polygon_mesh_processing::area(input));
 
     // The closed surface: the input, with its holes (if any) triangulated and refined. The
     // input's vertices stay where they are, so their locations remain exact.
-    TriangleMesh closed;
-    std::vector<std::pair<vertex_descriptor, vertex_descriptor>> input_to_closed;
-    CGAL::copy_face_graph(input, closed, CGAL::parameters::vertex_to_vertex_output_iterator(
-                                           std::back_inserter(input_to_closed)));
-    // vertices of no face have no place on a surface: drop them from the work mesh (they are
-    // located by closest point below)
-    std::vector<char> isolated(num_vertices(input), 0);
-    auto vim_in = CGAL::get_initialized_vertex_index_map(input);
-    for (const auto& p : input_to_closed)
-      if (halfedge(p.first, input) == boost::graph_traits<TriangleMesh>::null_halfedge()) {
-        isolated[get(vim_in, p.first)] = 1;
-        remove_vertex(p.second, closed);
-      }
-    if (!c.is_closed()) {
-      std::vector<typename boost::graph_traits<TriangleMesh>::halfedge_descriptor> holes;
-      PMP::extract_boundary_cycles(closed, std::back_inserter(holes));
-      for (auto h : holes) {
-        std::vector<face_descriptor> new_faces;
-        std::vector<vertex_descriptor> new_vertices;
-        PMP::triangulate_and_refine_hole(closed, h, std::back_inserter(new_faces),
-                                         std::back_inserter(new_vertices));
-        m_filled_area += CGAL::to_double(PMP::area(new_faces, closed));
-        ++m_holes_filled;
-      }
-      // small holes only: a surface that is mostly hole (a disc, an open shell) is not a
-      // closed object with gaps, and needs the wrap
-      if (m_filled_area > 0.1 * m_area && wrap == Wrap_mode::automatic) {
-        m_filled_area = 0;
-        m_holes_filled = 0;
-        build_wrap(np);
-        return;
-      }
-      if (m_filled_area > 0.1 * m_area)
-        throw Input_error("", Input_problem::unsupported_surface,
-                          "its " + std::to_string(holes.size()) + " holes would add " +
-                            std::to_string(int(100.0 * m_filled_area / m_area)) +
-                            "% to its area (more than 10%): it needs the genus-zero shrink-wrap");
-      const Mesh_classification cc = classify_mesh(closed);
-      if (!cc.is_closed_genus_zero_manifold() && wrap == Wrap_mode::automatic) {
-        m_filled_area = 0;
-        m_holes_filled = 0;
-        build_wrap(np);
-        return;
-      }
-      if (!cc.is_closed_genus_zero_manifold())
-        throw Input_error("", Input_problem::unsupported_surface,
-                          "filling the " + std::to_string(holes.size()) +
-                            " holes did not give a closed genus-zero surface: it needs the "
-                            "genus-zero shrink-wrap");
-      m_timings.emplace_back("fill holes", timer.time());
-      timer.reset();
+    Closed_surface closed;
+    copy_input(closed);
+    if (!c.is_closed() && !fill_holes(closed.mesh, timer)) {
+      build_wrap();
+      return;
     }
-
-    const std::size_t n_in = num_vertices(input);
-    const double ratio = double(num_vertices(closed)) / double(m_target);
+    const double ratio = double(num_vertices(closed.mesh)) / double(m_settings.number_of_work_vertices);
     std::vector<std::pair<vertex_descriptor, vertex_descriptor>> closed_to_work;
-    auto copy_untouched = [&]() {
-      m_work = TriangleMesh();
-      closed_to_work.clear();
-      CGAL::copy_face_graph(closed, m_work, CGAL::parameters::vertex_to_vertex_output_iterator(
-                                              std::back_inserter(closed_to_work)));
-    };
-    copy_untouched();
+    copy_untouched(closed.mesh, closed_to_work);
     m_timings.emplace_back("copy", timer.time());
     timer.reset();
-
-    if (std::abs(ratio - 1.0) > tolerance && m_target >= 4) {
-      m_remeshed = true;
-      double best_length = 0;
-      // equilateral triangles, F = 2V: area = 2V * (sqrt(3)/4) L^2; remeshed triangles come out
-      // about 15% more numerous than that estimate (measured on the CGAL and TOSCA meshes), so
-      // lengthen it by 8% to hit the target in one pass most of the time
-      m_edge_length = 1.08 * std::sqrt(2.0 * m_area / (std::sqrt(3.0) * double(m_target)));
-      // The vertex count is a step function of the edge length (remeshing thresholds at 4/5
-      // and 4/3 of it), so search the length: scale by sqrt(count/target) until the target is
-      // bracketed, then bisect geometrically; keep the closest result.
-      double too_fine = 0, too_coarse = 0, best_error = -1;
-      for (int pass = 0; pass < 5; ++pass) {
-        TriangleMesh trial;
-        CGAL::copy_face_graph(closed, trial);
-        PMP::isotropic_remeshing(faces(trial), m_edge_length, trial,
-                                 CGAL::parameters::number_of_iterations(iterations));
-        // count by iteration: num_vertices() of a Surface_mesh includes removed vertices
-        const double got = double(std::distance(vertices(trial).begin(), vertices(trial).end()));
-        const double error = std::abs(got / double(m_target) - 1.0);
-#ifdef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_VERBOSE
-        std::cerr << "remeshing pass " << pass << ": edge length " << m_edge_length << " -> "
-                  << got << " vertices\n";
-#endif
-        if (best_error < 0 || error < best_error) {
-          best_error = error;
-          best_length = m_edge_length;
-          m_work = TriangleMesh();
-          CGAL::copy_face_graph(trial, m_work); // a compact copy, without removed elements
-        }
-        if (error < 0.05)
-          break;
-        if (got > double(m_target))
-          too_fine = m_edge_length;
-        else
-          too_coarse = m_edge_length;
-        m_edge_length = (too_fine > 0 && too_coarse > 0)
-                          ? std::sqrt(too_fine * too_coarse)
-                          : m_edge_length * std::sqrt(got / double(m_target));
-      }
-      m_edge_length = best_length;
-      const Mesh_classification cw = classify_mesh(m_work);
-      if (!cw.is_closed() || !cw.is_manifold() || !cw.is_connected() || cw.genus != m_genus) {
-        // remeshing must never change the topology; keep the closed input if it did
-        m_remeshed = false;
-        m_edge_length = 0;
-        copy_untouched();
-      }
+    if (std::abs(ratio - 1.0) > m_settings.work_mesh_tolerance &&
+        m_settings.number_of_work_vertices >= 4) {
+      remesh_to_target(closed.mesh, closed_to_work);
       m_timings.emplace_back("remesh", timer.time());
       timer.reset();
     }
-
-    auto vim_w = CGAL::get_initialized_vertex_index_map(m_work);
-    auto vpm_in = get(CGAL::vertex_point, input);
-    auto vpm_w = get(CGAL::vertex_point, m_work);
-    m_input_on_work.resize(n_in);
-    m_work_on_input.resize(num_vertices(m_work));
-    std::vector<char> located(num_vertices(m_work), 0);
-    build_input_tree();
-    const Tree& tree_in = *m_input_tree;
-    Tree tree_w;
-    PMP::build_AABB_tree(m_work, tree_w);
-    tree_w.accelerate_distance_queries(); // built now: parallel queries are then read-only
-    if (!m_remeshed) {
-      std::unordered_map<vertex_descriptor, vertex_descriptor> work_of_closed(
-        closed_to_work.begin(), closed_to_work.end());
-      for (const auto& p : input_to_closed) {
-        if (isolated[get(vim_in, p.first)]) {
-          m_input_on_work[get(vim_in, p.first)] =
-            PMP::locate_with_AABB_tree(get(vpm_in, p.first), tree_w, m_work);
-          continue;
-        }
-        const vertex_descriptor w = work_of_closed.at(p.second);
-        m_input_on_work[get(vim_in, p.first)] = PMP::locate_vertex<double>(w, m_work);
-        m_work_on_input[get(vim_w, w)] = PMP::locate_vertex<double>(p.first, input);
-        located[get(vim_w, w)] = 1;
-      }
-    } else {
-      const std::vector<vertex_descriptor> vin(vertices(input).begin(), vertices(input).end());
-      std::vector<double> distance(vin.size(), 0.0);
-      tbb::parallel_for(std::size_t(0), vin.size(), [&](std::size_t k) {
-        const vertex_descriptor v = vin[k];
-        const auto loc = PMP::locate_with_AABB_tree(get(vpm_in, v), tree_w, m_work);
-        m_input_on_work[get(vim_in, v)] = loc;
-        if (!isolated[get(vim_in, v)])
-          distance[k] = std::sqrt(CGAL::to_double(
-            CGAL::squared_distance(get(vpm_in, v), PMP::construct_point(loc, m_work))));
-      });
-      for (double d : distance)
-        m_deviation = (std::max)(m_deviation, d);
-    }
-    // work vertices that are no input vertex (remeshed, or filling a hole): closest point
-    const std::vector<vertex_descriptor> vw(vertices(m_work).begin(), vertices(m_work).end());
-    tbb::parallel_for(std::size_t(0), vw.size(), [&](std::size_t k) {
-      const vertex_descriptor w = vw[k];
-      if (!located[get(vim_w, w)])
-        m_work_on_input[get(vim_w, w)] = PMP::locate_with_AABB_tree(get(vpm_w, w), tree_in, input);
-    });
+    locate_both_ways(closed, closed_to_work);
     m_timings.emplace_back("locate", timer.time());
   }
 
@@ -359,7 +274,10 @@ public:
   const Wrap_report& wrap_report() const { return m_wrap_report; }
   /// the requested number of vertices.
   /// \returns the requested number of vertices
-  std::size_t target_number_of_vertices() const { return m_target; }
+  std::size_t target_number_of_vertices() const { return m_settings.number_of_work_vertices; }
+  /// the settings it was built with.
+  /// \returns the settings it was built with
+  const Work_mesh_settings& settings() const { return m_settings; }
   /// the edge length of the last remeshing pass (0 when not remeshed).
   /// \returns the edge length of the last remeshing pass (0 when not remeshed)
   double target_edge_length() const { return m_edge_length; }
@@ -475,77 +393,12 @@ public:
     if (!m_wrapped)
       return out;
     const double tau = ambiguity_distance >= 0 ? ambiguity_distance : 2.0 * m_edge_length;
-    using Traits = CGAL::Search_traits_3<GT>;
-    using Search = CGAL::Orthogonal_k_neighbor_search<Traits>;
-    using KdTree = typename Search::Tree;
-    std::vector<Point> sure_points;
-    std::vector<std::size_t> sure, unsure;
-    std::map<Point, std::size_t> index_of;
     std::vector<Point> positions(n);
     for (auto v : vertices(m_input)) {
       const std::size_t i = std::size_t(get(CGAL::get_initialized_vertex_index_map(m_input), v));
       positions[i] = get(CGAL::vertex_point, m_input, v);
     }
-    for (std::size_t i = 0; i < n; ++i) {
-      if (m_input_distance[i] <= tau) {
-        // one sample per position (split non-manifold vertices share theirs)
-        if (index_of.emplace(positions[i], sure_points.size()).second) {
-          sure_points.push_back(positions[i]);
-          sure.push_back(i);
-        }
-      } else
-        unsure.push_back(i);
-    }
-    if (unsure.empty() || sure.size() < 4)
-      return out;
-    const KdTree tree(sure_points.begin(), sure_points.end());
-    const std::size_t k = (std::min)(std::size_t(12), sure.size());
-    // kernel |x - y| and a linear polynomial; tiny regularisation for (near) coincident samples
-    tbb::parallel_for(std::size_t(0), unsure.size(), [&](std::size_t u) {
-      const std::size_t i = unsure[u];
-      std::vector<std::size_t> nb;
-      Search search(tree, positions[i], unsigned(k));
-      for (auto it = search.begin(); it != search.end(); ++it)
-        nb.push_back(index_of.at(it->first));
-      // the search order of equal distances is the tree's: sort for determinism
-      std::sort(nb.begin(), nb.end());
-      const int m = int(nb.size());
-      Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m + 4, m + 4);
-      Eigen::MatrixXd b = Eigen::MatrixXd::Zero(m + 4, int(D));
-      auto coords = [&](std::size_t j) {
-        const Point& p = sure_points[j];
-        return Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-      };
-      const Eigen::Vector3d c = coords(nb[0]);
-      double scale = 0;
-      for (int a = 0; a < m; ++a)
-        scale = (std::max)(scale, (coords(nb[a]) - c).norm());
-      if (!(scale > 0))
-        scale = 1;
-      for (int a = 0; a < m; ++a) {
-        const Eigen::Vector3d pa = (coords(nb[a]) - c) / scale;
-        for (int q = 0; q < m; ++q)
-          A(a, q) = (pa - (coords(nb[q]) - c) / scale).norm();
-        A(a, a) += 1e-9;
-        A(a, m) = A(m, a) = 1.0;
-        for (int d = 0; d < 3; ++d)
-          A(a, m + 1 + d) = A(m + 1 + d, a) = pa[d];
-        for (std::size_t d = 0; d < D; ++d)
-          b(a, int(d)) = out[sure[nb[a]]][d];
-      }
-      const Eigen::MatrixXd coef = A.colPivHouseholderQr().solve(b);
-      const Eigen::Vector3d x = (Eigen::Vector3d(CGAL::to_double(positions[i].x()),
-                                                 CGAL::to_double(positions[i].y()),
-                                                 CGAL::to_double(positions[i].z())) - c) / scale;
-      std::array<double, D> r;
-      for (std::size_t d = 0; d < D; ++d) {
-        double s = coef(m, int(d)) + x.dot(coef.block(m + 1, int(d), 3, 1).col(0));
-        for (int a = 0; a < m; ++a)
-          s += coef(a, int(d)) * (x - (coords(nb[a]) - c) / scale).norm();
-        r[d] = std::isfinite(s) ? s : out[i][d];
-      }
-      out[i] = r;
-    });
+    internal::interpolate_inner_values(positions, m_input_distance, tau, out);
     return out;
   }
 
@@ -567,43 +420,176 @@ public:
   const std::vector<std::pair<std::string, double>>& timings() const { return m_timings; }
 
 private:
-  // the work mesh is the genus-zero wrap of the input; input and wrap vertices are located at
-  // their closest points on the other surface
-  template <class NP>
-  void build_wrap(const NP& np)
+  using VPM = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type;
+  using GT = typename CGAL::Kernel_traits<Point>::Kernel;
+  using Tree = CGAL::AABB_tree<
+    CGAL::AABB_traits<GT, CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VPM>>>;
+
+  // The input's faces, copied: the surface that is closed, then remeshed or copied untouched.
+  struct Closed_surface
+  {
+    TriangleMesh mesh;
+    std::vector<std::pair<vertex_descriptor, vertex_descriptor>> input_to_closed; // every input vertex, its copy
+    std::vector<char> isolated; // by input vertex index: of no face (not in `mesh`)
+  };
+
+  // whether the input, classified `c`, can be the work mesh without the wrap (once its holes
+  // are filled)
+  bool usable_as_it_is(const Mesh_classification& c) const
+  {
+    const bool fillable = m_settings.fill_holes && c.number_of_faces > 0 && c.is_connected() &&
+                          c.is_manifold() && c.genus == 0;
+    const bool closed_manifold_of_some_genus = m_settings.allow_higher_genus &&
+                                               c.number_of_faces > 0 && c.is_closed() &&
+                                               c.is_connected() && c.is_manifold() && c.genus > 0;
+    return c.is_closed_genus_zero_manifold() || fillable || closed_manifold_of_some_genus;
+  }
+
+  // copies the input into `closed` (a reference: the vertex pairs point into its mesh)
+  void copy_input(Closed_surface& closed) const
+  {
+    CGAL::copy_face_graph(m_input, closed.mesh, CGAL::parameters::vertex_to_vertex_output_iterator(
+                                                  std::back_inserter(closed.input_to_closed)));
+    // vertices of no face have no place on a surface: drop them from the work mesh (they are
+    // located by closest point)
+    closed.isolated.assign(num_vertices(m_input), 0);
+    auto vim_in = CGAL::get_initialized_vertex_index_map(m_input);
+    for (const auto& p : closed.input_to_closed)
+      if (halfedge(p.first, m_input) == boost::graph_traits<TriangleMesh>::null_halfedge()) {
+        closed.isolated[get(vim_in, p.first)] = 1;
+        remove_vertex(p.second, closed.mesh);
+      }
+  }
+
+  // Triangulates and refines the holes of `closed`, keeping its vertices. False when the work
+  // mesh must be the wrap instead (`Wrap_mode::automatic`: the holes would add more than 10% to
+  // the area, or filling them does not close the surface); throws in `Wrap_mode::never`.
+  bool fill_holes(TriangleMesh& closed, CGAL::Real_timer& timer)
   {
     namespace PMP = CGAL::Polygon_mesh_processing;
-    CGAL::Real_timer timer;
-    timer.start();
-    m_wrapped = true;
-    m_remeshed = true;
-    m_genus = 0;
-    m_area = CGAL::to_double(PMP::area(m_input));
-    m_work = TriangleMesh();
-    m_wrap_report = wrap_genus_zero(m_input, m_work, np);
-    m_timings.emplace_back("wrap", timer.time());
-    timer.reset();
-    double length = 0;
-    std::size_t count = 0;
-    for (auto e : edges(m_work)) {
-      length += std::sqrt(CGAL::to_double(CGAL::squared_distance(
-        get(CGAL::vertex_point, m_work, source(halfedge(e, m_work), m_work)),
-        get(CGAL::vertex_point, m_work, target(halfedge(e, m_work), m_work)))));
-      ++count;
+    const bool automatic = m_settings.wrap_mode == Wrap_mode::automatic;
+    std::vector<typename boost::graph_traits<TriangleMesh>::halfedge_descriptor> holes;
+    PMP::extract_boundary_cycles(closed, std::back_inserter(holes));
+    for (auto h : holes) {
+      std::vector<face_descriptor> new_faces;
+      std::vector<vertex_descriptor> new_vertices;
+      PMP::triangulate_and_refine_hole(closed, h, std::back_inserter(new_faces),
+                                       std::back_inserter(new_vertices));
+      m_filled_area += CGAL::to_double(PMP::area(new_faces, closed));
+      ++m_holes_filled;
     }
-    m_edge_length = count > 0 ? length / double(count) : 0;
+    // small holes only: a surface that is mostly hole (a disc, an open shell) is not a closed
+    // object with gaps, and needs the wrap
+    if (m_filled_area > 0.1 * m_area && automatic) {
+      m_filled_area = 0;
+      m_holes_filled = 0;
+      return false;
+    }
+    if (m_filled_area > 0.1 * m_area)
+      throw Input_error("", Input_problem::unsupported_surface,
+                        "its " + std::to_string(holes.size()) + " holes would add " +
+                          std::to_string(int(100.0 * m_filled_area / m_area)) +
+                          "% to its area (more than 10%): it needs the genus-zero shrink-wrap");
+    const Mesh_classification cc = classify_mesh(closed);
+    if (!cc.is_closed_genus_zero_manifold() && automatic) {
+      m_filled_area = 0;
+      m_holes_filled = 0;
+      return false;
+    }
+    if (!cc.is_closed_genus_zero_manifold())
+      throw Input_error("", Input_problem::unsupported_surface,
+                        "filling the " + std::to_string(holes.size()) +
+                          " holes did not give a closed genus-zero surface: it needs the "
+                          "genus-zero shrink-wrap");
+    m_timings.emplace_back("fill holes", timer.time());
+    timer.reset();
+    return true;
+  }
 
+  // the work mesh is an untouched copy of `closed`; `closed_to_work` pairs their vertices
+  void copy_untouched(const TriangleMesh& closed,
+                      std::vector<std::pair<vertex_descriptor, vertex_descriptor>>& closed_to_work)
+  {
+    m_work = TriangleMesh();
+    closed_to_work.clear();
+    CGAL::copy_face_graph(closed, m_work, CGAL::parameters::vertex_to_vertex_output_iterator(
+                                            std::back_inserter(closed_to_work)));
+  }
+
+  // The work mesh is `closed` remeshed to about `number_of_work_vertices` vertices
+  // (`remesh_to_vertex_count()`: at most 5 passes, the first within 5% ending the search); if
+  // that changed the topology, the untouched copy again.
+  void remesh_to_target(const TriangleMesh& closed,
+                        std::vector<std::pair<vertex_descriptor, vertex_descriptor>>& closed_to_work)
+  {
+    m_remeshed = true;
+    internal::Vertex_count_search search;
+    search.target = m_settings.number_of_work_vertices;
+    search.area = m_area;
+    search.number_of_passes = 5;
+    search.tolerance = 0.05;
+    search.number_of_iterations = m_settings.number_of_remeshing_iterations;
+    TriangleMesh source; // a compact copy
+    CGAL::copy_face_graph(closed, source);
+    m_edge_length = internal::remesh_to_vertex_count(source, search, m_work);
+    const Mesh_classification cw = classify_mesh(m_work);
+    if (!cw.is_closed() || !cw.is_manifold() || !cw.is_connected() || cw.genus != m_genus) {
+      // remeshing must never change the topology; keep the closed input if it did
+      m_remeshed = false;
+      m_edge_length = 0;
+      copy_untouched(closed, closed_to_work);
+    }
+  }
+
+  // Locates the input vertices on the work mesh and the work vertices on the input: through
+  // the copies for an untouched work mesh, by closest point otherwise (and for the vertices of
+  // no face, and the work vertices that fill holes).
+  void locate_both_ways(const Closed_surface& closed,
+                        const std::vector<std::pair<vertex_descriptor, vertex_descriptor>>& closed_to_work)
+  {
+    namespace PMP = CGAL::Polygon_mesh_processing;
     auto vim_in = CGAL::get_initialized_vertex_index_map(m_input);
     auto vim_w = CGAL::get_initialized_vertex_index_map(m_work);
-    build_input_tree();
-    const Tree& tree_in = *m_input_tree;
     Tree tree_w;
-    PMP::build_AABB_tree(m_work, tree_w);
-    tree_w.accelerate_distance_queries();
+    start_locations(tree_w);
+    std::vector<char> located(num_vertices(m_work), 0);
+    if (m_remeshed) {
+      locate_input_by_closest_point(tree_w);
+    } else {
+      std::unordered_map<vertex_descriptor, vertex_descriptor> work_of_closed(
+        closed_to_work.begin(), closed_to_work.end());
+      for (const auto& p : closed.input_to_closed) {
+        if (closed.isolated[get(vim_in, p.first)]) {
+          m_input_on_work[get(vim_in, p.first)] =
+            PMP::locate_with_AABB_tree(get(CGAL::vertex_point, m_input, p.first), tree_w, m_work);
+          continue;
+        }
+        const vertex_descriptor w = work_of_closed.at(p.second);
+        m_input_on_work[get(vim_in, p.first)] = PMP::locate_vertex<double>(w, m_work);
+        m_work_on_input[get(vim_w, w)] = PMP::locate_vertex<double>(p.first, m_input);
+        located[get(vim_w, w)] = 1;
+      }
+    }
+    locate_work_by_closest_point(located);
+  }
+
+  // builds the input tree and `tree_w` (on the work mesh), and sizes the locations
+  void start_locations(Tree& tree_w)
+  {
+    m_input_on_work.resize(num_vertices(m_input));
+    m_work_on_input.resize(num_vertices(m_work));
+    build_input_tree();
+    CGAL::Polygon_mesh_processing::build_AABB_tree(m_work, tree_w);
+    tree_w.accelerate_distance_queries(); // built now: parallel queries are then read-only
+  }
+
+  // every input vertex located at its closest point on the work mesh (tree `tree_w`); the
+  // distances of those of a face kept, the largest as the deviation
+  void locate_input_by_closest_point(const Tree& tree_w)
+  {
+    namespace PMP = CGAL::Polygon_mesh_processing;
+    auto vim_in = CGAL::get_initialized_vertex_index_map(m_input);
     const std::vector<vertex_descriptor> vin(vertices(m_input).begin(), vertices(m_input).end());
-    const std::vector<vertex_descriptor> vw(vertices(m_work).begin(), vertices(m_work).end());
-    m_input_on_work.resize(vin.size());
-    m_work_on_input.resize(vw.size());
     std::vector<double> distance(vin.size(), 0.0);
     tbb::parallel_for(std::size_t(0), vin.size(), [&](std::size_t k) {
       const Point& p = get(CGAL::vertex_point, m_input, vin[k]);
@@ -618,17 +604,52 @@ private:
       m_input_distance[get(vim_in, vin[k])] = distance[k];
     for (double d : distance)
       m_deviation = (std::max)(m_deviation, d);
-    tbb::parallel_for(std::size_t(0), vw.size(), [&](std::size_t k) {
-      m_work_on_input[get(vim_w, vw[k])] =
-        PMP::locate_with_AABB_tree(get(CGAL::vertex_point, m_work, vw[k]), tree_in, m_input);
-    });
-    m_timings.emplace_back("locate", timer.time());
   }
 
-  using VPM = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type;
-  using GT = typename CGAL::Kernel_traits<Point>::Kernel;
-  using Tree = CGAL::AABB_tree<
-    CGAL::AABB_traits<GT, CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VPM>>>;
+  // every work vertex not `located` (by index) located at its closest point on the input
+  void locate_work_by_closest_point(const std::vector<char>& located)
+  {
+    auto vim_w = CGAL::get_initialized_vertex_index_map(m_work);
+    const Tree& tree_in = *m_input_tree;
+    const std::vector<vertex_descriptor> vw(vertices(m_work).begin(), vertices(m_work).end());
+    tbb::parallel_for(std::size_t(0), vw.size(), [&](std::size_t k) {
+      const vertex_descriptor w = vw[k];
+      if (!located[get(vim_w, w)])
+        m_work_on_input[get(vim_w, w)] = CGAL::Polygon_mesh_processing::locate_with_AABB_tree(
+          get(CGAL::vertex_point, m_work, w), tree_in, m_input);
+    });
+  }
+
+  // The work mesh is the genus-zero wrap of the input (`wrap_genus_zero()`); its vertices and
+  // the input's are located at their closest points on the other surface.
+  void build_wrap()
+  {
+    CGAL::Real_timer timer;
+    timer.start();
+    m_wrapped = true;
+    m_remeshed = true;
+    m_genus = 0;
+    m_area = CGAL::to_double(CGAL::Polygon_mesh_processing::area(m_input));
+    m_work = TriangleMesh();
+    const Wrap_settings& wrap_settings = m_settings;
+    m_wrap_report = wrap_genus_zero(m_input, m_work, wrap_settings);
+    m_timings.emplace_back("wrap", timer.time());
+    timer.reset();
+    double length = 0;
+    std::size_t count = 0;
+    for (auto e : edges(m_work)) {
+      length += std::sqrt(CGAL::to_double(CGAL::squared_distance(
+        get(CGAL::vertex_point, m_work, source(halfedge(e, m_work), m_work)),
+        get(CGAL::vertex_point, m_work, target(halfedge(e, m_work), m_work)))));
+      ++count;
+    }
+    m_edge_length = count > 0 ? length / double(count) : 0;
+    Tree tree_w;
+    start_locations(tree_w);
+    locate_input_by_closest_point(tree_w);
+    locate_work_by_closest_point(std::vector<char>(num_vertices(m_work), 0));
+    m_timings.emplace_back("locate", timer.time());
+  }
 
 public:
   /// the type of `input_tree()`.
@@ -649,15 +670,13 @@ private:
   }
 
   std::shared_ptr<const Tree> m_input_tree; // shared: the work mesh stays copyable
-
-
   const TriangleMesh& m_input;
+  Work_mesh_settings m_settings;
   TriangleMesh m_work;
   bool m_remeshed = false;
   bool m_wrapped = false;
-  std::vector<double> m_input_distance; // input vertex to wrap (wrapped only)
+  std::vector<double> m_input_distance; // input vertex to work mesh (remeshed or wrapped only)
   Wrap_report m_wrap_report;
-  std::size_t m_target = 10000;
   double m_edge_length = 0;
   double m_area = 0;
   double m_deviation = 0;

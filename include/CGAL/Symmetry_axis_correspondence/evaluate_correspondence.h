@@ -7,6 +7,7 @@
 #include <CGAL/Symmetry_axis_correspondence/Geodesic_distance_solver.h>
 #include <CGAL/Symmetry_axis_correspondence/Ground_truth.h>
 #include <CGAL/Symmetry_axis_correspondence/Surface_map.h>
+#include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/edge_graph_distances.h>
 
 #include <CGAL/Polygon_mesh_processing/locate.h>
@@ -379,6 +380,90 @@ Correspondence_errors correspondence_errors(const Surface_map<TriangleMesh>& map
     }
   });
   return internal::finish_errors(gt, plain, mirror, internal::target_area(map));
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief The errors of a reflective self-map of a surface against a mirror ground truth
+/// (`evaluate_symmetry()`). Distances are geodesic, on the work mesh, over sqrt(area).
+struct Symmetry_evaluation
+{
+  /// for every row of the ground truth whose mirror is another point, in order (both rows of a
+  /// mirror pair count): the distance between the image of its point and its mirror point
+  std::vector<double> pair_errors;
+  /// for every row on the axis (its mirror is itself), in order: the distance from its point to
+  /// the axis loop (empty without a loop)
+  std::vector<double> on_axis_distances;
+  /// the number of `pair_errors` below the pair threshold
+  std::size_t acceptable_pairs = 0;
+  /// whether at least the mesh fraction of the `pair_errors` are below the pair threshold
+  bool acceptable_mesh = false;
+  /// the largest of `on_axis_distances` (0 when there are none)
+  double largest_on_axis_distance = 0.0;
+};
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief evaluates a reflective self-map of a surface against a mirror ground truth (the
+/// benchmark's `.sym.info`, `read_symmetry_ground_truth()`).
+///
+/// For every row of `gt` with a known mirror other than itself, the error is the geodesic
+/// distance on the work mesh between the image of its point and its mirror point, over
+/// sqrt(area); for every row on the axis (mirror = itself), the geodesic distance from its point
+/// to the axis loop. Points of the input are taken to the work mesh by `Work_mesh::work_vertex()`.
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \param work the work mesh of the surface
+/// \param solver the geodesic solver of `work.mesh()` (e.g. `Conformal_surface::solver()`)
+/// \param input_map the self-map on the vertices of `work.input_mesh()` (e.g.
+///   `Symmetry_axis::input_map`)
+/// \param loop the axis as work-mesh vertices (e.g. `Symmetry_axis::loop`); may be empty
+/// \param gt the ground truth, in vertices of `work.input_mesh()` (`to_mesh_vertices()`), source
+///   and target the same surface
+/// \param pair_threshold the error below which a mirror row is acceptable
+/// \param mesh_fraction the fraction of acceptable mirror rows for the surface to be acceptable
+/// \throws std::invalid_argument when a row refers to a vertex outside `input_map`
+/// \returns the errors
+template <class TriangleMesh>
+Symmetry_evaluation evaluate_symmetry(const Work_mesh<TriangleMesh>& work,
+                                      const Geodesic_distance_solver<TriangleMesh>& solver,
+                                      const std::vector<std::size_t>& input_map, const std::vector<std::size_t>& loop,
+                                      const Ground_truth& gt, double pair_threshold = 0.15,
+                                      double mesh_fraction = 0.75)
+{
+  auto work_vertex = [&](std::size_t i) { return work.work_vertex(i); };
+  const double scale = 1.0 / std::sqrt(solver.total_area());
+  std::vector<std::size_t> targets, images;
+  std::vector<std::size_t> on_axis;
+  for (const Ground_truth_pair& p : gt.pairs) {
+    if (p.mirror == Ground_truth_pair::no_vertex)
+      continue;
+    if (p.mirror == p.target) {
+      on_axis.push_back(work_vertex(p.target));
+      continue;
+    }
+    if (p.target >= input_map.size() || p.mirror >= input_map.size())
+      throw std::invalid_argument("evaluate_symmetry: a ground-truth vertex is outside the map");
+    targets.push_back(work_vertex(p.mirror));
+    images.push_back(work_vertex(input_map[p.target]));
+  }
+  Symmetry_evaluation out;
+  if (!targets.empty()) {
+    const std::vector<std::vector<double>> d = solver.distances_from_many_indices(targets);
+    for (std::size_t k = 0; k < targets.size(); ++k) {
+      out.pair_errors.push_back(d[k][images[k]] * scale);
+      out.acceptable_pairs += out.pair_errors.back() < pair_threshold;
+    }
+    out.acceptable_mesh = double(out.acceptable_pairs) >= mesh_fraction * double(targets.size());
+  }
+  if (!loop.empty() && !on_axis.empty()) {
+    std::vector<typename Geodesic_distance_solver<TriangleMesh>::vertex_descriptor> sources;
+    for (std::size_t v : loop)
+      sources.push_back(solver.vertex(v));
+    const std::vector<double> d = solver.distances_from_vertices(sources);
+    for (std::size_t v : on_axis) {
+      out.on_axis_distances.push_back(d[v] * scale);
+      out.largest_on_axis_distance = (std::max)(out.largest_on_axis_distance, d[v] * scale);
+    }
+  }
+  return out;
 }
 
 } // namespace Symmetry_axis_correspondence

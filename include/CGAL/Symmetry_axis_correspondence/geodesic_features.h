@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -26,6 +27,47 @@
 
 namespace CGAL {
 namespace Symmetry_axis_correspondence {
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+///
+/// \brief The settings of the geodesic features of a mesh (`compute_farthest_point_samples()`,
+/// `compute_agd_feature_points()`, `compute_geodesic_features()`, `Conformal_surface`): each
+/// member's initial value is the default of the named parameter of the same name.
+/// \tparam VertexDescriptor the vertex descriptor of the mesh (`Solver::vertex_descriptor`)
+template <class VertexDescriptor>
+struct Geodesic_feature_settings
+{
+  /// the number of farthest-point samples (all the vertices if there are fewer)
+  std::size_t number_of_samples = 256;
+  /// the vertex the farthest-point sampling starts from (none: the vertex of index 0)
+  std::optional<VertexDescriptor> first_sample;
+  /// the largest number of AGD feature points
+  std::size_t maximum_number_of_features = 10;
+  /// the geodesic radius, as a fraction of sqrt(area), within which an AGD maximum must
+  /// dominate to be a feature point
+  double feature_radius = 0.1;
+
+  /// \brief reads the named parameters of the geodesic features, each absent one taking the
+  /// member's initial value.
+  /// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+  /// \param np the named parameters
+  /// \returns the settings
+  template <class NamedParameters>
+  static Geodesic_feature_settings from_named_parameters(const NamedParameters& np)
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    Geodesic_feature_settings s;
+    s.number_of_samples = static_cast<std::size_t>(
+      choose_parameter(get_parameter(np, internal_np::number_of_samples), s.number_of_samples));
+    s.first_sample = choose_parameter(get_parameter(np, internal_np::first_sample), s.first_sample);
+    s.maximum_number_of_features = static_cast<std::size_t>(
+      choose_parameter(get_parameter(np, internal_np::maximum_number_of_features), s.maximum_number_of_features));
+    s.feature_radius =
+      static_cast<double>(choose_parameter(get_parameter(np, internal_np::feature_radius), s.feature_radius));
+    return s;
+  }
+};
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 ///
@@ -117,16 +159,31 @@ template <class Solver, class CGAL_NP_TEMPLATE_PARAMETERS>
 Geodesic_samples compute_farthest_point_samples(const Solver& solver,
                                                 const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
+  return compute_farthest_point_samples(
+    solver, Geodesic_feature_settings<typename Solver::vertex_descriptor>::from_named_parameters(np));
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+///
+/// \brief computes farthest-point samples as the overload taking named parameters, with the
+/// settings `settings` (`number_of_samples` and `first_sample` are used).
+/// \tparam Solver an instance of `Geodesic_distance_solver`
+/// \param solver the distance solver of the mesh
+/// \param settings the settings
+/// \pre `settings.number_of_samples >= 1`
+/// \returns the samples, their distance fields and Voronoi areas
+template <class Solver>
+Geodesic_samples
+compute_farthest_point_samples(const Solver& solver,
+                               const Geodesic_feature_settings<typename Solver::vertex_descriptor>& settings)
+{
   const std::size_t n = solver.number_of_vertices();
-  const std::size_t wanted = static_cast<std::size_t>(
-    choose_parameter(get_parameter(np, internal_np::number_of_samples), std::size_t(256)));
+  const std::size_t wanted = settings.number_of_samples;
   if (wanted < 1)
     throw std::invalid_argument("compute_farthest_point_samples: number_of_samples must be >= 1");
   const std::size_t count = (std::min)(wanted, n);
   const typename Solver::vertex_descriptor first =
-    choose_parameter(get_parameter(np, internal_np::first_sample), solver.vertex(0));
+    settings.first_sample ? *settings.first_sample : solver.vertex(0);
 
   Geodesic_samples result;
   result.total_area = solver.total_area();
@@ -238,9 +295,9 @@ Geodesic_samples compute_farthest_point_samples(const Solver& solver,
 /// With samples \f$ s_j \f$, Voronoi areas \f$ A_j \f$ and total area \f$ A = \sum_j A_j \f$,
 /// \f[ \mathrm{AGD}(v) = \frac{\sum_j d(v, s_j)\, A_j}{A \sqrt{A}}, \f]
 /// the area-weighted mean geodesic distance from `v` to the surface, in units of
-/// \f$ \sqrt{A} \f$. (Section 3.1 of the design divides \f$ \sum_j d\,A_j \f$ by
-/// \f$ \sqrt{A} \f$ only, which is not scale-invariant; the extra division by \f$ A \f$ makes
-/// the value invariant under scaling and independent of the number of samples.) It is large at
+/// \f$ \sqrt{A} \f$. (Dividing \f$ \sum_j d\,A_j \f$ by \f$ \sqrt{A} \f$ only would not be
+/// scale-invariant; the extra division by \f$ A \f$ makes the value invariant under scaling
+/// and independent of the number of samples.) It is large at
 /// the tips of protrusions and smallest near the "centre" of the surface.
 ///
 /// \returns one value per vertex index
@@ -323,15 +380,30 @@ template <class Solver, class CGAL_NP_TEMPLATE_PARAMETERS>
 std::vector<std::size_t> compute_agd_feature_points(const Solver& solver, const std::vector<double>& agd,
                                                     const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
+  return compute_agd_feature_points(
+    solver, agd, Geodesic_feature_settings<typename Solver::vertex_descriptor>::from_named_parameters(np));
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+///
+/// \brief computes the AGD feature points as the overload taking named parameters, with the
+/// settings `settings` (`feature_radius` and `maximum_number_of_features` are used).
+/// \tparam Solver an instance of `Geodesic_distance_solver`
+/// \param solver the distance solver of the mesh
+/// \param agd one value per vertex index, e.g. from `compute_average_geodesic_distance()`
+/// \param settings the settings
+/// \returns the feature vertices (indices), by decreasing AGD
+/// \pre `agd.size() == solver.number_of_vertices()`
+template <class Solver>
+std::vector<std::size_t>
+compute_agd_feature_points(const Solver& solver, const std::vector<double>& agd,
+                           const Geodesic_feature_settings<typename Solver::vertex_descriptor>& settings)
+{
   const std::size_t n = solver.number_of_vertices();
   if (agd.size() != n)
     throw std::invalid_argument("compute_agd_feature_points: agd of the wrong size");
-  const double radius_fraction =
-    static_cast<double>(choose_parameter(get_parameter(np, internal_np::feature_radius), 0.1));
-  const std::size_t max_features = static_cast<std::size_t>(
-    choose_parameter(get_parameter(np, internal_np::maximum_number_of_features), std::size_t(10)));
+  const double radius_fraction = settings.feature_radius;
+  const std::size_t max_features = settings.maximum_number_of_features;
   const double radius = radius_fraction * std::sqrt(solver.total_area());
 
   const std::vector<std::vector<std::size_t>> adj = internal::geodesics_vertex_adjacency(solver);
@@ -403,10 +475,27 @@ template <class Solver, class CGAL_NP_TEMPLATE_PARAMETERS>
 Geodesic_features compute_geodesic_features(const Solver& solver,
                                             const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
+  return compute_geodesic_features(
+    solver, Geodesic_feature_settings<typename Solver::vertex_descriptor>::from_named_parameters(np));
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+///
+/// \brief computes farthest-point samples, the AGD, its feature points and its minimum as the
+/// overload taking named parameters, with the settings `settings`.
+/// \tparam Solver an instance of `Geodesic_distance_solver`
+/// \param solver the distance solver of the mesh
+/// \param settings the settings
+/// \returns the samples, the AGD and the feature points
+template <class Solver>
+Geodesic_features
+compute_geodesic_features(const Solver& solver,
+                          const Geodesic_feature_settings<typename Solver::vertex_descriptor>& settings)
+{
   Geodesic_features result;
-  result.samples = compute_farthest_point_samples(solver, np);
+  result.samples = compute_farthest_point_samples(solver, settings);
   result.agd = compute_average_geodesic_distance(result.samples);
-  result.features = compute_agd_feature_points(solver, result.agd, np);
+  result.features = compute_agd_feature_points(solver, result.agd, settings);
   result.minimum = agd_minimum(result.agd);
   return result;
 }

@@ -43,7 +43,7 @@
 namespace CGAL {
 namespace Symmetry_axis_correspondence {
 
-// ---- Work mesh and genus-zero wrap (`Work_mesh`, `wrap_genus_zero()`)
+// Work mesh and genus-zero wrap (`Work_mesh`, `wrap_genus_zero()`)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Number of vertices the work mesh is remeshed to (default 10,000, the paper's M).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
@@ -77,7 +77,7 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(wrap_method)
 /// Voxels along the longest side of the bounding box in the shrink-wrap (default 96).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(wrap_resolution)
-// ---- Geodesics and features (`Geodesic_features`, `Conformal_surface`)
+// Geodesics and features (`Geodesic_features`, `Conformal_surface`)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Number of farthest-point samples (default 256).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
@@ -95,7 +95,7 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_number_of_features)
 /// a feature point (default 0.1).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(feature_radius)
-// ---- Symmetry axes (`extract_symmetry_axes()`)
+// Symmetry axes (`extract_symmetry_axes()`)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Acceptance threshold of a symmetry plane: the largest mean distance between reflected
 /// surface samples and the surface, over sqrt(area) (default 0.012).
@@ -131,7 +131,7 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_number_of_symmetry_map
 /// symmetry map (default 5).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_symmetry_eigenvectors)
-// ---- Axis alignment (`Axis_descriptors`, `align_symmetry_axes()`)
+// Axis alignment (`Axis_descriptors`, `align_symmetry_axes()`)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Number of uniformly spaced samples an axis curve is resampled to (default 200, the paper's N).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
@@ -163,7 +163,7 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(axis_quality_exponent)
 /// alignment).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(cyclic_alignment)
-// ---- Dense maps: covering set, blend, extremity refit, refinement (every method)
+// Dense maps: covering set, blend, extremity refit, refinement (every method)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Largest number of conformal maps blended into a dense map (default 25).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
@@ -207,11 +207,9 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(refinement_radius)
 /// normalised geodesic distances (times the map's local scale, `refinement_scale_radius`) to the
 /// source's at 1 (default `std::numeric_limits<double>::infinity()`: s = 1): at each target
 /// vertex the distances are scaled further by the factor s minimising
-/// \f$ \sum_k w_k (x_k - s\,d_k)^2 + \lambda (s - 1)^2 \sum_k w_k x_k^2 \f$. Without the local
-/// scale (`refinement_scale_radius(0)`), 0.3 took the benchmark's lion to cat from 0.683 to 0.725
-/// of the points within 0.05 sqrt(area), and cost poses of one body up to 0.03
-/// (`benchmark/README.md`); the local scale, fitted once on the blend, does better on lion to
-/// cat and loses less on the poses.
+/// \f$ \sum_k w_k (x_k - s\,d_k)^2 + \lambda (s - 1)^2 \sum_k w_k x_k^2 \f$. A finite value lets
+/// the scale vary further at each candidate point, for shapes of different proportions; the
+/// averaged local scale (`refinement_scale_radius`) usually serves them better.
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(refinement_scale_stiffness)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
@@ -221,22 +219,20 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(refinement_scale_stiffness)
 /// distances to the landmarks is fitted at each vertex of the blend and its logarithm averaged
 /// with Gaussian weights of this radius; the refinement then matches the source's distances with
 /// the target's times that factor. A blend that is shifted keeps a factor near 1, and shapes of
-/// different proportions get theirs: the benchmark's lion to cat from 0.6825 to 0.735 of the
-/// points within 0.05 sqrt(area); on the other benchmark pairs it gains up to 0.08 (SHREC'07 3
-/// to 12) and loses at most one ground-truth point on a pair (`benchmark/README.md`).
+/// different proportions (a lion and a cat) get theirs.
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(refinement_scale_radius)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Geodesic radius, as a fraction of sqrt(source area), of the disk around each feature point
 /// of the source that is refitted rigidly before the refinement (default 0.08; 0 refits none).
-/// Near the tip of a limb a blend of conformal maps may turn the tip about the limb (the hands
-/// of SCAPE's mesh000 -> mesh001 by about 110 degrees), which the refinement by landmarks does
+/// Near the tip of a limb a blend of conformal maps may turn the tip about the limb (a hand about
+/// its forearm), which the refinement by landmarks does
 /// not undo: each disk is fitted onto the target's surface by ICP from 8 turns about the limb,
 /// and the best fit replaces the blend in the disk when its mean distance to the surface is
 /// below 3/4 of that of the fit started from the blend.
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(extremity_refit_radius)
-// ---- Blended Intrinsic Maps (`blended_intrinsic_map()`)
+// Blended Intrinsic Maps (`blended_intrinsic_map()`)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Largest number of candidate triplet maps evaluated by `blended_intrinsic_map()` (default 1000).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
@@ -248,7 +244,7 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_number_of_candidate_ma
 /// candidates (a value no larger than `maximum_number_of_candidate_maps` screens none).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_screened_candidate_maps)
-// ---- Extrapolation (`extrapolate_correspondences()`)
+// Extrapolation (`extrapolate_correspondences()`)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Smallest persistence, as a fraction of sqrt(area), of a maximum of the geodesic distance
 /// from the axis for it to be a feature point of the extrapolation (default 0.05).
@@ -296,7 +292,7 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(triplet_axis_spacing)
 /// computed).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(given_feature_pairs)
-// ---- The whole method (`find_surface_correspondence()`)
+// The whole method (`find_surface_correspondence()`)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Whether `find_surface_correspondence()` also computes the Blended Intrinsic Maps of the pair
 /// and keeps the more confident of the two maps (default `true`).

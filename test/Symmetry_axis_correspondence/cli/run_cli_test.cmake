@@ -63,6 +63,12 @@ expect(2 "has 3 lines, the mesh 6 vertices" eval-symmetry "${WORK_DIR}/octa.off"
 expect(1 "unknown command" frobnicate)
 expect(1 "usage" info)
 expect(0 "commands:" --help)
+# --threads N on every subcommand: N >= 1 threads at most
+expect(0 "every command takes --threads N" --help)
+expect(0 "work mesh: 6 vertices" info "${WORK_DIR}/octa.off" --vertices 6 --threads 1)
+expect(1 "--threads must be at least 1" info "${WORK_DIR}/octa.off" --threads 0)
+expect(1 "--threads expects an integer, got 'many'" render "${WORK_DIR}/octa.off" "${WORK_DIR}/o.png" --threads many)
+expect(1 "option --threads needs a value" eval "${WORK_DIR}/octa.off" "${WORK_DIR}/octa.off" "${WORK_DIR}/octa.off" --threads)
 # symaxis eval: the identity map on the octahedron, then each kind of bad input
 file(WRITE "${WORK_DIR}/octa_id.map" "0\n1\n2\n3\n4\n5\n")
 expect(0 "ground truth: identity, 6 pairs.*mean 0 " eval "${WORK_DIR}/octa.off" "${WORK_DIR}/octa.off" "${WORK_DIR}/octa_id.map" --geodesics dijkstra --out "${WORK_DIR}/octa_eval")
@@ -142,7 +148,7 @@ expect(1 "--quality-exponent expects a number >= 0, not '-1'" align "${WORK_DIR}
        --quality-exponent -1)
 expect(2 "no such file" align "${WORK_DIR}/octa.off" "${WORK_DIR}/missing.off")
 
-# --- symaxis render and --png (issue 9) --------------------------------------------------------
+# --- symaxis render and --png -----------------------------------------------------------------
 expect(1 "usage: symaxis render" render "${WORK_DIR}/octa.off")
 expect(1 "--size expects WIDTHxHEIGHT" render "${WORK_DIR}/octa.off" "${WORK_DIR}/o.png" --size 300)
 expect(1 "--view expects" render "${WORK_DIR}/octa.off" "${WORK_DIR}/o.png" --view +W)
@@ -211,6 +217,37 @@ file(WRITE "${WORK_DIR}/octa_range.pairs" "0 0\n1 1\n2 6\n")
 expect(2 "octa_range.pairs: line 3: vertex of B 6 is outside \\[0, 6\\)" map "${WORK_DIR}/octa.off" "${WORK_DIR}/octa.off" --feature-pairs "${WORK_DIR}/octa_range.pairs")
 expect(2 "error" map "${WORK_DIR}/nan.off" "${WORK_DIR}/octa.off")
 expect(2 "shrink-wrap" map "${WORK_DIR}/open.off" "${WORK_DIR}/octa.off" --wrap never)
+# a closed surface pinched at a point (two octahedra sharing a vertex, which the reader splits
+# into two mesh vertices), mapped from a finer copy of itself: map.txt names file vertices only,
+# the split copy's rows its original's id (test symaxis_map_files checks every map.txt written
+# here); the map does not depend on the number of threads
+include("${CMAKE_CURRENT_LIST_DIR}/pinched_meshes.cmake")
+write_pinched_meshes("${WORK_DIR}/pinched.off" "${WORK_DIR}/pinched_fine.off")
+expect(0 "method symaxis" map "${WORK_DIR}/pinched_fine.off" "${WORK_DIR}/pinched.off" --vertices 1000
+       --out "${WORK_DIR}/pinched_map" --quiet)
+expect(0 "method symaxis" map "${WORK_DIR}/pinched_fine.off" "${WORK_DIR}/pinched.off" --vertices 1000
+       --out "${WORK_DIR}/pinched_map_one_thread" --quiet --threads 1)
+file(STRINGS "${WORK_DIR}/pinched_map/map.txt" rows)
+list(LENGTH rows n)
+if(NOT n EQUAL 131)
+  message(FATAL_ERROR "map.txt of the pinched surface has ${n} lines for 131 source vertices")
+endif()
+foreach(row IN LISTS rows)
+  if(NOT row MATCHES "^([0-9]|10) ")
+    message(FATAL_ERROR "map.txt of the pinched surface names no vertex of its 11: '${row}'")
+  endif()
+endforeach()
+foreach(f map.txt summary.json)
+  file(READ "${WORK_DIR}/pinched_map/${f}" many)
+  file(READ "${WORK_DIR}/pinched_map_one_thread/${f}" one)
+  if(f STREQUAL "summary.json")
+    string(JSON many REMOVE "${many}" timings_s)
+    string(JSON one REMOVE "${one}" timings_s)
+  endif()
+  if(NOT many STREQUAL one)
+    message(FATAL_ERROR "the pinched surface's ${f} differs with --threads 1")
+  endif()
+endforeach()
 # a real run on CGAL's camel (libcgal-demo), mapped to itself
 set(CGAL_DATA "/usr/share/doc/libcgal-dev/data.tar.gz")
 if(EXISTS "${CGAL_DATA}")
@@ -301,7 +338,7 @@ if(EXISTS "${CGAL_DATA}")
   endif()
 endif()
 
-# --- symaxis wrap and --wrap (issue 8) ---------------------------------------------------------
+# --- symaxis wrap and --wrap ------------------------------------------------------------------
 # a soup of two overlapping boxes, mirror-symmetric about x = 0: two components
 file(WRITE "${WORK_DIR}/boxes.off" "OFF\n16 12 0\n-1 -0.3 -0.3\n1 -0.3 -0.3\n-1 0.3 -0.3\n1 0.3 -0.3\n-1 -0.3 0.3\n1 -0.3 0.3\n-1 0.3 0.3\n1 0.3 0.3\n-0.3 -0.3 -1\n0.3 -0.3 -1\n-0.3 0.3 -1\n0.3 0.3 -1\n-0.3 -0.3 0\n0.3 -0.3 0\n-0.3 0.3 0\n0.3 0.3 0\n4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n4 8 10 11 9\n4 12 13 15 14\n4 8 9 13 12\n4 10 14 15 11\n4 8 12 14 10\n4 9 11 15 13\n")
 expect(0 "V-E\\+F = 2, genus 0" wrap "${WORK_DIR}/boxes.off" "${WORK_DIR}/boxes_wrap.ply" --vertices 1500 --resolution 48)

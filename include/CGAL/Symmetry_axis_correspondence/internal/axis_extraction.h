@@ -9,10 +9,15 @@
 // watershed that floods from high to low f, so that the halves meet along the valley of f. The
 // half of a, made a topological disc (its largest face component, with the holes of its
 // complement filled and its pinch vertices resolved), is bounded by one closed simple loop of
-// mesh edges: the axis.
+// mesh edges: the axis, with a smooth polyline through it pulled back onto the surface.
 
 #include <CGAL/Symmetry_axis_correspondence/Mesh_classification.h>
+#include <CGAL/Symmetry_axis_correspondence/Symmetry_axis.h>
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Kernel_traits.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
@@ -292,6 +297,99 @@ private:
   typename CGAL::GetInitializedVertexIndexMap<TriangleMesh>::const_type m_vid;
   typename CGAL::GetInitializedFaceIndexMap<TriangleMesh>::const_type m_fid;
 };
+
+// The AABB tree of a mesh's faces, ready for parallel closest-point queries.
+template <class TriangleMesh, class VPM>
+using Face_tree = CGAL::AABB_tree<CGAL::AABB_traits<
+  typename CGAL::Kernel_traits<typename boost::property_traits<VPM>::value_type>::Kernel,
+  CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VPM>>>;
+
+template <class TriangleMesh, class VPM>
+void build_face_tree(const TriangleMesh& tm, VPM vpm, Face_tree<TriangleMesh, VPM>& tree)
+{
+  tree.insert(faces(tm).first, faces(tm).second, tm, vpm);
+  tree.build();
+  tree.accelerate_distance_queries(); // built now: queries are then const and thread-safe
+}
+
+// Smooth closed polyline through the loop, pulled back onto the surface.
+template <class Point, class Tree>
+std::vector<Point> smooth_closed_polyline(const std::vector<Point>& loop, const Tree& tree,
+                                          int iterations)
+{
+  std::vector<Point> p = loop;
+  const std::size_t n = p.size();
+  if (n < 3)
+    return p;
+  for (int it = 0; it < iterations; ++it) {
+    std::vector<Point> q(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point& a = p[(i + n - 1) % n];
+      const Point& b = p[i];
+      const Point& c = p[(i + 1) % n];
+      q[i] = Point((a.x() + 2 * b.x() + c.x()) / 4, (a.y() + 2 * b.y() + c.y()) / 4,
+                   (a.z() + 2 * b.z() + c.z()) / 4);
+    }
+    p.swap(q);
+  }
+  for (Point& x : p)
+    x = tree.closest_point(x);
+  return p;
+}
+
+template <class Point>
+double closed_length(const std::vector<Point>& p)
+{
+  double l = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    l += std::sqrt(CGAL::to_double(CGAL::squared_distance(p[i], p[(i + 1) % p.size()])));
+  return l;
+}
+
+// Axis of the self-map `axis.work_map` (work-vertex indices), f = `axis.image_distance`.
+// Without `g`, the halves are the watershed of f from a far vertex a and r(a) (extrinsic maps:
+// exact up to the plane fit, and projected onto the plane afterwards). With `g`, the lowest
+// antisymmetric eigenfunction of the map (intrinsic maps, which are noisy), they are its signs and
+// the loop's points are placed at its zero crossings. Returns false when there is no loop.
+template <class TriangleMesh, class Point, class Tree>
+bool extract_axis_curve(const TriangleMesh& tm, const std::vector<Point>& positions,
+                        const Tree& tree, Symmetry_axis<Point>& axis,
+                        std::vector<double> g = std::vector<double>())
+{
+  const std::vector<double>& f = axis.image_distance;
+  double fmax = 0;
+  for (double x : f)
+    fmax = (std::max)(fmax, x);
+  // the seed: a vertex of largest f, compared at 1e-9 of the maximum so that rounding noise
+  // does not move it (ties: the smallest index)
+  std::size_t a = 0;
+  for (std::size_t v = 1; v < f.size(); ++v)
+    if (std::round(f[v] / fmax * 1e9) > std::round(f[a] / fmax * 1e9))
+      a = v;
+  const std::size_t b = axis.work_map[a];
+  if (a == b)
+    return false;
+  Axis_loop_extractor<TriangleMesh> extractor(tm);
+  std::vector<int> side;
+  if (!g.empty()) {
+    if (g[a] < 0)
+      for (double& x : g)
+        x = -x;
+    side.resize(g.size());
+    for (std::size_t v = 0; v < g.size(); ++v)
+      side[v] = g[v] > 0 ? 0 : 1;
+  } else {
+    side = extractor.watershed(f, a, b);
+  }
+  axis.loop = extractor.boundary_loop(side);
+  if (axis.loop.size() < 3)
+    return false;
+  const std::vector<Point> raw = g.empty() ? extractor.loop_points(axis.loop, positions)
+                                           : extractor.zero_crossings(axis.loop, g, positions);
+  axis.polyline = smooth_closed_polyline(raw, tree, 3);
+  axis.length = closed_length(axis.polyline);
+  return true;
+}
 
 } // namespace internal
 } // namespace Symmetry_axis_correspondence

@@ -266,8 +266,8 @@ public:
     }
   }
 
-  // The field from the vertex set `sources` through Eigen's own SimplicialLDLT::solve(), the
-  // former code path, kept as the reference the blocked solves are tested against.
+  // The field from the vertex set `sources` through Eigen's own SimplicialLDLT::solve(): the
+  // one-field reference the blocked solves are tested against.
   void solve_reference(const std::vector<std::size_t>& sources, double* out) const
   {
     const Eigen::Index n = static_cast<Eigen::Index>(m_n);
@@ -415,7 +415,7 @@ private:
 
   // K fields at once, column k from the vertex set sources[k], into out[k]: heat solve, the
   // normalised gradient's divergence face by face, Poisson solve, with the operations of the
-  // former one-field code (Eigen's solve, then the same face loop) column by column.
+  // one-field reference (Eigen's solve, then the same face loop) column by column.
   template <int K>
   void solve_block(const std::vector<std::size_t>* sources, double* const* out) const
   {
@@ -453,8 +453,8 @@ private:
       value_at_sources(m_n, sources[k], [&](std::size_t i) { return div[std::size_t(pos[i]) * K + k]; }, out[k]);
   }
 
-  // The divergence of one face's normalised heat gradient added to its corners (the former
-  // one-field loop body; the SSE2 face_pair() does the same operations on two columns).
+  // The divergence of one face's normalised heat gradient added to its corners (the one-field
+  // loop body; the SSE2 face_pair() does the same operations on two columns).
   static void add_face_divergence(const Face_data& fd, double u0, double u1, double u2, double* d0, double* d1,
                                   double* d2)
   {

@@ -5,7 +5,7 @@
 #define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_INTRINSIC_SYMMETRY_H
 
 // Intrinsic reflective symmetries of a closed genus-zero work mesh (Liu, Kim, Funkhouser,
-// Kim 2012, section 4.1; DESIGN.md 3.2): orientation-reversing conformal self-maps from
+// Kim 2012, section 4.1): orientation-reversing conformal self-maps from
 // self-triplets of feature points (a -> a, b -> c, c -> b), their consistency matrix, one
 // blended candidate map per top eigenvector (weights: the eigenvector entries times the maps'
 // area-distortion confidences, at the farthest-point samples), made dense and refined by
@@ -14,13 +14,17 @@
 
 #include <CGAL/Symmetry_axis_correspondence/Conformal_map.h>
 #include <CGAL/Symmetry_axis_correspondence/Conformal_surface.h>
-#include <CGAL/Symmetry_axis_correspondence/Ground_truth.h>
 #include <CGAL/Symmetry_axis_correspondence/Symmetry_axis.h>
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
-#include <CGAL/Symmetry_axis_correspondence/internal/map_blending.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/dense_map/blend.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/dense_map/covering_set.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/antisymmetric_field.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/axis_extraction.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/nearest_vertex.h>
 
 #include <CGAL/Kernel_traits.h>
+#include <CGAL/Polyhedron_3_fwd.h>
+#include <CGAL/Polyhedron_items_with_id_3.h>
 #include <CGAL/Real_timer.h>
 
 #include <Eigen/Dense>
@@ -34,7 +38,9 @@
 #include <limits>
 #include <numeric>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -42,13 +48,15 @@ namespace CGAL {
 namespace Symmetry_axis_correspondence {
 namespace internal {
 
+// The settings of the intrinsic symmetries: the named parameters' values (`Symmetry_axes_settings`)
+// and the method's constants.
 struct Intrinsic_symmetry_settings
 {
-  std::size_t maximum_candidate_maps = 300; // self-triplet maps evaluated
+  std::size_t maximum_candidate_maps;       // self-triplet maps evaluated
   std::size_t axis_points_per_pair = 8;     // hypotheses a for each mirror pair (b, c)
-  std::size_t number_of_eigenvectors = 5;   // candidate symmetry maps
-  std::size_t maximum_blended_maps = 25;    // members of one candidate
-  double consistency_radius = 0.05;         // over sqrt(area): sigma of the consistency matrix
+  std::size_t number_of_eigenvectors;       // candidate symmetry maps
+  std::size_t maximum_blended_maps;         // members of one candidate
+  double consistency_radius;                // over sqrt(area): sigma of the consistency matrix
   double axis_tolerance = 0.1;              // |d(a,b) - d(a,c)| / sqrt(area) for a on the axis
   double agd_tolerance = 0.15;              // relative AGD difference of b and c
   double profile_tolerance = 0.05;          // distance-profile difference of b and c / sqrt(area)
@@ -64,6 +72,12 @@ struct Intrinsic_symmetry_settings
   // 50 benchmark meshes (90 candidates with 75% of the mirror pairs right), 0.02 to 0.65 on
   // 21 of their 97 wrong candidates
   double maximum_antisymmetry = 0.02;
+
+  explicit Intrinsic_symmetry_settings(const Symmetry_axes_settings& s = Symmetry_axes_settings())
+    : maximum_candidate_maps(s.maximum_number_of_symmetry_maps),
+      number_of_eigenvectors(s.number_of_symmetry_eigenvectors),
+      maximum_blended_maps(s.maximum_number_of_blended_maps), consistency_radius(s.consistency_radius)
+  {}
 };
 
 // A self-triplet hypothesis: a on the axis, b and c mirror images (work-vertex indices).
@@ -513,67 +527,82 @@ std::vector<std::size_t> input_self_map(const Work_mesh<TriangleMesh>& work, con
   return out;
 }
 
-// The evaluation of a reflective self-map against a mirror ground truth (issue 5): for every
-// row of the ground truth with a known mirror other than itself, the geodesic distance on the
-// work mesh between the image of its point and its mirror point, over sqrt(area); for every
-// row on the axis (mirror = itself), the geodesic distance from its point to the axis loop.
-struct Symmetry_evaluation
+// The intrinsic axes of the work mesh analysed by `cs` (see extract_symmetry_axes()), best first;
+// the seconds of each step go to `timings_out`.
+template <class TriangleMesh, class OutputIterator, class TimingOutputIterator>
+OutputIterator intrinsic_symmetry_axes(const Work_mesh<TriangleMesh>& work, const Conformal_surface<TriangleMesh>& cs,
+                                       OutputIterator out, const Symmetry_axes_settings& s,
+                                       TimingOutputIterator& timings_out)
 {
-  std::vector<double> pair_errors;       // one per mirror row (both rows of a pair count)
-  std::vector<double> on_axis_distances; // one per on-axis row (empty without a loop)
-  std::size_t acceptable_pairs = 0;      // errors below the pair threshold
-  bool acceptable_mesh = false;          // at least the mesh fraction of the pairs acceptable
-  double largest_on_axis_distance = 0.0;
-};
+  using Point = typename Work_mesh<TriangleMesh>::Point;
+  using VPM = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type;
+  const Intrinsic_symmetry_settings settings(s);
 
-// `gt` in vertices of work.input_mesh() (to_mesh_vertices()), `input_map` on those vertices,
-// `loop` work-mesh vertices (may be empty).
-template <class TriangleMesh>
-Symmetry_evaluation evaluate_symmetry(const Work_mesh<TriangleMesh>& work,
-                                      const Geodesic_distance_solver<TriangleMesh>& solver,
-                                      const std::vector<std::size_t>& input_map, const std::vector<std::size_t>& loop,
-                                      const Ground_truth& gt, double pair_threshold = 0.15,
-                                      double mesh_fraction = 0.75)
-{
-  const TriangleMesh& wm = work.mesh();
-  const auto vim = CGAL::get_initialized_vertex_index_map(wm);
-  auto work_vertex = [&](std::size_t i) { return work.work_vertex(i); };
-  const double scale = 1.0 / std::sqrt(solver.total_area());
-  std::vector<std::size_t> targets, images;
-  std::vector<std::size_t> on_axis;
-  for (const Ground_truth_pair& p : gt.pairs) {
-    if (p.mirror == Ground_truth_pair::no_vertex)
+  const TriangleMesh& tm = work.mesh();
+  if (&cs.mesh() != &tm)
+    throw std::invalid_argument("extract_symmetry_axes: the Conformal_surface is not that of work.mesh()");
+  VPM vpm = get(CGAL::vertex_point, tm);
+  std::vector<Point> positions;
+  for (auto v : vertices(tm))
+    positions.push_back(get(vpm, v));
+  std::vector<std::pair<std::string, double>> steps;
+  std::vector<Intrinsic_symmetry_candidate> candidates =
+    intrinsic_symmetry_candidates(cs, positions, settings, steps);
+
+  CGAL::Real_timer timer;
+  timer.start();
+  Face_tree<TriangleMesh, VPM> tree;
+  build_face_tree(tm, vpm, tree);
+  const double sqrt_area = std::sqrt(cs.area());
+  // the candidates come by decreasing mean confidence; the axes are ordered by QAxis (Eq. 1),
+  // which also weighs the length of the loop: on the 50 benchmark meshes it puts a right map
+  // first where the most confident one is wrong (SHREC'07 4 and 14) and a wrong one first on
+  // none
+  std::vector<Symmetry_axis<Point>> axes;
+  // the antisymmetric eigenfunctions of the candidates are independent: in parallel (each is
+  // sequential, so the output does not depend on the number of threads)
+  const Antisymmetric_field_solver<TriangleMesh> field_solver(cs.solver());
+  std::vector<Antisymmetric_field> fields(candidates.size());
+  tbb::parallel_for(std::size_t(0), candidates.size(),
+                    [&](std::size_t k) { fields[k] = field_solver.field(candidates[k].work_map); });
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    const Intrinsic_symmetry_candidate& c = candidates[k];
+    // a map that admits no antisymmetric function is no reflection
+    if (fields[k].antisymmetry > settings.maximum_antisymmetry)
       continue;
-    if (p.mirror == p.target) {
-      on_axis.push_back(work_vertex(p.target));
+    Symmetry_axis<Point> axis;
+    axis.kind = Symmetry_kind::intrinsic;
+    axis.work_map = c.work_map;
+    axis.image_distance = landmark_image_distance(cs, axis.work_map, settings.number_of_landmarks);
+    if (!extract_axis_curve(tm, positions, tree, axis, std::move(fields[k].values)))
       continue;
-    }
-    if (p.target >= input_map.size() || p.mirror >= input_map.size())
-      throw std::invalid_argument("evaluate_symmetry: a ground-truth vertex is outside the map");
-    targets.push_back(work_vertex(p.mirror));
-    images.push_back(work_vertex(input_map[p.target]));
+    axis.quality = axis.length / sqrt_area * (c.mean_confidence - settings.confidence_threshold) /
+                   (1.0 - settings.confidence_threshold);
+    if (axis.quality < 0.0)
+      continue;
+    axis.input_map = input_self_map(work, c.blended, axis.work_map);
+    axes.push_back(std::move(axis));
   }
-  Symmetry_evaluation out;
-  if (!targets.empty()) {
-    const std::vector<std::vector<double>> d = solver.distances_from_many_indices(targets);
-    for (std::size_t k = 0; k < targets.size(); ++k) {
-      out.pair_errors.push_back(d[k][images[k]] * scale);
-      out.acceptable_pairs += out.pair_errors.back() < pair_threshold;
-    }
-    out.acceptable_mesh = double(out.acceptable_pairs) >= mesh_fraction * double(targets.size());
-  }
-  if (!loop.empty() && !on_axis.empty()) {
-    std::vector<typename Geodesic_distance_solver<TriangleMesh>::vertex_descriptor> sources;
-    for (std::size_t v : loop)
-      sources.push_back(solver.vertex(v));
-    const std::vector<double> d = solver.distances_from_vertices(sources);
-    for (std::size_t v : on_axis) {
-      out.on_axis_distances.push_back(d[v] * scale);
-      out.largest_on_axis_distance = (std::max)(out.largest_on_axis_distance, d[v] * scale);
-    }
-  }
+  std::stable_sort(axes.begin(), axes.end(), [](const Symmetry_axis<Point>& x, const Symmetry_axis<Point>& y) {
+    return x.quality > y.quality;
+  });
+  steps.emplace_back("intrinsic axis curves", timer.time());
+  for (const auto& st : steps)
+    *timings_out++ = st;
+  for (Symmetry_axis<Point>& a : axes)
+    *out++ = std::move(a);
   return out;
 }
+
+// Whether the conformal analysis (Mid_edge_flattening, which reads edge indices) is available
+// for a mesh type: not for a Polyhedron_3 whose items carry no ids.
+template <class TriangleMesh>
+struct Supports_intrinsic_symmetry : std::true_type
+{};
+template <class Gt, class Items, template <class T, class I, class A> class HDS, class Alloc>
+struct Supports_intrinsic_symmetry<CGAL::Polyhedron_3<Gt, Items, HDS, Alloc>>
+  : std::is_same<Items, CGAL::Polyhedron_items_with_id_3>
+{};
 
 } // namespace internal
 } // namespace Symmetry_axis_correspondence

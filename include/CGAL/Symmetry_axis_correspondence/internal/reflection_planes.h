@@ -6,14 +6,16 @@
 
 // Global reflective symmetry planes of a surface: PCA candidates and extra starting planes,
 // scored by the mean distance delta between reflected surface samples and the surface, and
-// refined by reflective ICP.
+// refined by reflective ICP; the extrinsic axes are the axis curves of the accepted planes.
 
 #include <CGAL/Symmetry_axis_correspondence/Symmetry_axis.h>
+#include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/axis_extraction.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/nearest_vertex.h>
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
 #include <CGAL/Kernel_traits.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Real_timer.h>
 #include <CGAL/boost/graph/helpers.h>
 
 #include <Eigen/Dense>
@@ -23,6 +25,8 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -72,20 +76,6 @@ std::vector<Eigen::Vector3d> uniform_surface_samples(const TriangleMesh& tm, VPM
 inline Eigen::Vector3d reflect(const Eigen::Vector3d& p, const Eigen::Vector3d& n, double d)
 {
   return p - 2.0 * (n.dot(p) - d) * n;
-}
-
-// The AABB tree of a mesh's faces, ready for parallel closest-point queries.
-template <class TriangleMesh, class VPM>
-using Face_tree = CGAL::AABB_tree<CGAL::AABB_traits<
-  typename CGAL::Kernel_traits<typename boost::property_traits<VPM>::value_type>::Kernel,
-  CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VPM>>>;
-
-template <class TriangleMesh, class VPM>
-void build_face_tree(const TriangleMesh& tm, VPM vpm, Face_tree<TriangleMesh, VPM>& tree)
-{
-  tree.insert(faces(tm).first, faces(tm).second, tm, vpm);
-  tree.build();
-  tree.accelerate_distance_queries(); // built now: queries are then const and thread-safe
 }
 
 template <class TriangleMesh, class VPM>
@@ -190,11 +180,16 @@ private:
 
 struct Plane_search_settings
 {
-  double threshold = 0.012;          // accept delta below this (over sqrt(area))...
-  double relative_threshold = 2.0;   // ...and below this times the best plane's delta
-  std::size_t icp_samples = 1500;    // samples for ICP and the first scoring
-  std::size_t score_samples = 4500;  // samples for the final delta
+  double threshold;          // accept delta below this (over sqrt(area))...
+  double relative_threshold; // ...and below this times the best plane's delta
+  std::size_t icp_samples;   // samples for ICP and the first scoring
+  std::size_t score_samples; // samples for the final delta
   int icp_iterations = 20;
+
+  explicit Plane_search_settings(const Symmetry_axes_settings& s)
+    : threshold(s.symmetry_threshold), relative_threshold(s.relative_symmetry_threshold),
+      icp_samples(s.number_of_symmetry_samples), score_samples(3 * s.number_of_symmetry_samples)
+  {}
 };
 
 // Candidate planes, refined, deduplicated, sorted by delta (accepted ones first).
@@ -293,6 +288,99 @@ std::vector<Symmetry_plane> find_reflection_planes(const TriangleMesh& tm, VPM v
     p.accepted = p.delta < s.threshold &&
                  (p.delta <= s.relative_threshold * unique.front().delta || p.delta < 0.4 * s.threshold);
   return unique;
+}
+
+// The extrinsic axes of the work mesh (see extract_symmetry_axes()): every candidate plane goes
+// to `candidates_out`, the seconds of each step to `timings_out`; `count` receives the number of
+// axes written.
+template <class TriangleMesh, class OutputIterator, class PlaneOutputIterator, class TimingOutputIterator>
+OutputIterator extrinsic_symmetry_axes(const Work_mesh<TriangleMesh>& work, OutputIterator out,
+                                       const Symmetry_axes_settings& s, PlaneOutputIterator& candidates_out,
+                                       TimingOutputIterator& timings_out, std::size_t& count)
+{
+  count = 0;
+  using Point = typename Work_mesh<TriangleMesh>::Point;
+  using K = typename CGAL::Kernel_traits<Point>::Kernel;
+  using VPM = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type;
+
+  const Plane_search_settings settings(s);
+
+  CGAL::Real_timer timer;
+  timer.start();
+  auto lap = [&](const char* step) {
+    *timings_out++ = std::make_pair(std::string(step), timer.time());
+    timer.reset();
+  };
+
+  const TriangleMesh& tm = work.mesh();
+  const TriangleMesh& input = work.input_mesh();
+  VPM vpm = get(CGAL::vertex_point, tm);
+  const double area = CGAL::to_double(CGAL::Polygon_mesh_processing::area(tm));
+
+  Face_tree<TriangleMesh, VPM> tree;
+  build_face_tree(tm, vpm, tree);
+  const std::vector<Symmetry_plane> planes = find_reflection_planes(tm, vpm, tree, area, settings);
+  for (const Symmetry_plane& p : planes)
+    *candidates_out++ = p;
+  lap("planes");
+
+  std::vector<Point> positions, input_positions;
+  for (auto v : vertices(tm))
+    positions.push_back(get(vpm, v));
+  for (auto v : vertices(input))
+    input_positions.push_back(get(CGAL::vertex_point, input, v));
+  bool any = false;
+  for (const Symmetry_plane& p : planes)
+    any = any || p.accepted;
+  if (!any)
+    return out;
+  const Nearest_point_index<K> work_index(positions);
+  const Nearest_point_index<K> input_index(input_positions);
+  lap("spatial indices");
+
+  for (const Symmetry_plane& p : planes) {
+    if (!p.accepted)
+      continue;
+    const Eigen::Vector3d n(p.normal[0], p.normal[1], p.normal[2]);
+    auto reflected = [&](const Point& x) {
+      const Eigen::Vector3d r = reflect(
+        Eigen::Vector3d(CGAL::to_double(x.x()), CGAL::to_double(x.y()), CGAL::to_double(x.z())), n, p.offset);
+      return Point(r.x(), r.y(), r.z());
+    };
+    Symmetry_axis<Point> axis;
+    axis.kind = Symmetry_kind::extrinsic;
+    axis.plane = p;
+    axis.work_map.resize(positions.size());
+    axis.image_distance.resize(positions.size());
+    axis.input_map.resize(input_positions.size());
+    tbb::parallel_for(std::size_t(0), positions.size(), [&](std::size_t v) {
+      axis.work_map[v] = work_index.nearest(reflected(positions[v]));
+      axis.image_distance[v] =
+        std::sqrt(CGAL::to_double(CGAL::squared_distance(positions[v], positions[axis.work_map[v]])));
+    });
+    // on the input: the extrinsic map is defined in space, so reflect the input vertices
+    // directly (exact, rather than through the work-mesh locations)
+    tbb::parallel_for(std::size_t(0), input_positions.size(), [&](std::size_t i) {
+      axis.input_map[i] = input_index.nearest(reflected(input_positions[i]));
+    });
+    lap("symmetry map");
+    if (extract_axis_curve(tm, positions, tree, axis)) {
+      // an extrinsic axis lies where the plane cuts the surface: alternate projections onto
+      // the plane and the surface bring the smoothed polyline there
+      for (int it = 0; it < 3; ++it)
+        for (Point& x : axis.polyline) {
+          const double sd = p.signed_distance(CGAL::to_double(x.x()), CGAL::to_double(x.y()),
+                                              CGAL::to_double(x.z()));
+          x = tree.closest_point(Point(x.x() - sd * n.x(), x.y() - sd * n.y(), x.z() - sd * n.z()));
+        }
+      axis.length = closed_length(axis.polyline);
+      axis.quality = axis.length / std::sqrt(area);
+      *out++ = std::move(axis);
+      ++count;
+    }
+    lap("axis curve");
+  }
+  return out;
 }
 
 } // namespace internal

@@ -1,14 +1,17 @@
 // Copyright (c) 2026 The Symmetry_axis_correspondence authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 
-#ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_MAP_BLENDING_H
-#define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_MAP_BLENDING_H
+#ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_DENSE_MAP_COVERING_SET_H
+#define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_DENSE_MAP_COVERING_SET_H
 
-// The machinery of Blended Intrinsic Maps shared by the BIM mode, intrinsic symmetry and
-// extrapolation: candidate maps evaluated on samples, the consistency matrix and its consistent
-// sets, and the dense confidence-weighted blend.
+// Candidate conformal maps evaluated at the source's samples, and the choice of the set of maps
+// to blend (Kim, Lipman and Funkhouser 2011): seeds from the consistency matrix, covering sets
+// grown from them, the set of best coverage less isometric distortion. Shared by every method
+// (Blended Intrinsic Maps, intrinsic symmetry, the extrapolation of axis correspondences).
 
+#include <CGAL/Symmetry_axis_correspondence/Blended_map.h>
 #include <CGAL/Symmetry_axis_correspondence/Conformal_map.h>
+#include <CGAL/Symmetry_axis_correspondence/Conformal_surface.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/nearest_vertex.h>
 
 #include <CGAL/Polygon_mesh_processing/locate.h>
@@ -21,6 +24,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <numeric>
 #include <queue>
 #include <vector>
@@ -210,168 +214,96 @@ double isometric_distortion(const std::vector<std::size_t>& image_vertices, cons
   return wsum > 0.0 ? sum / wsum : 0.0;
 }
 
-// Per-vertex neighbours of a mesh, by vertex index.
+// Evaluates the candidate maps on the source samples, in parallel.
 template <class TriangleMesh>
-std::vector<std::vector<std::size_t>> vertex_neighbours(const TriangleMesh& tm)
+std::vector<Evaluated_map> evaluate_maps(const std::vector<Conformal_map<TriangleMesh>>& maps,
+                                         const Conformal_surface<TriangleMesh>& sa)
 {
-  const auto vim = CGAL::get_initialized_vertex_index_map(tm);
-  std::vector<std::vector<std::size_t>> adj(static_cast<std::size_t>(std::distance(vertices(tm).begin(), vertices(tm).end())));
-  for (auto h : halfedges(tm))
-    adj[get(vim, source(h, tm))].push_back(get(vim, target(h, tm)));
-  for (auto& a : adj) {
-    std::sort(a.begin(), a.end());
-    a.erase(std::unique(a.begin(), a.end()), a.end());
-  }
-  return adj;
+  const Geodesic_samples& samples = sa.features().samples;
+  std::vector<Evaluated_map> out(maps.size());
+  tbb::parallel_for(std::size_t(0), maps.size(), [&](std::size_t m) {
+    out[m] = evaluate_map(maps[m], samples.samples, samples.voronoi_areas);
+  });
+  return out;
 }
 
-// The dense blend of `maps` at every source vertex: the confidence of each map at each vertex
-// smoothed by `smoothing_iterations` rounds of neighbour averaging, weights normalised, weights
-// below `minimum_weight` of the largest dropped, and the image points within `mode_radius` of
-// the weighted mode averaged (on the target, not yet projected onto it). Also returns the
-// blended confidence per vertex. A vertex where no map has 1% of the largest confidence found
-// on the source takes, after its more confident neighbours, the mode of the image nearest to
-// theirs. `masks`, when given, multiplies the confidence of map m at vertex v by masks[m][v]
-// before smoothing (an empty mask leaves that map as it is).
-template <class Map>
-void blend_maps_at_vertices(const std::vector<Map>& maps, std::size_t smoothing_iterations,
-                            double minimum_weight, double mode_radius, std::vector<Point3>& blended,
-                            std::vector<double>& blended_confidence,
-                            const std::vector<std::vector<float>>* masks = nullptr)
+// indices of `values` by decreasing value, ties by index
+inline std::vector<std::size_t> decreasing_order(const std::vector<double>& values)
 {
-  const auto& source = maps.front().source().mesh();
-  const auto& target = maps.front().target().mesh();
-  const std::size_t nv = maps.front().source().number_of_vertices();
-  const std::size_t nm = maps.size();
-  std::vector<std::vector<Point3>> images(nm, std::vector<Point3>(nv));
-  std::vector<std::vector<double>> conf(nm, std::vector<double>(nv));
-  tbb::parallel_for(std::size_t(0), nm * nv, [&](std::size_t k) {
-    const std::size_t m = k / nv, v = k % nv;
-    const auto loc = maps[m].image_and_confidence(v, conf[m][v]);
-    if (masks && !(*masks)[m].empty())
-      conf[m][v] *= (*masks)[m][v];
-    images[m][v] = point_of(loc, target);
-  });
-  const std::vector<std::vector<std::size_t>> adj = vertex_neighbours(source);
-  tbb::parallel_for(std::size_t(0), nm, [&](std::size_t m) {
-    std::vector<double> next(nv);
-    for (std::size_t it = 0; it < smoothing_iterations; ++it) {
-      for (std::size_t v = 0; v < nv; ++v) {
-        double s = conf[m][v];
-        for (std::size_t u : adj[v])
-          s += conf[m][u];
-        next[v] = s / static_cast<double>(adj[v].size() + 1);
-      }
-      conf[m].swap(next);
-    }
-  });
-  blended.assign(nv, Point3{{0.0, 0.0, 0.0}});
-  blended_confidence.assign(nv, 0.0);
-  const double r2 = mode_radius * mode_radius;
-  std::vector<double> top(nv, 0.0);
-  for (std::size_t m = 0; m < nm; ++m)
-    for (std::size_t v = 0; v < nv; ++v)
-      top[v] = (std::max)(top[v], conf[m][v]);
-  // averages the images within mode_radius of map `anchor`'s, by confidence
-  auto blend_around = [&](std::size_t v, std::size_t anchor) {
-    double wsum = 0.0, csum = 0.0;
-    Point3 p{{0.0, 0.0, 0.0}};
-    for (std::size_t m = 0; m < nm; ++m) {
-      const double w = conf[m][v];
-      if (!(w > 0.0) || w < minimum_weight * top[v] || squared_distance3(images[m][v], images[anchor][v]) > r2)
-        continue;
-      for (int d = 0; d < 3; ++d)
-        p[d] += w * images[m][v][d];
-      wsum += w;
-      csum += w * w;
-    }
-    if (wsum > 0.0) {
-      for (int d = 0; d < 3; ++d)
-        p[d] /= wsum;
-      blended_confidence[v] = csum / wsum;
-    } else {
-      p = images[anchor][v]; // no map is confident here
-    }
-    blended[v] = p;
-  };
-  // Where some map is confident, the image is the weighted mode of the images. Where none is
-  // (a thin protrusion that every conformal map shrinks to almost nothing: a tail's tuft), the
-  // modes are noise; such a vertex takes, after its more confident neighbours, the image
-  // nearest to theirs, so that the protrusion stays attached to where its base went.
-  double global_top = 0.0;
-  for (std::size_t v = 0; v < nv; ++v)
-    global_top = (std::max)(global_top, top[v]);
-  const double confident = 0.01 * global_top; // 0.003 to 0.1 give the same maps on the benchmark
-  std::vector<char> done(nv, 0);
-  tbb::parallel_for(std::size_t(0), nv, [&](std::size_t v) {
-    if (!(top[v] >= confident))
-      return;
-    // the weighted mode: the image with the most weight within mode_radius; maps that send the
-    // point elsewhere (another limb) must not be averaged in
-    std::size_t anchor = 0;
-    double anchor_weight = -1.0;
-    for (std::size_t m = 0; m < nm; ++m) {
-      if (!(conf[m][v] > 0.0) || conf[m][v] < minimum_weight * top[v])
-        continue;
-      double w = 0.0;
-      for (std::size_t l = 0; l < nm; ++l)
-        if (conf[l][v] >= minimum_weight * top[v] && squared_distance3(images[m][v], images[l][v]) <= r2)
-          w += conf[l][v];
-      if (w > anchor_weight) {
-        anchor_weight = w;
-        anchor = m;
-      }
-    }
-    blend_around(v, anchor);
-    done[v] = 1;
-  });
-  // the others, most confident first among those next to a blended vertex (ties by index)
-  std::priority_queue<std::pair<double, std::size_t>> queue; // (top, -index)
-  auto push_neighbours = [&](std::size_t v) {
-    for (std::size_t u : adj[v])
-      if (!done[u])
-        queue.emplace(top[u], nv - 1 - u);
-  };
-  for (std::size_t v = 0; v < nv; ++v)
-    if (done[v])
-      push_neighbours(v);
-  while (!queue.empty()) {
-    const std::size_t v = nv - 1 - queue.top().second;
-    queue.pop();
-    if (done[v])
+  std::vector<std::size_t> order(values.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return values[x] > values[y]; });
+  return order;
+}
+
+// The set of maps to blend, chosen among `evaluated` (maps from `sa`'s surface to `sb`'s): seeds
+// are the first member of the consistent set of each of the top three eigenvectors of the
+// consistency matrix of the 200 most confident maps, and the ten most confident maps; each seed
+// grows into a covering set (`grow_covering_set()`), and the set of best coverage less
+// isometric distortion wins. The sets are told apart by their coverage less the isometric
+// distortion of their blend on the samples (each sample taken by its most confident member): a
+// set with a limb on the wrong limb stretches geodesic distances, which area distortion alone
+// does not see, while distortion alone cannot tell a person from its front-back turned copy.
+template <class TriangleMesh>
+std::vector<std::size_t> best_covering_set(const std::vector<Evaluated_map>& evaluated,
+                                           const Conformal_surface<TriangleMesh>& sa,
+                                           const Conformal_surface<TriangleMesh>& sb, const Dense_map_settings& settings,
+                                           double* distortion_out)
+{
+  const std::size_t max_blended = settings.maximum_number_of_blended_maps;
+  const double radius = settings.consistency_radius;
+  std::vector<double> mean(evaluated.size());
+  for (std::size_t m = 0; m < evaluated.size(); ++m)
+    mean[m] = evaluated[m].mean_confidence;
+  std::vector<std::size_t> order = decreasing_order(mean);
+  order.resize((std::min)(order.size(), std::size_t(200)));
+  std::vector<Evaluated_map> top;
+  for (std::size_t m : order)
+    top.push_back(evaluated[m]);
+  const std::vector<double>& sample_weights = sa.features().samples.voronoi_areas;
+  const double agreement_radius = settings.agreement_radius * std::sqrt(sb.area());
+  const double max_disagreement = settings.maximum_disagreement;
+  std::vector<std::size_t> seeds;
+  for (std::size_t first : consistency_seeds(top, sample_weights, radius * std::sqrt(sb.area()), 3))
+    seeds.push_back(order[first]);
+  for (std::size_t k = 0; k < order.size() && k < 10; ++k)
+    seeds.push_back(order[k]);
+  std::vector<char> tried(evaluated.size(), 0);
+  std::vector<std::size_t> best_set;
+  double best_distortion = std::numeric_limits<double>::infinity();
+  double best_score = -std::numeric_limits<double>::infinity();
+  const std::size_t ns = sample_weights.size();
+  for (std::size_t seed : seeds) {
+    if (tried[seed])
       continue;
-    Point3 ref{{0.0, 0.0, 0.0}};
-    std::size_t n = 0;
-    for (std::size_t u : adj[v])
-      if (done[u]) {
-        for (int d = 0; d < 3; ++d)
-          ref[d] += blended[u][d];
-        ++n;
-      }
-    for (int d = 0; d < 3; ++d)
-      ref[d] /= static_cast<double>(n);
-    std::size_t anchor = 0;
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t m = 0; m < nm; ++m) {
-      const double d = squared_distance3(images[m][v], ref);
-      if (d < best) {
-        best = d;
-        anchor = m;
-      }
+    tried[seed] = 1;
+    double coverage = 0.0;
+    std::vector<std::size_t> set = grow_covering_set(evaluated, sample_weights, sb.features().samples, seed,
+                                                     agreement_radius, max_disagreement, 0.005, max_blended, &coverage);
+    std::vector<std::size_t> image_vertices(ns);
+    for (std::size_t k = 0; k < ns; ++k) {
+      std::size_t owner = set.front();
+      for (std::size_t m : set)
+        if (evaluated[m].confidence[k] > evaluated[owner].confidence[k])
+          owner = m;
+      image_vertices[k] = evaluated[owner].image_vertices[k];
     }
-    blend_around(v, anchor);
-    done[v] = 1;
-    push_neighbours(v);
+    const double distortion =
+      isometric_distortion(image_vertices, sa.features().samples, sb.features().samples, sample_weights);
+    const double score = coverage - distortion;
+    if (score > best_score) {
+      best_score = score;
+      best_distortion = distortion;
+      best_set = set;
+    }
   }
-  // a component of the source with no confident vertex (none on a connected work mesh): a blend
-  // around the first map's image rather than no image at all
-  for (std::size_t v = 0; v < nv; ++v)
-    if (!done[v])
-      blend_around(v, 0);
+  if (distortion_out)
+    *distortion_out = best_distortion;
+  return best_set;
 }
 
 } // namespace internal
 } // namespace Symmetry_axis_correspondence
 } // namespace CGAL
 
-#endif // CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_MAP_BLENDING_H
+#endif // CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_DENSE_MAP_COVERING_SET_H

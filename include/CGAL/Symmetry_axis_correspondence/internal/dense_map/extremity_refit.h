@@ -1,8 +1,8 @@
 // Copyright (c) 2026 The Symmetry_axis_correspondence authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 
-#ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_EXTREMITY_REFIT_H
-#define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_EXTREMITY_REFIT_H
+#ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_DENSE_MAP_EXTREMITY_REFIT_H
+#define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_DENSE_MAP_EXTREMITY_REFIT_H
 
 // Rigid refit of the extremities of a blended map. Near the tip of a limb the conformal factor
 // is tiny: the blend puts the tip's disk in the right place but may turn it about the limb
@@ -12,8 +12,10 @@
 // surface by ICP from several turns about the limb's direction, and the best fit replaces the
 // blend there when it fits clearly better than the fit started from the blend.
 
-#include <CGAL/Symmetry_axis_correspondence/internal/map_blending.h> // Point3
-#include <CGAL/Symmetry_axis_correspondence/internal/map_refinement.h> // Indexed_triangle_mesh
+#include <CGAL/Symmetry_axis_correspondence/Blended_map.h>
+#include <CGAL/Symmetry_axis_correspondence/Conformal_surface.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/dense_map/covering_set.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/dense_map/refine.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/nearest_vertex.h>
 
 #include <CGAL/Simple_cartesian.h>
@@ -37,7 +39,7 @@ namespace internal {
 
 struct Extremity_refit_settings
 {
-  double radius = 0.08;        // of a tip's disk, geodesic, over sqrt(source area)
+  double radius = 0;           // of a tip's disk, geodesic, over sqrt(source area): `Dense_map_settings::extremity_refit_radius`
   std::size_t turns = 8;       // ICP starts, evenly spaced turns about the limb
   std::size_t iterations = 20; // ICP iterations from each start
   double acceptance = 0.75;    // a fit replaces the blend below this ratio of residuals
@@ -229,8 +231,50 @@ refit_extremities(const std::vector<Point3>& source_points, const std::vector<st
   return out;
 }
 
+// Refits the disks around the source's feature points in the blended points (on or near the
+// target's work mesh) rigidly (`refit_extremities()`); returns the number of disks refitted.
+template <class TriangleMesh>
+std::size_t refit_blended_extremities(const Conformal_surface<TriangleMesh>& sa, const Conformal_surface<TriangleMesh>& sb,
+                                      const Indexed_triangle_mesh& target, const Dense_map_settings& dense_map,
+                                      std::vector<Point3>& blended)
+{
+  Extremity_refit_settings settings;
+  settings.radius = dense_map.extremity_refit_radius;
+  if (!(settings.radius >= 0.0))
+    throw std::invalid_argument("extremity_refit_radius must be non-negative");
+  if (settings.radius == 0.0 || sa.feature_points().empty())
+    return 0;
+  auto points_of = [](const TriangleMesh& tm) {
+    const auto vim = CGAL::get_initialized_vertex_index_map(tm);
+    std::vector<Point3> out(num_vertices(tm));
+    for (auto v : vertices(tm)) {
+      const auto& q = get(CGAL::vertex_point, tm, v);
+      out[get(vim, v)] = {{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}};
+    }
+    return out;
+  };
+  const std::vector<Point3> source_points = points_of(sa.mesh()), target_points = points_of(sb.mesh());
+  const std::vector<std::size_t>& tips = sa.feature_points();
+  std::vector<std::size_t> tip_images(tips.size());
+  for (std::size_t k = 0; k < tips.size(); ++k) { // the nearest target vertex: a few queries
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t t = 0; t < target_points.size(); ++t) {
+      const double d = squared_distance3(target_points[t], blended[tips[k]]);
+      if (d < best) {
+        best = d;
+        tip_images[k] = t;
+      }
+    }
+  }
+  const std::vector<Extremity_refit> refits =
+    refit_extremities(source_points, tips, sa.feature_distances(), std::sqrt(sa.area()), target_points, target,
+                      std::sqrt(sb.area()), tip_images, settings, blended);
+  return static_cast<std::size_t>(
+    std::count_if(refits.begin(), refits.end(), [](const Extremity_refit& r) { return r.accepted; }));
+}
+
 } // namespace internal
 } // namespace Symmetry_axis_correspondence
 } // namespace CGAL
 
-#endif // CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_EXTREMITY_REFIT_H
+#endif // CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_DENSE_MAP_EXTREMITY_REFIT_H

@@ -1,8 +1,8 @@
 // Copyright (c) 2026 The Symmetry_axis_correspondence authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 
-#ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_MAP_REFINEMENT_H
-#define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_MAP_REFINEMENT_H
+#ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_DENSE_MAP_REFINE_H
+#define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_DENSE_MAP_REFINE_H
 
 // Refinement of a dense map by geodesic landmarks. A blend of conformal maps is right at the
 // scale of limbs but a few percent of sqrt(area) off where the blended maps disagree and where
@@ -13,8 +13,17 @@
 // around the vertex reached: a limb mapped onto the wrong limb stays there, a smeared map is
 // sharpened.
 
-#include <CGAL/Symmetry_axis_correspondence/internal/map_blending.h> // vertex_neighbours()
+#include <CGAL/Symmetry_axis_correspondence/Blended_map.h>
+#include <CGAL/Symmetry_axis_correspondence/Conformal_surface.h>
+#include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/dense_map/covering_set.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/vertex_neighbours.h>
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <tbb/parallel_for.h>
@@ -342,8 +351,90 @@ refine_by_landmarks(std::size_t number_of_landmarks, const std::vector<std::vect
   return out;
 }
 
+// Refines the blended points of the source's work vertices (on or near the target's work
+// mesh) by geodesic landmarks (`refine_by_landmarks()`). The landmarks are the first
+// farthest-point samples of the source, whose distance fields the conformal analysis holds;
+// their images are those of the map being refined, so each round moves them too.
+template <class TriangleMesh>
+void refine_blended_points(const Conformal_surface<TriangleMesh>& sa, const Work_mesh<TriangleMesh>& b,
+                           const Conformal_surface<TriangleMesh>& sb, const Indexed_triangle_mesh& connectivity,
+                           const Dense_map_settings& settings, std::vector<Point3>& blended)
+{
+  using Point = typename Work_mesh<TriangleMesh>::Point;
+  using K = typename CGAL::Kernel_traits<Point>::Kernel;
+  const std::size_t iterations = settings.number_of_refinement_iterations;
+  const double radius = settings.refinement_radius;
+  const Geodesic_samples& samples = sa.features().samples;
+  const std::size_t nk = (std::min)(settings.number_of_refinement_landmarks, samples.samples.size());
+  if (iterations == 0 || nk < 3)
+    return;
+  if (!(radius > 0.0))
+    throw std::invalid_argument("refinement_radius must be positive");
+  const double stiffness = settings.refinement_scale_stiffness;
+  if (!(stiffness >= 0.0))
+    throw std::invalid_argument("refinement_scale_stiffness must be non-negative");
+  const double scale_radius = settings.refinement_scale_radius;
+  if (!(scale_radius >= 0.0))
+    throw std::invalid_argument("refinement_scale_radius must be non-negative");
+  const TriangleMesh& wb = b.mesh(); // `connectivity` is that of wb
+  const auto vim = CGAL::get_initialized_vertex_index_map(wb);
+  std::vector<Point> points(connectivity.neighbours.size());
+  for (auto v : vertices(wb))
+    points[get(vim, v)] = get(CGAL::vertex_point, wb, v);
+  // each descent starts at the corner nearest to the blended point's projection onto the
+  // target: the nearest vertex of a point averaged off the surface may be across a thin part
+  std::vector<std::size_t> images(blended.size());
+  {
+    using VPM = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type;
+    CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VPM>>> tree;
+    CGAL::Polygon_mesh_processing::build_AABB_tree(wb, tree);
+    tree.accelerate_distance_queries(); // built now: the parallel queries only read it
+    tbb::parallel_for(std::size_t(0), blended.size(), [&](std::size_t v) {
+      images[v] = get(vim, nearest_corner(CGAL::Polygon_mesh_processing::locate_with_AABB_tree(
+                                            Point(blended[v][0], blended[v][1], blended[v][2]), tree, wb),
+                                          wb));
+    });
+  }
+  const double source_scale = 1.0 / std::sqrt(sa.area()), target_scale = 1.0 / std::sqrt(sb.area());
+  std::vector<Refined_image> refined;
+  // A landmark whose image did not move in the last round keeps its field: a field depends on
+  // its source vertex only (the blocked solves are bit-identical to single ones), and after the
+  // first round most images stay (154 of 256 on SCAPE mesh000 -> mesh001, 222 in the third).
+  std::vector<std::size_t> landmark_images(nk, std::numeric_limits<std::size_t>::max());
+  std::vector<std::vector<double>> fields(nk);
+  std::vector<double> factors; // the map's local scale, fitted on the blend (empty: 1)
+  for (std::size_t it = 0; it < iterations; ++it) {
+    std::vector<std::size_t> moved, moved_images;
+    for (std::size_t k = 0; k < nk; ++k)
+      if (images[samples.samples[k]] != landmark_images[k]) {
+        landmark_images[k] = images[samples.samples[k]];
+        moved.push_back(k);
+        moved_images.push_back(landmark_images[k]);
+      }
+    std::vector<std::vector<double>> solved = sb.solver().distances_from_many_indices(moved_images);
+    for (std::size_t m = 0; m < moved.size(); ++m)
+      fields[moved[m]] = std::move(solved[m]);
+    if (it == 0 && scale_radius > 0.0)
+      factors = local_map_scales(nk, samples.distances, source_scale, fields, target_scale, radius, scale_radius,
+                                 images);
+    refined = refine_by_landmarks(nk, samples.distances, source_scale, fields, target_scale, connectivity, radius,
+                                  stiffness, images, factors);
+  }
+  for (std::size_t v = 0; v < blended.size(); ++v) {
+    Point3 p{{0.0, 0.0, 0.0}};
+    const std::array<std::size_t, 3>& f = connectivity.face_corners[refined[v].face];
+    for (int c = 0; c < 3; ++c) {
+      const Point& q = points[f[c]];
+      p[0] += refined[v].weights[c] * CGAL::to_double(q.x());
+      p[1] += refined[v].weights[c] * CGAL::to_double(q.y());
+      p[2] += refined[v].weights[c] * CGAL::to_double(q.z());
+    }
+    blended[v] = p;
+  }
+}
+
 } // namespace internal
 } // namespace Symmetry_axis_correspondence
 } // namespace CGAL
 
-#endif // CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_MAP_REFINEMENT_H
+#endif // CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_DENSE_MAP_REFINE_H
