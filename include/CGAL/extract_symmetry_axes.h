@@ -210,6 +210,8 @@ inline bool search_again_on_wrap(bool found, int genus, Wrap_mode wrap, Symmetry
 ///     \cgalParamDefault{none}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
+/// The named parameters other than the two output iterators are read into a
+/// `Symmetry_axes_settings`, whose members hold their defaults.
 /// The `Conformal_surface` of the work mesh (and its named parameters, e.g. `number_of_samples`)
 /// is built only when intrinsic symmetries are searched; the overload taking one reuses it.
 /// \returns `out` past the last axis written.

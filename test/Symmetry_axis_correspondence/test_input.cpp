@@ -2,10 +2,12 @@
 #include "test_support.h"
 
 #include <CGAL/Symmetry_axis_correspondence/Mesh_classification.h>
+#include <CGAL/Symmetry_axis_correspondence/Surface_map.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
 
 #include <CGAL/IO/polygon_soup_io.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -213,6 +215,55 @@ TEST(InputRead, PinchedVertexIsKeptAndSplit)
   EXPECT_EQ(r.number_of_merged_points, 0u);
   EXPECT_EQ(r.classification.number_of_components, 2u);
   EXPECT_TRUE(r.classification.is_manifold());
+}
+
+// A closed surface pinched at one point (a horn torus: two cones from the origin joined by a
+// tube). The reader splits the pinched point into one vertex per fan; both copies keep the file
+// id of the point they come from, the id map.txt's first column reports.
+TEST(InputRead, SplitCopiesKeepTheFileIdOfTheirPoint)
+{
+  const int k = 12;
+  const double pi = 3.14159265358979323846;
+  std::ostringstream off;
+  off << "OFF\n" << 2 * k + 1 << " " << 4 * k << " 0\n0 0 0\n";
+  for (double z : {1.0, -1.0})
+    for (int i = 0; i < k; ++i)
+      off << std::cos(2 * pi * i / k) << " " << std::sin(2 * pi * i / k) << " " << z << "\n";
+  for (int i = 0; i < k; ++i) {
+    const int a0 = 1 + i, a1 = 1 + (i + 1) % k, b0 = 1 + k + i, b1 = 1 + k + (i + 1) % k;
+    off << "3 0 " << a0 << " " << a1 << "\n3 " << a1 << " " << a0 << " " << b0 << "\n3 " << a1 << " " << b0
+        << " " << b1 << "\n3 0 " << b1 << " " << b0 << "\n";
+  }
+  Mesh m;
+  const SAC::Input_report r = SAC::read_input(write_file("horn_torus.off", off.str()), m);
+  EXPECT_FALSE(r.classification.is_manifold());
+  EXPECT_EQ(r.number_of_points_duplicated, 1u);
+  ASSERT_EQ(num_vertices(m), std::size_t(2 * k + 2));
+  EXPECT_TRUE(r.is_closed_genus_zero_manifold());
+  // every mesh vertex has the file id of the point at its position; both copies of the pinched
+  // point have id 0
+  ASSERT_EQ(r.mesh_vertex_to_input_vertex.size(), num_vertices(m));
+  std::size_t at_origin = 0;
+  for (auto v : m.vertices()) {
+    const std::size_t id = r.mesh_vertex_to_input_vertex[v.idx()];
+    ASSERT_LT(id, r.input_points.size());
+    EXPECT_EQ(m.point(v).x(), r.input_points[id][0]);
+    EXPECT_EQ(m.point(v).y(), r.input_points[id][1]);
+    EXPECT_EQ(m.point(v).z(), r.input_points[id][2]);
+    if (m.point(v) == Point(0, 0, 0)) {
+      EXPECT_EQ(id, 0u);
+      ++at_origin;
+    }
+  }
+  EXPECT_EQ(at_origin, 2u);
+  // the map of the surface onto itself at its vertices: each image's vertex (the corner of
+  // largest weight) is the vertex itself, so its reported id is that of its file point
+  std::vector<SAC::Surface_map<Mesh>::Face_location> images;
+  for (auto v : m.vertices())
+    images.push_back(CGAL::Polygon_mesh_processing::locate_vertex<double>(v, m));
+  const SAC::Surface_map<Mesh> identity(m, m, images);
+  for (auto v : m.vertices())
+    EXPECT_EQ(identity.nearest_target_vertex(v.idx()), v.idx());
 }
 
 TEST(InputRead, PolygonsAreTriangulatedAndDegenerateFacesDropped)

@@ -30,7 +30,7 @@ inline const char* eval_usage()
 {
   return "usage: symaxis eval SOURCE TARGET MAP [--gt-identity | --gt-rows F1 F2 | --gt-map FILE |\n"
          "       --gt-pid F1 F2] [--sym-info FILE | --sym-map FILE] [--pairs all|400|400-truncated]\n"
-         "       [--geodesics heat|dijkstra] [--out DIR]";
+         "       [--geodesics heat|dijkstra] [--out DIR] [--threads N]";
 }
 
 // The map file's ids are those of the files (BIM writes file ids); read_input() may have

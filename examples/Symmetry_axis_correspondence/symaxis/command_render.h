@@ -21,7 +21,7 @@ inline int run_render(const std::vector<std::string>& argv)
   const Arguments args(argv, {}, {"size", "view", "up"});
   if (args.positional().size() != 2)
     throw Usage_error("usage: symaxis render IN OUT.png [--size WIDTHxHEIGHT] [--view +X|-X|+Y|-Y|+Z|-Z] "
-                      "[--up +X|-X|+Y|-Y|+Z|-Z]");
+                      "[--up +X|-X|+Y|-Y|+Z|-Z] [--threads N]");
   const std::string in_file = args.positional()[0], png_file = args.positional()[1];
   const Render_options options = render_options(args);
   std::string ext = std::filesystem::path(in_file).extension().string();

@@ -6,7 +6,7 @@
 
 #include <CGAL/Symmetry_axis_correspondence/Input_error.h>
 #include <CGAL/Symmetry_axis_correspondence/Mesh_classification.h>
-#include <CGAL/Symmetry_axis_correspondence/internal/inner_vertex_interpolation.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/genus_zero_wrap/inner_vertex_interpolation.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/nearest_vertex.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/remesh_to_vertex_count.h>
 #include <CGAL/Symmetry_axis_correspondence/parameters.h>

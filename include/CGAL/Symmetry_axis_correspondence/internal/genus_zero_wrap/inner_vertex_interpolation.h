@@ -1,11 +1,12 @@
 // Copyright (c) 2026 The Symmetry_axis_correspondence authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 
-#ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_INNER_VERTEX_INTERPOLATION_H
-#define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_INNER_VERTEX_INTERPOLATION_H
+#ifndef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_GENUS_ZERO_WRAP_INNER_VERTEX_INTERPOLATION_H
+#define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_GENUS_ZERO_WRAP_INNER_VERTEX_INTERPOLATION_H
 
-// Part of Work_mesh::carry_to_input(): the values at the input vertices whose location on a
-// wrap is ambiguous (inner faces of a soup), interpolated from their unambiguous neighbours.
+// Part of the way back from a wrap to the input (`Work_mesh::carry_to_input()`): the values at
+// the input vertices whose location on the wrap is ambiguous (inner faces of a soup),
+// interpolated from their unambiguous neighbours (`interpolate_inner_values()`).
 
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
@@ -110,4 +111,4 @@ void interpolate_inner_values(const std::vector<Point>& positions,
 } // namespace Symmetry_axis_correspondence
 } // namespace CGAL
 
-#endif // CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_INNER_VERTEX_INTERPOLATION_H
+#endif // CGAL_SYMMETRY_AXIS_CORRESPONDENCE_INTERNAL_GENUS_ZERO_WRAP_INNER_VERTEX_INTERPOLATION_H
