@@ -76,6 +76,37 @@ TEST(WorkMesh, RemeshedToTarget)
   EXPECT_NEAR(double(num_vertices(c.mesh())) / 200.0, 1.0, 0.15);
 }
 
+// The one rule between the work mesh and the input: a vertex goes to the corner of largest
+// barycentric weight of its location on the other mesh (both ways, remeshed or not).
+TEST(WorkMesh, VerticesGoToTheCornerOfLargestWeight)
+{
+  const Mesh sphere = icosphere(3); // 642 vertices
+  auto corner_of_largest_weight = [](const SAC::Work_mesh<Mesh>::Face_location& loc, const Mesh& m) {
+    const int k = int(std::max_element(loc.second.begin(), loc.second.end()) - loc.second.begin());
+    auto h = m.halfedge(loc.first);
+    for (int j = 0; j < k; ++j)
+      h = m.next(h);
+    return std::size_t(m.source(h).idx());
+  };
+  for (std::size_t n : {std::size_t(600), std::size_t(3000)}) {
+    const SAC::Work_mesh<Mesh> w(sphere, SAC::parameters::number_of_work_vertices(n));
+    EXPECT_EQ(w.is_remeshed(), n == 3000);
+    std::size_t off_corner = 0;
+    for (auto v : vertices(w.mesh())) {
+      const auto& loc = w.work_vertex_location(v.idx());
+      EXPECT_EQ(w.input_vertex(v.idx()), corner_of_largest_weight(loc, sphere));
+      off_corner += *std::max_element(loc.second.begin(), loc.second.end()) < 1.0 - 1e-9;
+    }
+    for (auto v : vertices(sphere)) {
+      EXPECT_EQ(w.work_vertex(v.idx()), corner_of_largest_weight(w.input_vertex_location(v.idx()), w.mesh()));
+      if (!w.is_remeshed()) // an untouched copy: the rule is the identity both ways
+        EXPECT_EQ(w.input_vertex(w.work_vertex(v.idx())), std::size_t(v.idx()));
+    }
+    if (w.is_remeshed()) // most remeshed vertices lie inside input faces: the rule decides
+      EXPECT_GT(off_corner, num_vertices(w.mesh()) / 2);
+  }
+}
+
 TEST(WorkMesh, SettingsAreReadOnceFromTheNamedParameters)
 {
   const SAC::Work_mesh_settings d = SAC::Work_mesh_settings::from_named_parameters(CGAL::parameters::default_values());

@@ -27,7 +27,7 @@ inline int run_axes(const std::vector<std::string>& argv)
   const Arguments args(argv, {"png"}, {"out", "vertices", "threshold", "wrap", "kind", "size", "view", "up"});
   if (args.positional().size() != 1)
     throw Usage_error("usage: symaxis axes MESH [--out DIR] [--vertices N] [--threshold T] "
-                      "[--kind auto|extrinsic|intrinsic] [--png [--size WxH]]");
+                      "[--kind auto|extrinsic|intrinsic] [--threads N] [--png [--size WxH]]");
   Pictures pictures(args); // checks --size, --view and --up before the long steps
   const std::string kind_name = args.get("kind", "auto");
   SAC::Symmetry_kind_selection kind = SAC::Symmetry_kind_selection::automatic;
@@ -38,17 +38,9 @@ inline int run_axes(const std::vector<std::string>& argv)
   else if (kind_name != "auto")
     throw Usage_error("--kind expects auto, extrinsic or intrinsic, got '" + kind_name + "'");
   const std::string file = args.positional()[0];
-  const long target = args.get_integer("vertices", 10000);
-  if (target < 4)
-    throw Usage_error("--vertices must be at least 4");
-  double threshold = SAC::Symmetry_axes_settings().symmetry_threshold;
-  if (args.has("threshold")) {
-    threshold = std::atof(args.get("threshold", "").c_str());
-    if (!(threshold > 0))
-      throw Usage_error("--threshold expects a positive number");
-  }
-  const std::filesystem::path out_dir =
-    args.get("out", std::filesystem::path(file).stem().string());
+  const std::size_t target = work_vertex_count(args);
+  const double threshold = positive_option(args, "threshold", SAC::Symmetry_axes_settings().symmetry_threshold);
+  const std::filesystem::path out_dir = output_directory(args, std::filesystem::path(file).stem().string());
 
   std::vector<std::pair<std::string, double>> timings;
   CGAL::Real_timer timer;

@@ -27,7 +27,7 @@ inline int run_eval_symmetry(const std::vector<std::string>& argv)
 {
   namespace SAC = CGAL::Symmetry_axis_correspondence;
   const char* usage = "usage: symaxis eval-symmetry MESH SYM_INFO PID_OR_VTS [--map FILE] "
-                      "[--kind auto|extrinsic|intrinsic] [--vertices N]";
+                      "[--kind auto|extrinsic|intrinsic] [--vertices N] [--threads N]";
   const Arguments args(argv, {}, {"map", "kind", "vertices"});
   if (args.positional().size() != 3)
     throw Usage_error(usage);
@@ -42,9 +42,7 @@ inline int run_eval_symmetry(const std::vector<std::string>& argv)
     throw Usage_error("--kind expects auto, extrinsic or intrinsic, got '" + kind_name + "'");
   if (args.has("map") && args.has("kind"))
     throw Usage_error("give --map (evaluate a map file) or --kind (compute the axes), not both");
-  const long target = args.get_integer("vertices", 10000);
-  if (target < 4)
-    throw Usage_error("--vertices must be at least 4");
+  const std::size_t target = work_vertex_count(args);
 
   CGAL::Real_timer timer;
   timer.start();

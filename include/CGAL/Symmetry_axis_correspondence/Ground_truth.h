@@ -94,10 +94,6 @@ inline std::size_t ground_truth_index(double value, std::size_t bound, const std
 
 namespace internal {
 
-// the two functions above, also named through internal::
-using Symmetry_axis_correspondence::ground_truth_fail;
-using Symmetry_axis_correspondence::ground_truth_index;
-
 // The numbers of each non-blank line of `file`, with its line number.
 struct Numbered_row
 {

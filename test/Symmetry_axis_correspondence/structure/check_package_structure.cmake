@@ -46,7 +46,6 @@ set(layer_table
   "2  Symmetry_axis_correspondence/internal/input_diagnosis.h"
   "3  wrap_genus_zero.h"
   "3  Symmetry_axis_correspondence/Work_mesh.h"
-  "3  Symmetry_axis_correspondence/internal/genus_zero_wrap.h"
   "3  Symmetry_axis_correspondence/internal/genus_zero_wrap/*"
   "3  Symmetry_axis_correspondence/internal/remesh_to_vertex_count.h"
   "4  surface_geodesics.h"
