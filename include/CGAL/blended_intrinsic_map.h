@@ -15,7 +15,7 @@
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/dense_map/carry_to_input.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/dense_map/covering_set.h>
-#include <CGAL/Symmetry_axis_correspondence/internal/run_both.h>
+#include <CGAL/Symmetry_axis_correspondence/run_both.h>
 #include <CGAL/Symmetry_axis_correspondence/parameters.h>
 
 #include <CGAL/Real_timer.h>
@@ -343,13 +343,13 @@ Blended_map<TriangleMesh> blended_intrinsic_map(const TriangleMesh& tm1, const T
   CGAL::Real_timer timer;
   timer.start();
   std::optional<Work_mesh<TriangleMesh>> work_a, work_b;
-  internal::run_both([&] { work_a.emplace(tm1, np); }, [&] { work_b.emplace(tm2, np); });
+  run_both([&] { work_a.emplace(tm1, np); }, [&] { work_b.emplace(tm2, np); });
   const Work_mesh<TriangleMesh>& a = *work_a;
   const Work_mesh<TriangleMesh>& b = *work_b;
   const double t_work = timer.time();
   timer.reset();
   std::optional<Conformal_surface<TriangleMesh>> surface_a, surface_b;
-  internal::run_both([&] { surface_a.emplace(a.mesh(), np); }, [&] { surface_b.emplace(b.mesh(), np); });
+  run_both([&] { surface_a.emplace(a.mesh(), np); }, [&] { surface_b.emplace(b.mesh(), np); });
   const Conformal_surface<TriangleMesh>& sa = *surface_a;
   const Conformal_surface<TriangleMesh>& sb = *surface_b;
   const double t_conformal = timer.time();

@@ -14,7 +14,7 @@
 #include <CGAL/Symmetry_axis_correspondence/Surface_correspondence.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/dense_map/carry_to_input.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/extrapolation.h>
-#include <CGAL/Symmetry_axis_correspondence/internal/run_both.h>
+#include <CGAL/Symmetry_axis_correspondence/run_both.h>
 #include <CGAL/Symmetry_axis_correspondence/parameters.h>
 #include <CGAL/align_symmetry_axes.h>
 #include <CGAL/blended_intrinsic_map.h>
@@ -182,7 +182,7 @@ Surface_correspondence<TriangleMesh> find_surface_correspondence(const TriangleM
                                                                  const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
   std::optional<Surface_analysis<TriangleMesh>> analysis_a, analysis_b;
-  internal::run_both([&] { analysis_a.emplace(tm1, np); }, [&] { analysis_b.emplace(tm2, np); });
+  run_both([&] { analysis_a.emplace(tm1, np); }, [&] { analysis_b.emplace(tm2, np); });
   const Surface_analysis<TriangleMesh>& a = *analysis_a;
   const Surface_analysis<TriangleMesh>& b = *analysis_b;
   Surface_correspondence<TriangleMesh> out = find_surface_correspondence(a, b, np);

@@ -80,7 +80,7 @@ int main(int argc, char** argv)
     t.start();
     // both analyses at once, as find_surface_correspondence(tm1, tm2) and `symaxis map` run them
     std::optional<SAC::Surface_analysis<Mesh>> analysis_0, analysis_1;
-    SAC::internal::run_both([&] { analysis_0.emplace(m0); }, [&] { analysis_1.emplace(m1); });
+    SAC::run_both([&] { analysis_0.emplace(m0); }, [&] { analysis_1.emplace(m1); });
     const SAC::Surface_analysis<Mesh>& a0 = *analysis_0;
     const SAC::Surface_analysis<Mesh>& a1 = *analysis_1;
     analysis.push_back(t.time());

@@ -304,7 +304,7 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
   const auto np = SAC::parameters::number_of_work_vertices(target, SAC::parameters::wrap_mode(wrap_mode(args)));
   progress("analysing " + file_a + " and " + file_b + ": work meshes, geodesics, flattening, symmetry axes");
   std::optional<SAC::Surface_analysis<Mesh>> analysis_a, analysis_b;
-  run_both([&] { analysis_a.emplace(mesh_a, np); }, [&] { analysis_b.emplace(mesh_b, np); });
+  SAC::run_both([&] { analysis_a.emplace(mesh_a, np); }, [&] { analysis_b.emplace(mesh_b, np); });
   const SAC::Surface_analysis<Mesh>& a = *analysis_a;
   const SAC::Surface_analysis<Mesh>& b = *analysis_b;
   for (const auto* s : {&a, &b})

@@ -8,10 +8,10 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
+#include <CGAL/Symmetry_axis_correspondence/run_both.h>
 #include <CGAL/wrap_genus_zero.h>
 
 #include <tbb/global_control.h>
-#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <cmath>
@@ -167,34 +167,6 @@ inline std::filesystem::path output_directory(const Arguments& args, const std::
   return args.get("out", fallback);
 }
 
-/// Runs two independent tasks at once (the two surfaces of a pair). When both throw, the first
-/// task's exception is the one rethrown, whichever failed first, so that the error reported
-/// does not depend on timing.
-template <class First, class Second>
-void run_both(First&& first, Second&& second)
-{
-  std::exception_ptr error_first, error_second;
-  tbb::parallel_invoke(
-    [&] {
-      try {
-        first();
-      } catch (...) {
-        error_first = std::current_exception();
-      }
-    },
-    [&] {
-      try {
-        second();
-      } catch (...) {
-        error_second = std::current_exception();
-      }
-    });
-  if (error_first)
-    std::rethrow_exception(error_first);
-  if (error_second)
-    std::rethrow_exception(error_second);
-}
-
 /// Reads two input files at once (`read_input()` on each, on two threads). A bad first file is
 /// reported before a bad second one, as when they are read one after the other.
 template <class Mesh>
@@ -203,7 +175,7 @@ read_two_inputs(const std::string& file_a, Mesh& mesh_a, const std::string& file
 {
   using CGAL::Symmetry_axis_correspondence::Input_report;
   std::optional<Input_report> a, b;
-  run_both([&] { a = CGAL::Symmetry_axis_correspondence::read_input(file_a, mesh_a); },
+  CGAL::Symmetry_axis_correspondence::run_both([&] { a = CGAL::Symmetry_axis_correspondence::read_input(file_a, mesh_a); },
            [&] { b = CGAL::Symmetry_axis_correspondence::read_input(file_b, mesh_b); });
   return {std::move(*a), std::move(*b)};
 }

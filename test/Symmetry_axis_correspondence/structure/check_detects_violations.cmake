@@ -20,9 +20,9 @@ function(write_clean_tree root)
   file(REMOVE_RECURSE "${root}")
   file(WRITE "${root}/${sac}/parameters.h" [==[
 #include <CGAL/boost/graph/named_function_params.h>
-#include <CGAL/Symmetry_axis_correspondence/internal/run_both.h>
+#include <CGAL/Symmetry_axis_correspondence/run_both.h>
 ]==])
-  file(WRITE "${root}/${sac}/internal/run_both.h" "// a utility\n")
+  file(WRITE "${root}/${sac}/run_both.h" "// a utility\n")
   file(WRITE "${root}/${sac}/Work_mesh.h" [==[
 #include <CGAL/Symmetry_axis_correspondence/parameters.h>
 #include <CGAL/wrap_genus_zero.h>

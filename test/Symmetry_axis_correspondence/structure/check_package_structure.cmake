@@ -34,7 +34,7 @@ set(evaluation_layer 13)
 
 # The layer of every header, relative to include/CGAL/ ('*' matches within one folder level).
 set(layer_table
-  "0  Symmetry_axis_correspondence/internal/run_both.h"
+  "0  Symmetry_axis_correspondence/run_both.h"
   "1  Symmetry_axis_correspondence/parameters.h"
   "1  Symmetry_axis_correspondence/Input_error.h"
   "1  Symmetry_axis_correspondence/Surface_map.h"
