@@ -6,7 +6,8 @@ packages=(cmake g++ make libcgal-dev libcgal-demo libeigen3-dev libtbb-dev libbo
           f3d xvfb xauth # f3d under xvfb-run draws the pictures (symaxis render, --png)
           doxygen     # the reference manual (target doc) and its warning test
           gnuplot-nox # the benchmark drivers' error-curve plots
-          python3 python3-numpy) # the test that reads the CLI's map files as a user would
+          python3 python3-numpy  # the test that reads the CLI's map files as a user would
+          python3-jsonschema)    # the test that validates the CLI's JSON files against their schemas
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

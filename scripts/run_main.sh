@@ -2,13 +2,18 @@
 # The main job on a default input: installs what is needed, builds symaxis in Release and maps
 # CGAL's camel onto CGAL's cow (both from Debian's libcgal-demo data) with the symmetry-axis
 # method, after `symaxis info` and `symaxis axes` on the camel, with pictures (PNG, drawn by f3d).
-# Usage: scripts/run_main.sh [A B]; the files are written to build/main/<A>_to_<B>/ and
-# build/main/<A>/.
+# Usage: scripts/run_main.sh [A B]; the files are written to build-main/main/<A>_to_<B>/ and
+# build-main/main/<A>/.
+# It builds in its own folder, build-main/ ($SYMAXIS_MAIN_BUILD_DIR overrides it), never in the
+# folder of scripts/run_tests.sh, so the two scripts run in either order.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_dependencies.sh
-build=${SYMAXIS_BUILD_DIR:-build}
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DSYMAXIS_BUILD_TESTS=OFF -DSYMAXIS_BUILD_BENCHMARKS=OFF >/dev/null
+export CCACHE_BASEDIR="$PWD" # cache hits across clones in other folders
+build=${SYMAXIS_MAIN_BUILD_DIR:-build-main}
+# the program alone: no tests, no benchmarks
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DSYMAXIS_BUILD_EXAMPLES=ON \
+      -DSYMAXIS_BUILD_TESTS=OFF -DSYMAXIS_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j"$(nproc)" --target symaxis
 a=${1:-}
 b=${2:-}

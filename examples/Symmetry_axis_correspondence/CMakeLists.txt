@@ -1,6 +1,7 @@
 # The symaxis command-line program: the package's main example.
 add_executable(symaxis symaxis.cpp)
 target_link_libraries(symaxis PRIVATE CGAL::Symmetry_axis_correspondence)
+target_compile_definitions(symaxis PRIVATE SYMAXIS_VERSION="${PROJECT_VERSION}")
 install(TARGETS symaxis RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The small examples, one idea each (not installed). Their default inputs are CGAL's own CC0

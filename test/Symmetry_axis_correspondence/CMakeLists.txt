@@ -56,6 +56,15 @@ if(TARGET symaxis)
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_test.cmake)
   set_tests_properties(symaxis_cli PROPERTIES TIMEOUT 300 LABELS cli FIXTURES_SETUP symaxis_cli_outputs)
+  # every command's --help: exit 0, every option listed is accepted, and is in the manual's page
+  # on the program
+  find_program(SYMAXIS_HELP_PYTHON3 python3)
+  if(SYMAXIS_HELP_PYTHON3)
+    add_test(NAME symaxis_cli_help
+      COMMAND ${SYMAXIS_HELP_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_help.py $<TARGET_FILE:symaxis>
+              --manual ${CMAKE_SOURCE_DIR}/doc/Symmetry_axis_correspondence/symaxis.txt)
+    set_tests_properties(symaxis_cli_help PROPERTIES TIMEOUT 300 LABELS cli)
+  endif()
 endif()
 
 # The map.txt and summary.json files that symaxis_cli writes, read as a user would (python3 and
@@ -71,6 +80,28 @@ if(TARGET symaxis)
     COMMAND ${SYMAXIS_MAP_CHECK} -DMODE=check -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_map_check.cmake)
   add_test(NAME symaxis_map_files_detects_corruption
     COMMAND ${SYMAXIS_MAP_CHECK} -DMODE=corruption -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_map_check.cmake)
+  # every JSON file symaxis_cli writes, against the schemas of the manual (Debian's python3-jsonschema)
+  add_test(NAME symaxis_json_schemas
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/validate_json_outputs.py
+            ${CMAKE_SOURCE_DIR}/doc/Symmetry_axis_correspondence/schemas ${CMAKE_CURRENT_BINARY_DIR}/cli
+            --require summary,axes,alignment,eval)
+  set_tests_properties(symaxis_json_schemas PROPERTIES
+    TIMEOUT 300 LABELS cli FIXTURES_REQUIRED symaxis_cli_outputs SKIP_REGULAR_EXPRESSION "skipped: ")
   set_tests_properties(symaxis_map_files symaxis_map_files_detects_corruption PROPERTIES
     TIMEOUT 300 LABELS cli FIXTURES_REQUIRED symaxis_cli_outputs SKIP_REGULAR_EXPRESSION "skipped: ")
 endif()
+
+# symaxis transfer on generated meshes with a known map (check_transfer.py): every output read
+# back with numpy against the known values, the error cases, and the proof that the check fails
+# on corrupted outputs. Skipped when no python3 with numpy is found.
+if(TARGET symaxis)
+  find_program(SYMAXIS_PYTHON3 python3)
+  add_test(NAME symaxis_transfer
+    COMMAND ${CMAKE_COMMAND} -DSYMAXIS=$<TARGET_FILE:symaxis> "-DPYTHONS=${SYMAXIS_PYTHON3}|/usr/bin/python3"
+      -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/cli/check_transfer.py -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_transfer
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_transfer_test.cmake)
+  set_tests_properties(symaxis_transfer PROPERTIES TIMEOUT 300 LABELS cli SKIP_REGULAR_EXPRESSION "skipped: ")
+endif()
+
+# The C++ snippet of README.md, compiled and run (test readme_snippet).
+add_subdirectory(readme)

@@ -2,6 +2,7 @@
 #ifndef SYMAXIS_COMMAND_ALIGN_H
 #define SYMAXIS_COMMAND_ALIGN_H
 
+#include "command_axes.h"
 #include "command_info.h"
 #include "common.h"
 #include "output.h"
@@ -59,15 +60,34 @@ inline void load(Aligned_input& in, std::size_t target, double threshold,
 
 } // namespace align_detail
 
+/// The command line of `symaxis align`.
+inline const Command_spec& align_spec()
+{
+  namespace SAC = CGAL::Symmetry_axis_correspondence;
+  static const Command_spec spec = [] {
+    const SAC::Axis_alignment_settings d;
+    Command_spec s{
+      "align", "A B", "optimal alignment of the symmetry axes of two surfaces (cyclic dynamic time warping)",
+      {out_option("A_to_B"), vertices_option(), wrap_option(), symmetry_threshold_option(),
+       {"samples", "N", default_text(SAC::Axis_descriptor_settings().number_of_axis_samples),
+        "samples along each axis (at least 3)"},
+       {"gap", "G", default_text(d.gap_cost), "cost of a skipped sample in the alignment"},
+       {"quality-exponent", "E", default_text(d.axis_quality_exponent),
+        "exponent of the two axes' quality in the score (1: the paper's score)"}},
+      2, 2, "writes alignment.json and alignment.ply in the output folder"};
+    for (const Option& o : picture_options(true))
+      s.options.push_back(o);
+    return s;
+  }();
+  return spec;
+}
+
 inline int run_align(const std::vector<std::string>& argv)
 {
   namespace SAC = CGAL::Symmetry_axis_correspondence;
   using align_detail::Aligned_input;
-  const Arguments args(argv, {"png"}, {"out", "vertices", "threshold", "samples", "gap", "quality-exponent", "wrap", "size", "view", "up"});
+  const Arguments args(argv, align_spec());
   Pictures pictures(args);
-  if (args.positional().size() != 2)
-    throw Usage_error("usage: symaxis align A B [--out DIR] [--vertices N] [--threshold T] [--samples N] [--gap G] "
-                      "[--quality-exponent E] [--wrap always|auto|never] [--threads N] [--png [--size WxH]]");
   const std::size_t target = work_vertex_count(args);
   const SAC::Wrap_mode wrap = wrap_mode(args);
   const SAC::Axis_alignment_settings alignment_defaults;
@@ -83,15 +103,14 @@ inline int run_align(const std::vector<std::string>& argv)
   Aligned_input a, b;
   a.file = args.positional()[0];
   b.file = args.positional()[1];
-  const std::filesystem::path out_dir = output_directory(
-    args, std::filesystem::path(a.file).stem().string() + "-" + std::filesystem::path(b.file).stem().string());
+  const std::filesystem::path out_dir = output_directory(args, default_folder(a.file, b.file));
 
   std::vector<std::pair<std::string, double>> timings;
   align_detail::load(a, target, threshold, timings, "A", wrap);
   align_detail::load(b, target, threshold, timings, "B", wrap);
   for (const Aligned_input* in : {&a, &b})
     if (in->axes.empty()) {
-      std::cout << "no reflective symmetry on " << in->file << " (threshold " << threshold << ")\n";
+      console() << "no reflective symmetry on " << in->file << " (threshold " << threshold << ")\n";
       return exit_no_symmetry;
     }
 
@@ -104,7 +123,7 @@ inline int run_align(const std::vector<std::string>& argv)
   CGAL::Real_timer timer;
   timer.start();
 
-  std::filesystem::create_directories(out_dir);
+  create_output_directory(out_dir);
   // both inputs side by side (B in A's pose), the aligned vertices (and their neighbours) in matching
   // colours running along the first axis, everything else grey
   {
@@ -122,8 +141,9 @@ inline int run_align(const std::vector<std::string>& argv)
   }
   timings.emplace_back("write", timer.time());
   {
-    std::ofstream js((out_dir / "alignment.json").string());
-    js << "{\n  \"mesh_a\": " << json_string(a.file) << ",\n  \"mesh_b\": " << json_string(b.file)
+    Output_file js_file(out_dir / "alignment.json");
+    std::ofstream& js = js_file.stream();
+    js << "{\n  \"format_version\": " << json_format_version << ",\n  \"mesh_a\": " << json_string(a.file) << ",\n  \"mesh_b\": " << json_string(b.file)
        << ",\n  \"input_vertices\": [" << a.report.input_points.size() << ", " << b.report.input_points.size()
        << "],\n  \"work_vertices\": [" << num_vertices(a.work->mesh()) << ", " << num_vertices(b.work->mesh())
        << "],\n  \"axes\": [" << a.axes.size() << ", " << b.axes.size() << "],\n  \"axis_a\": " << al.axis_1
@@ -145,20 +165,20 @@ inline int run_align(const std::vector<std::string>& argv)
     for (std::size_t k = 0; k < al.vertex_pairs.size(); ++k)
       js << (k ? ", " : "") << "[" << a.file_id[al.vertex_pairs[k].first] << ", "
          << b.file_id[al.vertex_pairs[k].second] << "]";
-    js << "],\n  \"timings_s\": {";
-    for (std::size_t k = 0; k < timings.size(); ++k)
-      js << (k ? ", " : "") << json_string(timings[k].first) << ": " << json_number(timings[k].second);
-    js << "}\n}\n";
+    js << "],\n";
+    write_timings_json(js, timings);
+    js << "\n}\n";
+    js_file.commit();
   }
 
-  std::cout << a.file << ": " << a.axes.size() << (a.axes.size() == 1 ? " axis, " : " axes, ") << b.file << ": "
+  console() << a.file << ": " << a.axes.size() << (a.axes.size() == 1 ? " axis, " : " axes, ") << b.file << ": "
             << b.axes.size() << (b.axes.size() == 1 ? " axis" : " axes") << "\n";
-  std::cout << "best alignment: axis " << al.axis_1 << " of A to axis " << al.axis_2 << " of B, "
+  console() << "best alignment: axis " << al.axis_1 << " of A to axis " << al.axis_2 << " of B, "
             << (al.reversed ? "backwards" : "forwards") << ", start " << al.start << ", cost " << al.cost
             << ", " << al.vertex_pairs.size() << " vertex pairs\n";
-  std::cout << "timings:\n";
-  print_timings(std::cout, timings, "");
-  std::cout << "wrote " << (out_dir / "alignment.json").string() << ", alignment.ply in " << out_dir.string()
+  console() << "timings:\n";
+  print_timings(console(), timings, "");
+  console() << "wrote " << (out_dir / "alignment.json").string() << ", alignment.ply in " << out_dir.string()
             << "\n";
   pictures.draw();
   return exit_ok;

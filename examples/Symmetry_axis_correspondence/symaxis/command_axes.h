@@ -21,26 +21,63 @@
 
 namespace symaxis {
 
+/// --kind auto|extrinsic|intrinsic, shared by axes and eval-symmetry.
+inline Option symmetry_kind_option()
+{
+  return {"kind", "auto|extrinsic|intrinsic", "auto",
+          "the kind of symmetry: planes (extrinsic), intrinsic self-maps, or auto: intrinsic when no\n"
+          "plane is accepted"};
+}
+
+/// The value of --kind.
+inline CGAL::Symmetry_axis_correspondence::Symmetry_kind_selection symmetry_kind(const Arguments& args)
+{
+  using CGAL::Symmetry_axis_correspondence::Symmetry_kind_selection;
+  const std::string name = args.get("kind", "auto");
+  if (name == "extrinsic")
+    return Symmetry_kind_selection::extrinsic;
+  if (name == "intrinsic")
+    return Symmetry_kind_selection::intrinsic;
+  if (name != "auto")
+    throw Usage_error("--kind expects auto, extrinsic or intrinsic, got '" + name + "'");
+  return Symmetry_kind_selection::automatic;
+}
+
+/// --threshold T, shared by axes and align.
+inline Option symmetry_threshold_option()
+{
+  return {"threshold", "T",
+          default_text(CGAL::Symmetry_axis_correspondence::Symmetry_axes_settings().symmetry_threshold),
+          "largest mean reflection distance / sqrt(area) of an accepted symmetry plane"};
+}
+
+/// The command line of `symaxis axes`.
+inline const Command_spec& axes_spec()
+{
+  static const Command_spec spec = [] {
+    Command_spec s{"axes", "MESH", "reflective symmetry planes (or intrinsic self-maps) and their axis curves",
+                   {out_option("NAME"), vertices_option(), wrap_option(), symmetry_threshold_option(),
+                    symmetry_kind_option()},
+                   1, 1,
+                   "writes axes.json, symmetry_map.txt, axes.polylines.txt and NAME.symmetry.ply in the output folder;\n"
+                   "exit code 3 when the surface has no reflective symmetry"};
+    for (const Option& o : picture_options(true))
+      s.options.push_back(o);
+    return s;
+  }();
+  return spec;
+}
+
 inline int run_axes(const std::vector<std::string>& argv)
 {
   namespace SAC = CGAL::Symmetry_axis_correspondence;
-  const Arguments args(argv, {"png"}, {"out", "vertices", "threshold", "wrap", "kind", "size", "view", "up"});
-  if (args.positional().size() != 1)
-    throw Usage_error("usage: symaxis axes MESH [--out DIR] [--vertices N] [--threshold T] "
-                      "[--kind auto|extrinsic|intrinsic] [--threads N] [--png [--size WxH]]");
+  const Arguments args(argv, axes_spec());
   Pictures pictures(args); // checks --size, --view and --up before the long steps
-  const std::string kind_name = args.get("kind", "auto");
-  SAC::Symmetry_kind_selection kind = SAC::Symmetry_kind_selection::automatic;
-  if (kind_name == "extrinsic")
-    kind = SAC::Symmetry_kind_selection::extrinsic;
-  else if (kind_name == "intrinsic")
-    kind = SAC::Symmetry_kind_selection::intrinsic;
-  else if (kind_name != "auto")
-    throw Usage_error("--kind expects auto, extrinsic or intrinsic, got '" + kind_name + "'");
+  const SAC::Symmetry_kind_selection kind = symmetry_kind(args);
   const std::string file = args.positional()[0];
   const std::size_t target = work_vertex_count(args);
   const double threshold = positive_option(args, "threshold", SAC::Symmetry_axes_settings().symmetry_threshold);
-  const std::filesystem::path out_dir = output_directory(args, std::filesystem::path(file).stem().string());
+  const std::filesystem::path out_dir = output_directory(args, default_folder(file));
 
   std::vector<std::pair<std::string, double>> timings;
   CGAL::Real_timer timer;
@@ -67,7 +104,7 @@ inline int run_axes(const std::vector<std::string>& argv)
       it->second += st.second;
   }
   if (found.searched_on_wrap)
-    std::cout << file << ": no symmetry plane on the genus-" << found.surface_genus
+    console() << file << ": no symmetry plane on the genus-" << found.surface_genus
               << " surface; searching intrinsic symmetry on its genus-zero wrap\n";
   const std::vector<SAC::Symmetry_axis<Point>>& axes = found.axes;
   const std::vector<SAC::Symmetry_plane>& candidates = found.plane_candidates;
@@ -75,28 +112,28 @@ inline int run_axes(const std::vector<std::string>& argv)
   timer.reset();
 
   const double sqrt_area = std::sqrt(report.area);
-  std::cout << file << ": " << num_vertices(input) << " vertices, work mesh "
+  console() << file << ": " << num_vertices(input) << " vertices, work mesh "
             << num_vertices(work.mesh()) << " vertices"
             << (work.genus() > 0 ? " (genus " + std::to_string(work.genus()) + ")" : "") << "\n";
-  std::cout << "plane candidates (delta = mean reflection distance / sqrt(area)):\n";
+  console() << "plane candidates (delta = mean reflection distance / sqrt(area)):\n";
   for (const auto& c : candidates)
-    std::cout << "  normal (" << std::fixed << std::setprecision(4) << c.normal[0] << ", "
+    console() << "  normal (" << std::fixed << std::setprecision(4) << c.normal[0] << ", "
               << c.normal[1] << ", " << c.normal[2] << ")  delta " << std::setprecision(5)
               << c.delta_before_refinement << " -> " << c.delta
               << (c.accepted ? "  accepted" : "") << "\n";
-  std::cout.unsetf(std::ios::fixed);
+  console().unsetf(std::ios::fixed);
   if (axes.empty()) {
     double best = std::numeric_limits<double>::infinity();
     for (const auto& c : candidates)
       best = std::min(best, c.delta);
-    std::cout << "no reflective symmetry";
+    console() << "no reflective symmetry";
     if (kind != SAC::Symmetry_kind_selection::intrinsic)
-      std::cout << ": best delta " << best << " (threshold " << threshold << ")";
+      console() << ": best delta " << best << " (threshold " << threshold << ")";
     if (kind != SAC::Symmetry_kind_selection::extrinsic)
-      std::cout << (kind == SAC::Symmetry_kind_selection::intrinsic ? ": " : "; ")
+      console() << (kind == SAC::Symmetry_kind_selection::intrinsic ? ": " : "; ")
                 << (work.genus() > 0 ? "no intrinsic search on a surface of higher genus (--wrap never)"
                                      : "no intrinsic self-map of positive quality");
-    std::cout << "\n";
+    console() << "\n";
     return exit_no_symmetry;
   }
 
@@ -118,16 +155,18 @@ inline int run_axes(const std::vector<std::string>& argv)
   auto input_vertex_of_work_vertex = [&](std::size_t w) { return work.input_vertex(w); };
 
 
-  std::filesystem::create_directories(out_dir);
+  create_output_directory(out_dir);
   const auto& best = axes.front();
   {
-    std::ofstream map((out_dir / "symmetry_map.txt").string());
+    Output_file map_file(out_dir / "symmetry_map.txt");
+    std::ofstream& map = map_file.stream();
     for (std::size_t i = 0; i < n_file; ++i) {
       std::size_t v = report.input_vertex_to_mesh_vertex[i];
       if (v == SAC::Input_report::no_vertex)
         v = nearest_mesh_vertex(report.input_points[i]);
       map << file_of_vertex[best.input_map[v]] << "\n";
     }
+    map_file.commit();
   }
   {
     std::vector<std::vector<Point>> polylines;
@@ -176,8 +215,9 @@ inline int run_axes(const std::vector<std::string>& argv)
   }
   timings.emplace_back("write", timer.time());
   {
-    std::ofstream js((out_dir / "axes.json").string());
-    js << "{\n  \"mesh\": " << json_string(file) << ",\n  \"input_vertices\": " << n_file
+    Output_file js_file(out_dir / "axes.json");
+    std::ofstream& js = js_file.stream();
+    js << "{\n  \"format_version\": " << json_format_version << ",\n  \"mesh\": " << json_string(file) << ",\n  \"input_vertices\": " << n_file
        << ",\n  \"work_vertices\": " << num_vertices(work.mesh()) << ",\n  \"area\": "
        << json_number(report.area) << ",\n  \"axes\": [";
     for (std::size_t k = 0; k < axes.size(); ++k) {
@@ -207,23 +247,23 @@ inline int run_axes(const std::vector<std::string>& argv)
          << ", \"delta\": " << json_number(c.delta) << ", \"accepted\": "
          << (c.accepted ? "true" : "false") << "}";
     }
-    js << "\n  ],\n  \"timings_s\": {";
-    for (std::size_t k = 0; k < timings.size(); ++k)
-      js << (k ? ", " : "") << json_string(timings[k].first) << ": " << json_number(timings[k].second);
-    js << "}\n}\n";
+    js << "\n  ],\n";
+    write_timings_json(js, timings);
+    js << "\n}\n";
+    js_file.commit();
   }
 
-  std::cout << axes.size() << (axes.size() == 1 ? " axis" : " axes") << " (best first):\n";
+  console() << axes.size() << (axes.size() == 1 ? " axis" : " axes") << " (best first):\n";
   for (const auto& a : axes) {
-    std::cout << "  " << (a.plane ? "extrinsic" : "intrinsic") << "  quality " << std::setprecision(4) << a.quality;
+    console() << "  " << (a.plane ? "extrinsic" : "intrinsic") << "  quality " << std::setprecision(4) << a.quality;
     if (a.plane)
-      std::cout << "  delta " << a.plane->delta;
-    std::cout << "  length " << a.length << " (" << a.length / sqrt_area << " sqrt(area))  " << a.loop.size()
+      console() << "  delta " << a.plane->delta;
+    console() << "  length " << a.length << " (" << a.length / sqrt_area << " sqrt(area))  " << a.loop.size()
               << " loop vertices\n";
   }
-  std::cout << "timings:\n";
-  print_timings(std::cout, timings, "");
-  std::cout << "wrote " << (out_dir / "axes.json").string() << ", symmetry_map.txt, "
+  console() << "timings:\n";
+  print_timings(console(), timings, "");
+  console() << "wrote " << (out_dir / "axes.json").string() << ", symmetry_map.txt, "
             << "axes.polylines.txt, " << std::filesystem::path(file).stem().string()
             << ".symmetry.ply in " << out_dir.string() << "\n";
   pictures.draw();

@@ -26,13 +26,6 @@ namespace eval_detail {
 
 namespace SAC = CGAL::Symmetry_axis_correspondence;
 
-inline const char* eval_usage()
-{
-  return "usage: symaxis eval SOURCE TARGET MAP [--gt-identity | --gt-rows F1 F2 | --gt-map FILE |\n"
-         "       --gt-pid F1 F2] [--sym-info FILE | --sym-map FILE] [--pairs all|400|400-truncated]\n"
-         "       [--geodesics heat|dijkstra] [--out DIR] [--threads N]";
-}
-
 // The map file's ids are those of the files (BIM writes file ids); read_input() may have
 // merged or dropped points, so they are carried to the meshes.
 inline SAC::Surface_map<Mesh> read_map_file(const std::string& file, const Mesh& source,
@@ -67,39 +60,43 @@ inline std::string json_summary(const SAC::Error_summary& s, const std::string& 
 
 } // namespace eval_detail
 
-inline int run_eval(const std::vector<std::string>& argv_in)
+/// The command line of `symaxis eval`.
+inline const Command_spec& eval_spec()
+{
+  static const Command_spec spec{
+    "eval", "SOURCE TARGET MAP", "benchmark errors of a map against ground truth (geodesic / sqrt(area))",
+    {{"gt-identity", "", "", "the ground truth is the identity on vertex ids (the default when the meshes\n"
+                             "have the same vertex count)"},
+     {"gt-rows", "FILE", "", "rows of corresponding vertex ids, one file per mesh (1-based)", 0, 2},
+     {"gt-map", "FILE", "", "one target vertex per source vertex"},
+     {"gt-pid", "FILE", "", "points given by face and barycentric coordinates, one file per mesh", 0, 2},
+     {"sym-info", "FILE", "", "mirror pairs among the ground-truth rows: also the flip-tolerant errors"},
+     {"sym-map", "FILE", "", "the target's symmetry as a vertex map: also the flip-tolerant errors"},
+     {"pairs", "all|400|400-truncated", "400", "all ground-truth pairs, or 400 evenly chosen ones"},
+     {"geodesics", "heat|dijkstra", "heat", "how the geodesic errors are measured"},
+     {"out", "DIR", "", "write eval.json, curve.csv, errors.csv (and curve_flip_tolerant.csv) in DIR;\n"
+                        "without it nothing is written", 'o'}},
+    3, 3, ""};
+  return spec;
+}
+
+inline int run_eval(const std::vector<std::string>& argv)
 {
   namespace SAC = CGAL::Symmetry_axis_correspondence;
   using namespace eval_detail;
-  // --gt-rows and --gt-pid take two values, which Arguments does not parse: take them out first
-  std::vector<std::string> argv;
+  const Arguments args(argv, eval_spec());
   std::string gt_kind;
   std::vector<std::string> gt_files;
-  for (std::size_t i = 0; i < argv_in.size(); ++i) {
-    const std::string& a = argv_in[i];
-    if (a == "--gt-rows" || a == "--gt-pid") {
-      if (i + 2 >= argv_in.size())
-        throw Usage_error("option " + a + " needs two files");
-      if (!gt_kind.empty())
-        throw Usage_error("give one ground truth option");
-      gt_kind = a.substr(5);
-      gt_files = {argv_in[i + 1], argv_in[i + 2]};
-      i += 2;
-    } else
-      argv.push_back(a);
-  }
-  const Arguments args(argv, {"gt-identity"}, {"gt-map", "sym-info", "sym-map", "pairs", "geodesics", "out"});
-  if (args.positional().size() != 3)
-    throw Usage_error(eval_usage());
-  for (const char* k : {"gt-identity", "gt-map"})
+  for (const char* k : {"gt-identity", "gt-rows", "gt-map", "gt-pid"})
     if (args.has(k)) {
       if (!gt_kind.empty())
         throw Usage_error("give one ground truth option");
       gt_kind = std::string(k).substr(3);
-      if (args.has("gt-map")) {
+      gt_files = args.get_all(k);
+      if (gt_kind == "map")
         gt_kind = "vertex_map";
-        gt_files = {args.get("gt-map", "")};
-      }
+      if (gt_kind == "identity")
+        gt_files.clear();
     }
   const std::string pairs_option = args.get("pairs", "400");
   if (pairs_option != "all" && pairs_option != "400" && pairs_option != "400-truncated")
@@ -167,7 +164,7 @@ inline int run_eval(const std::vector<std::string>& argv_in)
   const bool flip = !errors.flip_tolerant_errors.empty();
   const SAC::Error_summary flip_summary = SAC::summarize_errors(errors.flip_tolerant_errors);
 
-  std::cout << source_file << " -> " << target_file << ", map " << map_file << "\n"
+  console() << source_file << " -> " << target_file << ", map " << map_file << "\n"
             << "ground truth: " << gt_kind << ", " << number_of_ground_truth_pairs << " pairs, "
             << summary.number_of_pairs << " evaluated ("
             << (summary.number_of_pairs + dropped < number_of_ground_truth_pairs
@@ -175,22 +172,23 @@ inline int run_eval(const std::vector<std::string>& argv_in)
                   : "all")
             << ")";
   if (dropped > 0)
-    std::cout << ", " << dropped << " dropped (points no face uses)";
-  std::cout << "\ngeodesics: " << (geodesics == "heat" ? "heat method" : "edge-graph Dijkstra")
+    console() << ", " << dropped << " dropped (points no face uses)";
+  console() << "\ngeodesics: " << (geodesics == "heat" ? "heat method" : "edge-graph Dijkstra")
             << ", errors / sqrt(target area) = " << std::setprecision(6) << errors.sqrt_target_area
             << "\n";
-  print_summary(std::cout, "", summary);
+  print_summary(console(), "", summary);
   if (flip)
-    print_summary(std::cout, "flip-tolerant: ", flip_summary);
-  std::cout << "time: read " << std::setprecision(3) << read_seconds << " s, evaluate "
+    print_summary(console(), "flip-tolerant: ", flip_summary);
+  console() << "time: read " << std::setprecision(3) << read_seconds << " s, evaluate "
             << eval_seconds << " s\n";
 
   if (args.has("out")) {
     const std::filesystem::path dir = args.get("out", "");
-    std::filesystem::create_directories(dir);
+    create_output_directory(dir);
     {
-      std::ofstream js((dir / "eval.json").string());
-      js << "{\n  \"source\": " << json_string(source_file) << ",\n  \"target\": "
+      Output_file js_file(dir / "eval.json");
+      std::ofstream& js = js_file.stream();
+      js << "{\n  \"format_version\": " << json_format_version << ",\n  \"source\": " << json_string(source_file) << ",\n  \"target\": "
          << json_string(target_file) << ",\n  \"map\": " << json_string(map_file)
          << ",\n  \"ground_truth\": " << json_string(gt_kind) << ",\n  \"ground_truth_files\": [";
       for (std::size_t k = 0; k < gt_files.size(); ++k)
@@ -206,19 +204,26 @@ inline int run_eval(const std::vector<std::string>& argv_in)
          << json_summary(summary, "  ");
       if (flip)
         js << ",\n  \"flip_tolerant\": {\n" << json_summary(flip_summary, "    ") << "\n  }";
-      js << ",\n  \"timings_s\": {\"read\": " << json_number(read_seconds)
-         << ", \"evaluate\": " << json_number(eval_seconds) << "}\n}\n";
+      js << ",\n";
+      write_timings_json(js, {{"read", read_seconds}, {"evaluate", eval_seconds}});
+      js << "\n}\n";
+      js_file.commit();
     }
     {
-      std::ofstream csv((dir / "curve.csv").string());
+      Output_file csv_file(dir / "curve.csv");
+      std::ofstream& csv = csv_file.stream();
       SAC::write_error_curve_csv(csv, summary);
+      csv_file.commit();
     }
     if (flip) {
-      std::ofstream csv((dir / "curve_flip_tolerant.csv").string());
+      Output_file csv_file(dir / "curve_flip_tolerant.csv");
+      std::ofstream& csv = csv_file.stream();
       SAC::write_error_curve_csv(csv, flip_summary);
+      csv_file.commit();
     }
     {
-      std::ofstream csv((dir / "errors.csv").string());
+      Output_file csv_file(dir / "errors.csv");
+      std::ofstream& csv = csv_file.stream();
       csv << "source,target,error" << (flip ? ",flip_tolerant_error" : "") << "\n" << std::setprecision(9);
       for (std::size_t k = 0; k < kept.size(); ++k) {
         const SAC::Ground_truth_pair& p = chosen.pairs[kept[k]];
@@ -227,8 +232,9 @@ inline int run_eval(const std::vector<std::string>& argv_in)
           csv << "," << errors.flip_tolerant_errors[k];
         csv << "\n";
       }
+      csv_file.commit();
     }
-    std::cout << "wrote " << (dir / "eval.json").string() << ", curve.csv"
+    console() << "wrote " << (dir / "eval.json").string() << ", curve.csv"
               << (flip ? ", curve_flip_tolerant.csv" : "") << ", errors.csv\n";
   }
   return exit_ok;

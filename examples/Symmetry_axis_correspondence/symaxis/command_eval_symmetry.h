@@ -3,6 +3,7 @@
 #ifndef SYMAXIS_COMMAND_EVAL_SYMMETRY_H
 #define SYMAXIS_COMMAND_EVAL_SYMMETRY_H
 
+#include "command_axes.h"
 #include "common.h"
 #include "output.h"
 
@@ -23,23 +24,25 @@
 
 namespace symaxis {
 
+/// The command line of `symaxis eval-symmetry`.
+inline const Command_spec& eval_symmetry_spec()
+{
+  static const Command_spec spec{
+    "eval-symmetry", "MESH SYM_INFO PID_OR_VTS",
+    "errors of a reflective self-map against a benchmark's mirror ground truth",
+    {{"map", "FILE", "", "evaluate this self-map (one target vertex per file vertex) instead of computing the axes"},
+     symmetry_kind_option(), vertices_option()},
+    3, 3,
+    "SYM_INFO names the mirror pairs among the rows of PID_OR_VTS (the ground-truth points)"};
+  return spec;
+}
+
 inline int run_eval_symmetry(const std::vector<std::string>& argv)
 {
   namespace SAC = CGAL::Symmetry_axis_correspondence;
-  const char* usage = "usage: symaxis eval-symmetry MESH SYM_INFO PID_OR_VTS [--map FILE] "
-                      "[--kind auto|extrinsic|intrinsic] [--vertices N] [--threads N]";
-  const Arguments args(argv, {}, {"map", "kind", "vertices"});
-  if (args.positional().size() != 3)
-    throw Usage_error(usage);
+  const Arguments args(argv, eval_symmetry_spec());
   const std::string file = args.positional()[0], sym_file = args.positional()[1], rows_file = args.positional()[2];
-  const std::string kind_name = args.get("kind", "auto");
-  SAC::Symmetry_kind_selection kind = SAC::Symmetry_kind_selection::automatic;
-  if (kind_name == "extrinsic")
-    kind = SAC::Symmetry_kind_selection::extrinsic;
-  else if (kind_name == "intrinsic")
-    kind = SAC::Symmetry_kind_selection::intrinsic;
-  else if (kind_name != "auto")
-    throw Usage_error("--kind expects auto, extrinsic or intrinsic, got '" + kind_name + "'");
+  const SAC::Symmetry_kind_selection kind = symmetry_kind(args);
   if (args.has("map") && args.has("kind"))
     throw Usage_error("give --map (evaluate a map file) or --kind (compute the axes), not both");
   const std::size_t target = work_vertex_count(args);
@@ -103,7 +106,7 @@ inline int run_eval_symmetry(const std::vector<std::string>& argv)
     SAC::extract_symmetry_axes(work, surface, std::back_inserter(axes),
                                SAC::parameters::symmetry_kind_selection(kind));
     if (axes.empty()) {
-      std::cout << file << ": no reflective symmetry found (--kind " << kind_name << ")\n";
+      console() << file << ": no reflective symmetry found (--kind " << args.get("kind", "auto") << ")\n";
       return exit_no_symmetry;
     }
     map = axes.front().input_map;
@@ -114,31 +117,31 @@ inline int run_eval_symmetry(const std::vector<std::string>& argv)
   const SAC::Symmetry_evaluation e = SAC::evaluate_symmetry(work, surface.solver(), map, loop, gt);
   const double seconds = timer.time();
 
-  std::cout << file << ": " << what << "\n";
-  std::cout << "mirror rows (geodesic error of r(p_i) against p_j, over sqrt(area)):\n";
+  console() << file << ": " << what << "\n";
+  console() << "mirror rows (geodesic error of r(p_i) against p_j, over sqrt(area)):\n";
   std::size_t k = 0;
   for (std::size_t row = 0; row < gt.pairs.size(); ++row) {
     const auto& p = gt.pairs[row];
     if (p.mirror == SAC::Ground_truth_pair::no_vertex || p.mirror == p.target)
       continue;
     const double x = e.pair_errors[k++];
-    std::cout << "  row " << row << ": " << std::setprecision(4) << x << (x < 0.15 ? "" : "  (not acceptable)") << "\n";
+    console() << "  row " << row << ": " << std::setprecision(4) << x << (x < 0.15 ? "" : "  (not acceptable)") << "\n";
   }
   const double rate = e.pair_errors.empty() ? 0.0 : double(e.acceptable_pairs) / double(e.pair_errors.size());
-  std::cout << "correspondence rate (error below 0.15): " << e.acceptable_pairs << "/" << e.pair_errors.size()
+  console() << "correspondence rate (error below 0.15): " << e.acceptable_pairs << "/" << e.pair_errors.size()
             << " = " << rate << "; mesh " << (e.acceptable_mesh ? "acceptable" : "not acceptable")
             << " (75% of the pairs)\n";
   if (!e.on_axis_distances.empty()) {
-    std::cout << "on-axis rows (geodesic distance to the axis loop, over sqrt(area)):\n";
+    console() << "on-axis rows (geodesic distance to the axis loop, over sqrt(area)):\n";
     std::size_t j = 0;
     for (std::size_t row = 0; row < gt.pairs.size(); ++row)
       if (gt.pairs[row].mirror == gt.pairs[row].target)
-        std::cout << "  row " << row << ": " << std::setprecision(4) << e.on_axis_distances[j++] << "\n";
-    std::cout << "on-axis features: largest geodesic distance to the axis " << e.largest_on_axis_distance
+        console() << "  row " << row << ": " << std::setprecision(4) << e.on_axis_distances[j++] << "\n";
+    console() << "on-axis features: largest geodesic distance to the axis " << e.largest_on_axis_distance
               << " sqrt(area) (" << e.on_axis_distances.size() << " features; within 0.05: "
               << (e.largest_on_axis_distance <= 0.05 ? "yes" : "no") << ")\n";
   }
-  std::cout << "time " << seconds << " s\n";
+  console() << "time " << seconds << " s\n";
   return exit_ok;
 }
 

@@ -3,6 +3,7 @@
 #define SYMAXIS_COMMAND_INFO_H
 
 #include "common.h"
+#include "output.h"
 
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
@@ -48,34 +49,30 @@ inline void print_input_report(std::ostream& out,
     out << "  unused:      " << c.number_of_isolated_vertices << " points used by no face\n";
 }
 
-inline void print_timings(std::ostream& out,
-                          const std::vector<std::pair<std::string, double>>& timings,
-                          const std::string& prefix)
+/// The command line of `symaxis info`.
+inline const Command_spec& info_spec()
 {
-  for (const auto& t : timings)
-    out << "  " << std::left << std::setw(24) << (prefix + t.first) << std::right << std::fixed
-        << std::setprecision(3) << t.second << " s\n";
-  out.unsetf(std::ios::fixed);
+  static const Command_spec spec{"info", "MESH", "report on the input and its work mesh, with the time of each step",
+                                 {vertices_option(), wrap_option()}, 1, 1, ""};
+  return spec;
 }
 
 inline int run_info(const std::vector<std::string>& argv)
 {
   namespace SAC = CGAL::Symmetry_axis_correspondence;
-  const Arguments args(argv, {}, {"vertices", "wrap"});
-  if (args.positional().size() != 1)
-    throw Usage_error("usage: symaxis info MESH [--vertices N] [--wrap always|auto|never] [--threads N]");
+  const Arguments args(argv, info_spec());
   const std::size_t target = work_vertex_count(args);
   const SAC::Wrap_mode wrap = wrap_mode(args);
 
   Mesh input;
   const SAC::Input_report report = SAC::read_input(args.positional()[0], input);
-  print_input_report(std::cout, report);
+  print_input_report(console(), report);
 
-  std::cout << "work mesh: ";
+  console() << "work mesh: ";
   try {
     const SAC::Work_mesh<Mesh> work(
       input, SAC::parameters::number_of_work_vertices(target, SAC::parameters::wrap_mode(wrap)));
-    std::cout << num_vertices(work.mesh()) << " vertices, " << num_faces(work.mesh())
+    console() << num_vertices(work.mesh()) << " vertices, " << num_faces(work.mesh())
               << " triangles ("
               << (work.is_wrapped() ? "genus-zero wrap (" + std::string(SAC::to_string(work.wrap_report().method)) +
                                         "), fit " + std::to_string(100.0 * work.wrap_report().relative_distance()) +
@@ -85,21 +82,23 @@ inline int run_info(const std::vector<std::string>& argv)
                                          ", deviation " + std::to_string(work.deviation())
                                      : std::string("the input, untouched"));
     if (work.number_of_holes_filled() > 0)
-      std::cout << "; " << work.number_of_holes_filled() << " holes filled, "
+      console() << "; " << work.number_of_holes_filled() << " holes filled, "
                 << std::setprecision(3) << 100.0 * work.filled_area() / work.input_area()
                 << "% of the area";
-    std::cout << ")\n";
-    std::cout << "timings:\n";
-    print_timings(std::cout, report.timings, "");
-    print_timings(std::cout, work.timings(), "work mesh: ");
+    console() << ")\n";
+    Timings timings = report.timings;
+    for (const auto& t : work.timings())
+      timings.emplace_back("work mesh: " + t.first, t.second);
+    console() << "timings:\n";
+    print_timings(console(), timings, "");
     return exit_ok;
   } catch (const SAC::Input_error& e) {
     if (e.problem() != SAC::Input_problem::unsupported_surface)
       throw;
-    std::cout << "needs the genus-zero shrink-wrap (" << e.what() << ")\n";
+    console() << "needs the genus-zero shrink-wrap (" << e.what() << ")\n";
   }
-  std::cout << "timings:\n";
-  print_timings(std::cout, report.timings, "");
+  console() << "timings:\n";
+  print_timings(console(), report.timings, "");
   return exit_ok;
 }
 

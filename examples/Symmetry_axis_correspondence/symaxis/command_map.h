@@ -101,14 +101,14 @@ inline std::vector<std::array<int, 3>> position_colours(const Mesh& mesh)
   return c;
 }
 
-// map.txt, A.colored.ply, B.colored.ply and both side by side in map.ply (shared by both
+// map.txt, p2p.txt, A.colored.ply, B.colored.ply and both side by side in map.ply (shared by both
 // methods), in file vertex ids
 inline void write_map_files(const std::filesystem::path& out_dir, const SAC::Surface_map<Mesh>& map,
                             const SAC::Input_report& report_a, const Mesh& mesh_a, const SAC::Input_report& report_b,
                             const Mesh& mesh_b, const std::string& stem_a, const std::string& stem_b,
                             Pictures& pictures)
 {
-  std::filesystem::create_directories(out_dir);
+  create_output_directory(out_dir);
   const std::vector<std::size_t>& ids_b = file_ids(report_b, mesh_b);
   const std::size_t n_file_a = report_a.input_points.size();
   const std::vector<std::array<int, 3>> colours_a = position_colours(mesh_a);
@@ -119,10 +119,11 @@ inline void write_map_files(const std::filesystem::path& out_dir, const SAC::Sur
   for (std::size_t v = 0; v < num_vertices(mesh_a); v += step)
     pairs.emplace_back(v, map.nearest_target_vertex(v));
   Mesh side_by_side;
-  // four independent text files: written at once
+  // five independent text files: written at once
   tbb::parallel_invoke(
     [&] {
-      std::ofstream out((out_dir / "map.txt").string());
+      Output_file out_file(out_dir / "map.txt");
+      std::ofstream& out = out_file.stream();
       out << std::setprecision(9);
       for (std::size_t i = 0; i < n_file_a; ++i) {
         const std::size_t v = mesh_vertex_of_file_vertex(report_a, mesh_a, i);
@@ -131,6 +132,13 @@ inline void write_map_files(const std::filesystem::path& out_dir, const SAC::Sur
         out << ids_b[map.nearest_target_vertex(v)] << ' ' << loc.first.idx() << ' ' << w[0] << ' ' << w[1] << ' '
             << w[2] << '\n';
       }
+      out_file.commit();
+    },
+    [&] {
+      write_output_file(out_dir / "p2p.txt", [&](std::ostream& out) {
+        for (std::size_t i = 0; i < n_file_a; ++i)
+          out << ids_b[map.nearest_target_vertex(mesh_vertex_of_file_vertex(report_a, mesh_a, i))] << '\n';
+      });
     },
     [&] { write_coloured_ply((out_dir / (stem_a + ".colored.ply")).string(), mesh_a, colours_a); },
     [&] { write_coloured_ply((out_dir / (stem_b + ".colored.ply")).string(), mesh_b, colours_b); },
@@ -213,31 +221,59 @@ inline auto refinement_parameters(const Arguments& args)
         refinement_scale_radius(args), SAC::parameters::extremity_refit_radius(extremity_refit_radius(args)))));
 }
 
-inline int run_map_bim(const std::string& file_a, const std::string& file_b, const Mesh& mesh_a,
-                       const SAC::Input_report& report_a, const Mesh& mesh_b, const SAC::Input_report& report_b,
-                       const Arguments& args, const std::filesystem::path& out_dir, std::size_t target,
-                       std::vector<std::pair<std::string, double>>& timings, Progress& progress,
-                       Pictures& pictures)
+// The two surfaces of one direction of a map, as read.
+struct Mapped_pair
 {
-  const std::string stem_a = std::filesystem::path(file_a).stem().string();
-  const std::string stem_b = std::filesystem::path(file_b).stem().string();
-  progress("blended intrinsic maps: work meshes, geodesics, flattening, candidate maps, blend, refinement");
-  const SAC::Blended_map<Mesh> result = SAC::blended_intrinsic_map(
-    mesh_a, mesh_b,
-    SAC::parameters::number_of_work_vertices(
-      target, SAC::parameters::wrap_mode(
-                wrap_mode(args), SAC::parameters::maximum_number_of_candidate_maps(candidate_maps(args),
-                                                                                    refinement_parameters(args)))));
-  for (const auto& t : result.timings)
-    timings.push_back(t);
+  std::string file_a, file_b;
+  const Mesh& mesh_a;
+  const SAC::Input_report& report_a;
+  const Mesh& mesh_b;
+  const SAC::Input_report& report_b;
+  std::string stem_a() const { return std::filesystem::path(file_a).stem().string(); }
+  std::string stem_b() const { return std::filesystem::path(file_b).stem().string(); }
+  Mapped_pair reversed() const { return {file_b, file_a, mesh_b, report_b, mesh_a, report_a}; }
+};
+
+// the first fields of summary.json: format, kept and requested method, meshes
+inline void write_summary_head(std::ostream& js, const Mapped_pair& p, const std::string& kept,
+                               const std::string& requested, std::size_t work_a, std::size_t work_b)
+{
+  js << "{\n  \"format_version\": " << json_format_version << ",\n  \"method\": " << json_string(kept)
+     << ",\n  \"requested_method\": " << json_string(requested) << ",\n  \"source\": " << json_string(p.file_a)
+     << ",\n  \"target\": " << json_string(p.file_b) << ",\n  \"source_vertices\": " << p.report_a.input_points.size()
+     << ",\n  \"target_vertices\": " << p.report_b.input_points.size() << ",\n  \"work_vertices\": [" << work_a
+     << ", " << work_b << "]";
+}
+
+// the last fields of summary.json: the deprecated map_method, the timings
+inline void write_summary_tail(std::ostream& js, const std::string& kept, const Timings& timings)
+{
+  js << ",\n  \"map_method\": " << json_string(kept) << ",\n";
+  write_timings_json(js, timings);
+  js << "\n}\n";
+}
+
+// the files written, and the timing table, at the end of the report
+inline void report_outputs(const std::filesystem::path& out_dir, const std::vector<std::string>& files,
+                           const Timings& timings)
+{
+  print_pair_timings(console(), timings);
+  console() << "wrote in " << out_dir.string() << ":";
+  for (const std::string& f : files)
+    console() << " " << f;
+  console() << "\n";
+}
+
+// the files of one direction of a Blended Intrinsic Maps run
+inline void write_bim_direction(const Mapped_pair& p, const SAC::Blended_map<Mesh>& result,
+                                const std::filesystem::path& out_dir, Timings timings, Pictures& pictures)
+{
   CGAL::Real_timer timer;
   timer.start();
-  progress("writing");
-  write_map_files(out_dir, result.map, report_a, mesh_a, report_b, mesh_b, stem_a, stem_b, pictures);
+  write_map_files(out_dir, result.map, p.report_a, p.mesh_a, p.report_b, p.mesh_b, p.stem_a(), p.stem_b(), pictures);
   timings.emplace_back("write", timer.time());
-
-  const std::vector<std::size_t>& ids_a = file_ids(report_a, mesh_a);
-  const std::vector<std::size_t>& ids_b = file_ids(report_b, mesh_b);
+  const std::vector<std::size_t>& ids_a = file_ids(p.report_a, p.mesh_a);
+  const std::vector<std::size_t>& ids_b = file_ids(p.report_b, p.mesh_b);
   // a triplet of input vertices in file vertex ids
   auto triplet_ids = [&](const std::array<std::size_t, 3>& t, const std::vector<std::size_t>& ids) {
     std::string s = "[";
@@ -245,13 +281,9 @@ inline int run_map_bim(const std::string& file_a, const std::string& file_b, con
       s += (k ? ", " : "") + std::to_string(ids[t[k]]);
     return s + "]";
   };
-  {
-    std::ofstream js((out_dir / "summary.json").string());
-    js << "{\n  \"method\": \"bim\",\n  \"source\": " << json_string(file_a) << ",\n  \"target\": "
-       << json_string(file_b) << ",\n  \"source_vertices\": " << report_a.input_points.size()
-       << ",\n  \"target_vertices\": " << report_b.input_points.size() << ",\n  \"work_vertices\": ["
-       << result.number_of_work_vertices[0] << ", " << result.number_of_work_vertices[1]
-       << "],\n  \"number_of_candidate_triplets\": " << result.number_of_candidate_triplets
+  write_output_file(out_dir / "summary.json", [&](std::ostream& js) {
+    write_summary_head(js, p, "bim", "bim", result.number_of_work_vertices[0], result.number_of_work_vertices[1]);
+    js << ",\n  \"number_of_candidate_triplets\": " << result.number_of_candidate_triplets
        << ",\n  \"number_of_candidate_maps\": " << result.number_of_evaluated_maps
        << ",\n  \"refitted_extremities\": " << result.number_of_refitted_extremities
        << ",\n  \"isometric_distortion\": " << json_number(result.isometric_distortion)
@@ -261,120 +293,93 @@ inline int run_map_bim(const std::string& file_a, const std::string& file_b, con
       js << (k ? "," : "") << "\n    {\"source\": " << triplet_ids(result.blended_triplets[k].source, ids_a)
          << ", \"target\": " << triplet_ids(result.blended_triplets[k].target, ids_b)
          << ", \"confidence\": " << json_number(result.blended_confidences[k]) << "}";
-    js << "\n  ],\n  \"timings_s\": {";
-    for (std::size_t k = 0; k < timings.size(); ++k)
-      js << (k ? ", " : "") << json_string(timings[k].first) << ": " << json_number(timings[k].second);
-    js << "}\n}\n";
-  }
-  std::cout << file_a << " -> " << file_b << " (method bim)\n"
+    js << "\n  ]";
+    write_summary_tail(js, "bim", timings);
+  });
+  console() << p.file_a << " -> " << p.file_b << ": Blended Intrinsic Maps, confidence "
+            << std::setprecision(3) << result.mean_confidence << "\n"
             << "  work meshes " << result.number_of_work_vertices[0] << " / " << result.number_of_work_vertices[1]
             << " vertices, feature points " << result.number_of_feature_points[0] << " / "
             << result.number_of_feature_points[1] << "\n"
             << "  candidate triplets " << result.number_of_candidate_triplets << ", maps evaluated "
-            << result.number_of_evaluated_maps << ", blended " << result.blended_triplets.size()
-            << ", mean confidence " << result.mean_confidence << "\n  time";
-  for (const auto& t : timings)
-    std::cout << "  " << t.first << " " << std::setprecision(3) << t.second << " s";
-  std::cout << "\n  wrote " << (out_dir / "map.txt").string() << ", summary.json, " << stem_a << ".colored.ply, "
-            << stem_b << ".colored.ply, map.ply\n";
+            << result.number_of_evaluated_maps << ", blended " << result.blended_triplets.size() << "\n";
+  report_outputs(out_dir,
+                 {"map.txt", "p2p.txt", "summary.json", p.stem_a() + ".colored.ply", p.stem_b() + ".colored.ply",
+                  "map.ply"},
+                 timings);
+}
+
+inline int run_map_bim(const Mapped_pair& p, const Arguments& args, const std::filesystem::path& out_dir,
+                       std::size_t target, const Timings& timings, Progress& progress, Pictures& pictures)
+{
+  const auto np = SAC::parameters::number_of_work_vertices(
+    target, SAC::parameters::wrap_mode(
+              wrap_mode(args), SAC::parameters::maximum_number_of_candidate_maps(candidate_maps(args),
+                                                                                  refinement_parameters(args))));
+  progress("blended intrinsic maps: work meshes, geodesics, flattening, candidate maps, blend, refinement");
+  const SAC::Blended_map<Mesh> result = SAC::blended_intrinsic_map(p.mesh_a, p.mesh_b, np);
+  Timings all = timings;
+  all.insert(all.end(), result.timings.begin(), result.timings.end());
+  progress("writing");
+  write_bim_direction(p, result, out_dir, all, pictures);
+  if (args.has("reverse")) {
+    progress("the reverse map: blended intrinsic maps from " + p.file_b + " to " + p.file_a);
+    const SAC::Blended_map<Mesh> reverse = SAC::blended_intrinsic_map(p.mesh_b, p.mesh_a, np);
+    write_bim_direction(p.reversed(), reverse, out_dir / "reverse", reverse.timings, pictures);
+  }
   pictures.draw();
   return exit_ok;
 }
 
-inline int run_map_symaxis(const std::string& file_a, const std::string& file_b, const Mesh& mesh_a,
-                           const SAC::Input_report& report_a, const Mesh& mesh_b, const SAC::Input_report& report_b,
-                           const Arguments& args, const std::filesystem::path& out_dir, std::size_t target,
-                           std::vector<std::pair<std::string, double>>& timings, Progress& progress,
-                           Pictures& pictures)
+// the files of one direction of a symmetry-axis run
+inline void write_symaxis_direction(const Mapped_pair& p, const SAC::Surface_analysis<Mesh>& a,
+                                    const SAC::Surface_analysis<Mesh>& b,
+                                    const SAC::Surface_correspondence<Mesh>& result, std::size_t given_axis_pairs,
+                                    std::size_t given_feature_pairs, const std::filesystem::path& out_dir,
+                                    Timings timings, Pictures& pictures)
 {
-  const std::string stem_a = std::filesystem::path(file_a).stem().string();
-  const std::string stem_b = std::filesystem::path(file_b).stem().string();
-  // given correspondences in place of stages (landmarks, or the benchmark's stage ablation)
-  std::vector<std::pair<std::size_t, std::size_t>> axis_pairs, feature_pairs;
-  if (args.has("axis-pairs")) {
-    axis_pairs = read_vertex_pairs(args.get("axis-pairs", ""), report_a, mesh_a, report_b, mesh_b);
-    if (axis_pairs.size() < 3)
-      throw SAC::Input_error(args.get("axis-pairs", ""), SAC::Input_problem::unreadable_file,
-                             "has " + std::to_string(axis_pairs.size()) + " pairs; the axes need at least 3");
-  }
-  if (args.has("feature-pairs"))
-    feature_pairs = read_vertex_pairs(args.get("feature-pairs", ""), report_a, mesh_a, report_b, mesh_b);
   CGAL::Real_timer timer;
   timer.start();
-  const auto np = SAC::parameters::number_of_work_vertices(target, SAC::parameters::wrap_mode(wrap_mode(args)));
-  progress("analysing " + file_a + " and " + file_b + ": work meshes, geodesics, flattening, symmetry axes");
-  std::optional<SAC::Surface_analysis<Mesh>> analysis_a, analysis_b;
-  SAC::run_both([&] { analysis_a.emplace(mesh_a, np); }, [&] { analysis_b.emplace(mesh_b, np); });
-  const SAC::Surface_analysis<Mesh>& a = *analysis_a;
-  const SAC::Surface_analysis<Mesh>& b = *analysis_b;
-  for (const auto* s : {&a, &b})
-    for (const auto& t : s->timings())
-      timings.emplace_back((s == &a ? "A: " : "B: ") + t.first, t.second);
-  for (const auto* s : {&a, &b})
-    if (s->axes().empty()) {
-      std::cout << "no reflective symmetry axis on " << (s == &a ? file_a : file_b)
-                << ": the symmetry-axis method cannot map it (try --method bim)\n";
-      return exit_no_symmetry;
-    }
-  progress(axis_pairs.empty() ? "aligning the axes and extrapolating"
-                              : "aligning the axes through the given pairs and extrapolating");
-  timer.reset();
-  const SAC::Surface_correspondence<Mesh> result = SAC::find_surface_correspondence(
-    a, b,
-    SAC::parameters::blended_intrinsic_map_fallback(
-      !args.has("no-fallback"),
-      SAC::parameters::axis_landmarks(
-        axis_pairs, SAC::parameters::given_feature_pairs(
-                      feature_pairs, refinement_parameters(args)))));
   const bool from_bim = result.method == SAC::Correspondence_method::blended_intrinsic_maps;
-  timings.insert(timings.end(), result.timings.begin(), result.timings.end());
-  timer.reset();
-  progress("writing");
-  write_map_files(out_dir, result.map, report_a, mesh_a, report_b, mesh_b, stem_a, stem_b, pictures);
+  const std::string kept = from_bim ? "bim" : "symaxis";
+  write_map_files(out_dir, result.map, p.report_a, p.mesh_a, p.report_b, p.mesh_b, p.stem_a(), p.stem_b(), pictures);
 
   // axes.ply: both inputs side by side, the axis correspondences in matching colours along the
   // first axis, the feature pairs in matching colours, everything else grey
-  const std::vector<std::size_t>& ids_a = file_ids(report_a, mesh_a);
-  const std::vector<std::size_t>& ids_b = file_ids(report_b, mesh_b);
+  const std::vector<std::size_t>& ids_a = file_ids(p.report_a, p.mesh_a);
+  const std::vector<std::size_t>& ids_b = file_ids(p.report_b, p.mesh_b);
   const SAC::Axis_alignment& al = result.alignment;
   {
-    std::vector<std::array<int, 3>> ca(num_vertices(mesh_a), std::array<int, 3>{190, 190, 190});
-    std::vector<std::array<int, 3>> cb(num_vertices(mesh_b), std::array<int, 3>{190, 190, 190});
+    std::vector<std::array<int, 3>> ca(num_vertices(p.mesh_a), std::array<int, 3>{190, 190, 190});
+    std::vector<std::array<int, 3>> cb(num_vertices(p.mesh_b), std::array<int, 3>{190, 190, 190});
     for (std::size_t k = 0; k < al.vertex_pairs.size(); ++k) {
       const auto c = ramp_colour(double(k) / double(std::max<std::size_t>(1, al.vertex_pairs.size())));
-      paint_around(mesh_a, al.vertex_pairs[k].first, c, 1, ca);
-      paint_around(mesh_b, al.vertex_pairs[k].second, c, 1, cb);
+      paint_around(p.mesh_a, al.vertex_pairs[k].first, c, 1, ca);
+      paint_around(p.mesh_b, al.vertex_pairs[k].second, c, 1, cb);
     }
     const std::array<std::array<int, 3>, 6> palette{
       {{230, 25, 75}, {60, 180, 75}, {255, 225, 25}, {0, 130, 200}, {245, 130, 48}, {145, 30, 180}}};
     for (std::size_t k = 0; k < result.feature_pairs.size(); ++k) {
       const auto& c = palette[k % palette.size()];
       const int rings = 3 + int(k / palette.size()); // later pairs repeat a colour with a larger disc
-      paint_around(mesh_a, result.features_1[result.feature_pairs[k].first].vertex,
-                   c, rings, ca);
-      paint_around(mesh_b, result.features_2[result.feature_pairs[k].second].vertex,
-                   c, rings, cb);
+      paint_around(p.mesh_a, result.features_1[result.feature_pairs[k].first].vertex, c, rings, ca);
+      paint_around(p.mesh_b, result.features_2[result.feature_pairs[k].second].vertex, c, rings, cb);
     }
-    pictures.add(out_dir / "axes.ply", write_side_by_side_ply((out_dir / "axes.ply").string(), mesh_a, mesh_b, ca,
-                                                              cb, al.vertex_pairs));
+    pictures.add(out_dir / "axes.ply", write_side_by_side_ply((out_dir / "axes.ply").string(), p.mesh_a, p.mesh_b,
+                                                              ca, cb, al.vertex_pairs));
   }
   timings.emplace_back("write", timer.time());
 
-  {
-    std::ofstream js((out_dir / "summary.json").string());
-    js << "{\n  \"method\": \"symaxis\",\n  \"source\": " << json_string(file_a) << ",\n  \"target\": "
-       << json_string(file_b) << ",\n  \"source_vertices\": " << report_a.input_points.size()
-       << ",\n  \"target_vertices\": " << report_b.input_points.size() << ",\n  \"work_vertices\": ["
-       << num_vertices(a.work_mesh().mesh()) << ", " << num_vertices(b.work_mesh().mesh()) << "],\n  \"axes\": ["
-       << a.axes().size() << ", " << b.axes().size() << "],\n  \"axis_a\": " << al.axis_1 << ",\n  \"axis_b\": "
-       << al.axis_2 << ",\n  \"axis_kinds\": ["
+  write_output_file(out_dir / "summary.json", [&](std::ostream& js) {
+    write_summary_head(js, p, kept, "symaxis", num_vertices(a.work_mesh().mesh()), num_vertices(b.work_mesh().mesh()));
+    js << ",\n  \"axes\": [" << a.axes().size() << ", " << b.axes().size() << "],\n  \"axis_a\": " << al.axis_1
+       << ",\n  \"axis_b\": " << al.axis_2 << ",\n  \"axis_kinds\": ["
        << json_string(a.axes()[al.axis_1].kind == SAC::Symmetry_kind::extrinsic ? "extrinsic" : "intrinsic") << ", "
        << json_string(b.axes()[al.axis_2].kind == SAC::Symmetry_kind::extrinsic ? "extrinsic" : "intrinsic")
        << "],\n  \"direction\": " << json_string(al.reversed ? "backwards" : "forwards")
-       << ",\n  \"alignment_cost\": " << json_number(al.cost)
-       << ",\n  \"given_axis_pairs\": " << axis_pairs.size()
-       << ",\n  \"given_feature_pairs\": " << feature_pairs.size()
-       << ",\n  \"number_of_axis_correspondences\": " << al.work_vertex_pairs.size()
+       << ",\n  \"alignment_cost\": " << json_number(al.cost) << ",\n  \"given_axis_pairs\": " << given_axis_pairs
+       << ",\n  \"given_feature_pairs\": " << given_feature_pairs
+       << ",\n  \"number_of_axis_correspondences\": " << al.vertex_pairs.size()
        << ",\n  \"number_of_features\": [" << result.features_1.size() << ", " << result.features_2.size()
        << "],\n  \"number_of_feature_correspondences\": " << result.feature_pairs.size()
        << ",\n  \"feature_correspondences\": [";
@@ -384,59 +389,149 @@ inline int run_map_symaxis(const std::string& file_a, const std::string& file_b,
          << ", \"cost\": " << json_number(result.feature_pair_costs[k]) << "}";
     js << "],\n  \"axis_correspondences\": [";
     for (std::size_t k = 0; k < al.vertex_pairs.size(); ++k)
-      js << (k ? ", " : "") << "[" << ids_a[al.vertex_pairs[k].first] << ", "
-         << ids_b[al.vertex_pairs[k].second] << "]";
+      js << (k ? ", " : "") << "[" << ids_a[al.vertex_pairs[k].first] << ", " << ids_b[al.vertex_pairs[k].second]
+         << "]";
     js << "],\n  \"number_of_triplets\": " << result.number_of_triplets
        << ",\n  \"number_of_blended_maps\": " << result.blended_work_triplets.size()
        << ",\n  \"confidence\": " << json_number(result.confidence)
-       << ",\n  \"map_method\": " << json_string(from_bim ? "bim" : "symaxis")
        << ",\n  \"symmetry_axis_confidence\": " << json_number(result.symmetry_axis_confidence)
        << ",\n  \"bim_confidence\": "
        << (result.blended_intrinsic_map_confidence < 0 ? std::string("null")
-                                                       : json_number(result.blended_intrinsic_map_confidence))
-       << ",\n  \"timings_s\": {";
-    for (std::size_t k = 0; k < timings.size(); ++k)
-      js << (k ? ", " : "") << json_string(timings[k].first) << ": " << json_number(timings[k].second);
-    js << "}\n}\n";
-  }
-  double total = 0;
-  for (const auto& t : timings)
-    total += t.second;
-  std::cout << file_a << " -> " << file_b << " (method symaxis)\n"
-            << "  work meshes " << num_vertices(a.work_mesh().mesh()) << " / " << num_vertices(b.work_mesh().mesh())
+                                                       : json_number(result.blended_intrinsic_map_confidence));
+    write_summary_tail(js, kept, timings);
+  });
+
+  console() << p.file_a << " -> " << p.file_b << ": "
+            << (from_bim ? "the Blended Intrinsic Maps map is kept" : "the symmetry-axis map is kept")
+            << ", confidence " << std::setprecision(3) << result.confidence;
+  if (result.blended_intrinsic_map_confidence >= 0)
+    console() << " (symmetry axes " << result.symmetry_axis_confidence << ", Blended Intrinsic Maps "
+              << result.blended_intrinsic_map_confidence << ")";
+  console() << "\n  work meshes " << num_vertices(a.work_mesh().mesh()) << " / " << num_vertices(b.work_mesh().mesh())
             << " vertices; axes " << a.axes().size() << " / " << b.axes().size() << ", aligned axis " << al.axis_1
             << " with axis " << al.axis_2 << " " << (al.reversed ? "backwards" : "forwards") << ", cost "
             << std::setprecision(4) << al.cost << "\n"
-            << "  axis correspondences " << al.work_vertex_pairs.size() << ", features " << result.features_1.size()
+            << "  axis correspondences " << al.vertex_pairs.size() << ", features " << result.features_1.size()
             << " / " << result.features_2.size() << ", feature correspondences " << result.feature_pairs.size()
-            << "\n  triplets " << result.number_of_triplets << ", blended " << result.blended_work_triplets.size()
-            << ", confidence " << result.symmetry_axis_confidence;
-  if (result.blended_intrinsic_map_confidence >= 0)
-    std::cout << "; Blended Intrinsic Maps confidence " << result.blended_intrinsic_map_confidence << ": "
-              << (from_bim ? "their map is kept" : "the symmetry-axis map is kept");
-  std::cout << "\n  time " << std::setprecision(3) << total << " s:";
-  for (const auto& t : timings)
-    std::cout << "  " << t.first << " " << t.second;
-  std::cout << "\n  wrote " << (out_dir / "map.txt").string() << ", summary.json, " << stem_a << ".colored.ply, "
-            << stem_b << ".colored.ply, map.ply, axes.ply\n";
+            << ", triplets " << result.number_of_triplets << ", blended " << result.blended_work_triplets.size()
+            << "\n";
+  report_outputs(out_dir,
+                 {"map.txt", "p2p.txt", "summary.json", p.stem_a() + ".colored.ply", p.stem_b() + ".colored.ply",
+                  "map.ply", "axes.ply"},
+                 timings);
+}
+
+inline int run_map_symaxis(const Mapped_pair& p, const Arguments& args, const std::filesystem::path& out_dir,
+                           std::size_t target, const Timings& read_timings, Progress& progress, Pictures& pictures)
+{
+  // given correspondences in place of stages (landmarks, or the benchmark's stage ablation)
+  std::vector<std::pair<std::size_t, std::size_t>> axis_pairs, feature_pairs;
+  if (args.has("axis-pairs")) {
+    axis_pairs = read_vertex_pairs(args.get("axis-pairs", ""), p.report_a, p.mesh_a, p.report_b, p.mesh_b);
+    if (axis_pairs.size() < 3)
+      throw SAC::Input_error(args.get("axis-pairs", ""), SAC::Input_problem::unreadable_file,
+                             "has " + std::to_string(axis_pairs.size()) + " pairs; the axes need at least 3");
+  }
+  if (args.has("feature-pairs"))
+    feature_pairs = read_vertex_pairs(args.get("feature-pairs", ""), p.report_a, p.mesh_a, p.report_b, p.mesh_b);
+  const auto np = SAC::parameters::number_of_work_vertices(target, SAC::parameters::wrap_mode(wrap_mode(args)));
+  progress("analysing " + p.file_a + " and " + p.file_b + ": work meshes, geodesics, flattening, symmetry axes");
+  std::optional<SAC::Surface_analysis<Mesh>> analysis_a, analysis_b;
+  SAC::run_both([&] { analysis_a.emplace(p.mesh_a, np); }, [&] { analysis_b.emplace(p.mesh_b, np); });
+  const SAC::Surface_analysis<Mesh>& a = *analysis_a;
+  const SAC::Surface_analysis<Mesh>& b = *analysis_b;
+  Timings timings = read_timings, reverse_timings;
+  for (const auto* s : {&a, &b})
+    for (const auto& t : s->timings()) {
+      timings.emplace_back((s == &a ? "A: " : "B: ") + t.first, t.second);
+      reverse_timings.emplace_back((s == &a ? "B: " : "A: ") + t.first, t.second);
+    }
+  for (const auto* s : {&a, &b})
+    if (s->axes().empty()) {
+      console() << "no reflective symmetry axis on " << (s == &a ? p.file_a : p.file_b)
+                << ": the symmetry-axis method cannot map it (try --method bim)\n";
+      return exit_no_symmetry;
+    }
+  // the map from `from` to `to`, given pairs as (vertex of from, vertex of to)
+  auto correspondence = [&](const SAC::Surface_analysis<Mesh>& from, const SAC::Surface_analysis<Mesh>& to,
+                            const std::vector<std::pair<std::size_t, std::size_t>>& given_axis,
+                            const std::vector<std::pair<std::size_t, std::size_t>>& given_features) {
+    return SAC::find_surface_correspondence(
+      from, to,
+      SAC::parameters::blended_intrinsic_map_fallback(
+        !args.has("no-fallback"),
+        SAC::parameters::axis_landmarks(given_axis,
+                                        SAC::parameters::given_feature_pairs(given_features, refinement_parameters(args)))));
+  };
+  progress(axis_pairs.empty() ? "aligning the axes and extrapolating"
+                              : "aligning the axes through the given pairs and extrapolating");
+  const SAC::Surface_correspondence<Mesh> result = correspondence(a, b, axis_pairs, feature_pairs);
+  timings.insert(timings.end(), result.timings.begin(), result.timings.end());
+  progress("writing");
+  write_symaxis_direction(p, a, b, result, axis_pairs.size(), feature_pairs.size(), out_dir, timings, pictures);
+  if (args.has("reverse")) {
+    progress("the reverse map, from " + p.file_b + " to " + p.file_a);
+    auto swapped = [](std::vector<std::pair<std::size_t, std::size_t>> pairs) {
+      for (auto& q : pairs)
+        std::swap(q.first, q.second);
+      return pairs;
+    };
+    const SAC::Surface_correspondence<Mesh> reverse = correspondence(b, a, swapped(axis_pairs), swapped(feature_pairs));
+    reverse_timings.insert(reverse_timings.end(), reverse.timings.begin(), reverse.timings.end());
+    write_symaxis_direction(p.reversed(), b, a, reverse, axis_pairs.size(), feature_pairs.size(), out_dir / "reverse",
+                            reverse_timings, pictures);
+  }
   pictures.draw();
   return exit_ok;
 }
 
 } // namespace map_detail
 
+/// The command line of `symaxis map`.
+inline const Command_spec& map_spec()
+{
+  namespace SAC = CGAL::Symmetry_axis_correspondence;
+  static const Command_spec spec = [] {
+    const SAC::Dense_map_settings d;
+    Command_spec s{
+      "map", "A B", "dense map from A to B, by the symmetry axes (or Blended Intrinsic Maps)",
+      {out_option("A_to_B"),
+       {"method", "symaxis|bim", "symaxis", "symaxis: the symmetry-axis method (Blended Intrinsic Maps kept instead\n"
+                                            "when its confidence is higher); bim: Blended Intrinsic Maps alone"},
+       {"reverse", "", "", "also write the map from B to A, in the subfolder reverse/"},
+       vertices_option(), wrap_option(),
+       {"candidates", "N", default_text(SAC::Blended_intrinsic_map_settings().maximum_number_of_candidate_maps),
+        "candidate triplet maps evaluated (--method bim)"},
+       {"no-fallback", "", "", "keep the symmetry-axis map, never the Blended Intrinsic Maps one (--method symaxis)"},
+       {"axis-pairs", "FILE", "", "align the axes through these landmarks: one pair 'i j' of 0-based file vertex\n"
+                                  "ids of A and B per line (at least 3; --method symaxis)"},
+       {"feature-pairs", "FILE", "", "use these feature pairs, same format, instead of matching features\n"
+                                     "(--method symaxis)"},
+       {"refinement", "N", default_text(d.number_of_refinement_iterations),
+        "rounds of refinement of the blended map by geodesic landmarks (0: none)"},
+       {"refinement-stiffness", "S", default_text(d.refinement_scale_stiffness),
+        "how strongly the refinement holds the local scale of distances at 1 (inf: nearly isometric\n"
+        "surfaces; 0.3 for shapes of different proportions)"},
+       {"refinement-scale-radius", "R", default_text(d.refinement_scale_radius),
+        "radius (fraction of sqrt(area)) over which the refinement averages the local scale (0: scale 1)"},
+       {"extremity-refit", "R", default_text(d.extremity_refit_radius),
+        "radius (fraction of sqrt(area)) of the disks around feature points refitted before the\n"
+        "refinement (0: none)"}},
+      2, 2,
+      "writes in the output folder: map.txt (per file vertex of A: target vertex, face, three barycentric\n"
+      "weights), p2p.txt (the target vertex alone), summary.json, A.colored.ply, B.colored.ply, map.ply and,\n"
+      "for the symmetry-axis method, axes.ply; progress goes to stderr"};
+    for (const Option& o : picture_options(true))
+      s.options.push_back(o);
+    return s;
+  }();
+  return spec;
+}
+
 inline int run_map(const std::vector<std::string>& argv)
 {
   using namespace map_detail;
-  const Arguments args(argv, {"quiet", "png", "no-fallback"},
-                       {"out", "method", "vertices", "candidates", "wrap", "size", "view", "up", "axis-pairs",
-                        "feature-pairs", "refinement", "refinement-stiffness", "refinement-scale-radius",
-                        "extremity-refit"});
-  if (args.positional().size() != 2)
-    throw Usage_error("usage: symaxis map A B [--method symaxis|bim] [--out DIR] [--vertices N] [--candidates N] "
-                      "[--wrap always|auto|never] [--no-fallback] [--axis-pairs FILE] [--feature-pairs FILE] "
-                      "[--refinement N] [--refinement-stiffness S] [--refinement-scale-radius R] [--extremity-refit R] "
-                      "[--threads N] [--quiet] [--png [--size WxH]]");
+  const Arguments args(argv, map_spec());
   for (const char* option : {"no-fallback", "axis-pairs", "feature-pairs"})
     if (args.has(option) && args.get("method", "symaxis") != "symaxis")
       throw Usage_error(std::string("--") + option + " is an option of --method symaxis");
@@ -455,23 +550,20 @@ inline int run_map(const std::vector<std::string>& argv)
   refinement_stiffness(args);
   refinement_scale_radius(args);
   extremity_refit_radius(args);
-  const std::string stem_a = std::filesystem::path(file_a).stem().string();
-  const std::string stem_b = std::filesystem::path(file_b).stem().string();
-  const std::filesystem::path out_dir = output_directory(args, stem_a + "_to_" + stem_b);
+  const std::filesystem::path out_dir = output_directory(args, default_folder(file_a, file_b));
 
   Progress progress(args.has("quiet"));
-  std::vector<std::pair<std::string, double>> timings;
+  Timings timings;
   CGAL::Real_timer timer;
   timer.start();
   progress("reading");
   Mesh mesh_a, mesh_b;
   const auto reports = read_two_inputs(file_a, mesh_a, file_b, mesh_b);
-  const SAC::Input_report& report_a = reports.first;
-  const SAC::Input_report& report_b = reports.second;
   timings.emplace_back("read", timer.time());
+  const Mapped_pair pair{file_a, file_b, mesh_a, reports.first, mesh_b, reports.second};
   if (method == "bim")
-    return run_map_bim(file_a, file_b, mesh_a, report_a, mesh_b, report_b, args, out_dir, target, timings, progress, pictures);
-  return run_map_symaxis(file_a, file_b, mesh_a, report_a, mesh_b, report_b, args, out_dir, target, timings, progress, pictures);
+    return run_map_bim(pair, args, out_dir, target, timings, progress, pictures);
+  return run_map_symaxis(pair, args, out_dir, target, timings, progress, pictures);
 }
 
 } // namespace symaxis

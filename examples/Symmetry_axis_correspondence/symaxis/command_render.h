@@ -15,14 +15,28 @@
 
 namespace symaxis {
 
+/// The command line of `symaxis render`.
+inline const Command_spec& render_spec()
+{
+  static const Command_spec spec{"render", "IN OUT.png",
+                                 "draw a mesh file (a coloured PLY included) to a PNG picture, no display needed",
+                                 picture_options(false), 2, 2,
+                                 "OUT must end in .png: the renderer (f3d) writes PNG only"};
+  return spec;
+}
+
 inline int run_render(const std::vector<std::string>& argv)
 {
   namespace SAC = CGAL::Symmetry_axis_correspondence;
-  const Arguments args(argv, {}, {"size", "view", "up"});
-  if (args.positional().size() != 2)
-    throw Usage_error("usage: symaxis render IN OUT.png [--size WIDTHxHEIGHT] [--view +X|-X|+Y|-Y|+Z|-Z] "
-                      "[--up +X|-X|+Y|-Y|+Z|-Z] [--threads N]");
+  const Arguments args(argv, render_spec());
   const std::string in_file = args.positional()[0], png_file = args.positional()[1];
+  {
+    std::string out_ext = std::filesystem::path(png_file).extension().string();
+    for (char& c : out_ext)
+      c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (out_ext != ".png")
+      throw Usage_error("the picture " + png_file + " must end in .png (the only format the renderer writes)");
+  }
   const Render_options options = render_options(args);
   std::string ext = std::filesystem::path(in_file).extension().string();
   for (char& c : ext)
@@ -48,7 +62,7 @@ inline int run_render(const std::vector<std::string>& argv)
   }
   render_png(copy.path.empty() ? in_file : copy.path.string(), CGAL::Polygon_mesh_processing::bbox(mesh), png_file,
              options);
-  std::cout << "wrote " << png_file << " (" << options.width << "x" << options.height << ")\n";
+  console() << "wrote " << png_file << " (" << options.width << "x" << options.height << ")\n";
   return exit_ok;
 }
 

@@ -17,13 +17,42 @@
 
 namespace symaxis {
 
+// the --method names of the wrap methods
+inline const std::vector<std::pair<std::string, CGAL::Symmetry_axis_correspondence::Wrap_method>>& wrap_methods()
+{
+  using CGAL::Symmetry_axis_correspondence::Wrap_method;
+  static const std::vector<std::pair<std::string, Wrap_method>> names{
+    {"best", Wrap_method::best}, {"shrink", Wrap_method::shrink_wrap}, {"alpha", Wrap_method::alpha_wrap}};
+  return names;
+}
+
+inline std::string wrap_method_name(CGAL::Symmetry_axis_correspondence::Wrap_method m)
+{
+  for (const auto& [name, method] : wrap_methods())
+    if (method == m)
+      return name;
+  return "";
+}
+
+/// The command line of `symaxis wrap`.
+inline const Command_spec& wrap_spec()
+{
+  namespace SAC = CGAL::Symmetry_axis_correspondence;
+  const SAC::Wrap_settings d;
+  static const Command_spec spec{
+    "wrap", "IN OUT", "genus-zero wrap of a polygon soup or any surface, written to OUT (.off, .ply or .obj)",
+    {vertices_option(),
+     {"method", "best|shrink|alpha", wrap_method_name(d.wrap_method),
+      "shrink: shrink-wrap, alpha: CGAL's alpha wrap, best: both, the better fit kept"},
+     {"resolution", "N", default_text(std::size_t(d.wrap_resolution)), "grid resolution of the shrink-wrap (8 to 1024)"}},
+    2, 2, ""};
+  return spec;
+}
+
 inline int run_wrap(const std::vector<std::string>& argv)
 {
   namespace SAC = CGAL::Symmetry_axis_correspondence;
-  const Arguments args(argv, {}, {"vertices", "method", "resolution"});
-  if (args.positional().size() != 2)
-    throw Usage_error("usage: symaxis wrap IN OUT [--vertices N] [--method best|shrink|alpha] "
-                      "[--resolution N] [--threads N]");
+  const Arguments args(argv, wrap_spec());
   const std::string in_file = args.positional()[0], out_file = args.positional()[1];
   const SAC::Wrap_settings defaults;
   const std::size_t target = work_vertex_count(args);
@@ -33,14 +62,11 @@ inline int run_wrap(const std::vector<std::string>& argv)
   SAC::Wrap_method method = defaults.wrap_method;
   if (args.has("method")) {
     const std::string m = args.get("method", "");
-    if (m == "best")
-      method = SAC::Wrap_method::best;
-    else if (m == "shrink")
-      method = SAC::Wrap_method::shrink_wrap;
-    else if (m == "alpha")
-      method = SAC::Wrap_method::alpha_wrap;
-    else
+    const auto& names = wrap_methods();
+    auto it = std::find_if(names.begin(), names.end(), [&](const auto& n) { return n.first == m; });
+    if (it == names.end())
       throw Usage_error("unknown --method '" + m + "' (best, shrink, alpha)");
+    method = it->second;
   }
   std::string ext = std::filesystem::path(out_file).extension().string();
   for (char& c : ext)
@@ -55,36 +81,42 @@ inline int run_wrap(const std::vector<std::string>& argv)
     SAC::parameters::wrap_method(method,
       SAC::parameters::wrap_resolution(int(resolution),
         SAC::parameters::number_of_work_vertices(target))));
-  if (!CGAL::IO::write_polygon_mesh(out_file, wrap, CGAL::parameters::stream_precision(17)))
-    throw SAC::Input_error(out_file, SAC::Input_problem::unreadable_file, "cannot write the wrap");
+  {
+    if (std::filesystem::path(out_file).has_parent_path())
+      create_output_directory(std::filesystem::path(out_file).parent_path());
+    Output_file output(out_file);
+    if (!CGAL::IO::write_polygon_mesh(output.temporary_path().string(), wrap, CGAL::parameters::stream_precision(17)))
+      throw Output_error("cannot write " + out_file);
+    output.commit();
+  }
 
   const auto& c = report.classification;
-  std::cout << in_file << ": " << c.number_of_faces << " triangles, " << c.number_of_components
+  console() << in_file << ": " << c.number_of_faces << " triangles, " << c.number_of_components
             << " components, " << c.number_of_boundary_edges << " boundary edges, "
             << c.number_of_non_manifold_edges << " non-manifold edges\n";
-  std::printf("wrap (%s): %zu vertices, %zu triangles, V-E+F = %ld, genus %d, closed manifold, "
+  console() << format("wrap (%s): %zu vertices, %zu triangles, V-E+F = %ld, genus %d, closed manifold, "
               "no self-intersection\n",
               SAC::to_string(w.method), w.number_of_vertices, w.number_of_faces,
               w.euler_characteristic, w.genus);
-  std::printf("fit: %.6g (%.3f%% of the bounding-box diagonal %.6g), one-sided Hausdorff distance "
+  console() << format("fit: %.6g (%.3f%% of the bounding-box diagonal %.6g), one-sided Hausdorff distance "
               "from the input's surface samples to the wrap\n",
               w.distance, 100.0 * w.relative_distance(), w.bounding_box_diagonal);
   if (w.enclosed_fraction > 0)
-    std::printf("      %.3f%% of the diagonal over the samples not sealed inside the input (%.2f%% "
+    console() << format("      %.3f%% of the diagonal over the samples not sealed inside the input (%.2f%% "
                 "of the samples are: faces the outside cannot reach)\n",
                 100.0 * w.visible_distance / w.bounding_box_diagonal, 100.0 * w.enclosed_fraction);
-  std::cout << "candidates:\n";
+  console() << "candidates:\n";
   for (const auto& k : w.candidates)
-    std::printf("  %-11s %7zu vertices, V-E+F = %ld, genus %d, %s, fit %.3f%%, %.2f s\n",
+    console() << format("  %-11s %7zu vertices, V-E+F = %ld, genus %d, %s, fit %.3f%%, %.2f s\n",
                 SAC::to_string(k.method), k.number_of_vertices, k.euler_characteristic, k.genus,
                 k.valid ? "valid" : "invalid", 100.0 * k.distance / w.bounding_box_diagonal,
                 k.seconds);
-  std::printf("time: %.2f s\n", w.seconds);
-  std::fflush(stdout);
-  std::cout << "timings:\n";
-  print_timings(std::cout, report.timings, "");
-  print_timings(std::cout, w.timings, "");
-  std::cout << "wrote " << out_file << "\n";
+  console() << format("time: %.2f s\n", w.seconds);
+  console() << "timings:\n";
+  Timings timings = report.timings;
+  timings.insert(timings.end(), w.timings.begin(), w.timings.end());
+  print_timings(console(), timings, "");
+  console() << "wrote " << out_file << "\n";
   return exit_ok;
 }
 

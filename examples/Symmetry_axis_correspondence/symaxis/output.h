@@ -7,6 +7,10 @@
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -17,7 +21,89 @@
 #include <utility>
 #include <vector>
 
+#include <unistd.h>
+
 namespace symaxis {
+
+/// Creates `dir` and its parents. \throws Output_error when it cannot.
+inline void create_output_directory(const std::filesystem::path& dir)
+{
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw Output_error("cannot create the output folder " + dir.string() + ": " +
+                       (ec ? ec.message() : std::string("a file of that name is in the way")));
+}
+
+/// One output file, written under a temporary name in its folder and renamed to its own name by
+/// `commit()`: a run that stops before (an error, a signal) leaves the previous file or none,
+/// never a partial one. Write through `stream()`, or give `temporary_path()` to a writer that
+/// takes a file name (it keeps the extension).
+class Output_file
+{
+public:
+  explicit Output_file(std::filesystem::path path)
+    : m_path(std::move(path))
+    , m_temporary(m_path.parent_path() / (".partial-" + std::to_string(::getpid()) + "-" + m_path.filename().string()))
+  {
+  }
+  Output_file(const Output_file&) = delete;
+  Output_file& operator=(const Output_file&) = delete;
+  ~Output_file()
+  {
+    if (!m_committed) {
+      std::error_code ec;
+      m_stream.close();
+      std::filesystem::remove(m_temporary, ec);
+    }
+  }
+  /// The stream on the temporary file (opened on first use). \throws Output_error
+  std::ofstream& stream()
+  {
+    if (!m_stream.is_open()) {
+      m_stream.open(m_temporary, std::ios::binary);
+      if (!m_stream)
+        throw Output_error("cannot write " + m_path.string() + ": " + std::strerror(errno));
+    }
+    return m_stream;
+  }
+  const std::filesystem::path& temporary_path() const { return m_temporary; }
+  const std::filesystem::path& path() const { return m_path; }
+  /// Closes the file and gives it its name. \throws Output_error when a write failed
+  void commit()
+  {
+    if (m_stream.is_open()) {
+      m_stream.flush();
+      const bool good = bool(m_stream);
+      m_stream.close();
+      if (!good || m_stream.fail())
+        throw Output_error("cannot write " + m_path.string() + " (disk full or file system error)");
+    }
+    std::error_code ec;
+    std::filesystem::rename(m_temporary, m_path, ec);
+    if (ec)
+      throw Output_error("cannot write " + m_path.string() + ": " + ec.message());
+    m_committed = true;
+  }
+
+private:
+  std::filesystem::path m_path, m_temporary;
+  std::ofstream m_stream;
+  bool m_committed = false;
+};
+
+/// Writes `file` atomically: `write(stream)` fills it, then it gets its name (`Output_file`).
+template <class Writer>
+void write_output_file(const std::filesystem::path& file, Writer&& write)
+{
+  Output_file out(file);
+  write(out.stream());
+  out.commit();
+}
+
+/// The version of the layout of the JSON files the CLI writes (`format_version` in each); it
+/// grows when a field changes meaning or goes away, not when one is added.
+constexpr int json_format_version = 2;
 
 /// A double in JSON (non-finite values become null).
 inline std::string json_number(double x)
@@ -46,6 +132,125 @@ inline std::string json_string(const std::string& s)
   return out + "\"";
 }
 
+/// Timings of the steps of a run: "step" or "GROUP: step" ("A: work mesh" for a step on the
+/// first surface), seconds.
+using Timings = std::vector<std::pair<std::string, double>>;
+
+/// Prints `timings` as a table, one step per line, seconds aligned.
+inline void print_timings(std::ostream& out,
+                          const std::vector<std::pair<std::string, double>>& timings,
+                          const std::string& prefix)
+{
+  std::size_t width = 24;
+  for (const auto& t : timings)
+    width = std::max(width, prefix.size() + t.first.size() + 2);
+  for (const auto& t : timings)
+    out << "  " << std::left << std::setw(int(width)) << (prefix + t.first) << std::right << std::fixed
+        << std::setprecision(3) << std::setw(8) << t.second << " s\n";
+  out.unsetf(std::ios::fixed);
+}
+
+/// Prints the timings of a run on two surfaces as a table: the steps done on each surface ("A: x"
+/// and "B: x") on one row with a column per surface, the others below with one value.
+inline void print_pair_timings(std::ostream& out, const Timings& timings)
+{
+  struct Row
+  {
+    std::string step;
+    double a = -1, b = -1, both = -1;
+  };
+  std::vector<Row> surface_rows, other_rows;
+  double total = 0;
+  for (const auto& [label, seconds] : timings) {
+    total += seconds;
+    const bool on_a = label.rfind("A: ", 0) == 0, on_b = label.rfind("B: ", 0) == 0;
+    std::vector<Row>& rows = on_a || on_b ? surface_rows : other_rows;
+    const std::string step = on_a || on_b ? label.substr(3) : label;
+    auto it = std::find_if(rows.begin(), rows.end(), [&](const Row& r) { return r.step == step; });
+    if (it == rows.end()) {
+      rows.push_back(Row{step});
+      it = rows.end() - 1;
+    }
+    double& cell = on_a ? it->a : on_b ? it->b : it->both;
+    cell = std::max(cell, 0.0) + seconds;
+  }
+  std::size_t width = 10;
+  for (const auto* rows : {&surface_rows, &other_rows})
+    for (const Row& r : *rows)
+      width = std::max(width, r.step.size() + 2);
+  auto cell = [](double x) { return x < 0 ? std::string(9, ' ') : format("%9.3f", x); };
+  out << "  " << std::left << std::setw(int(width)) << "time (s)" << std::right << "        A        B\n";
+  for (const Row& r : surface_rows)
+    out << "  " << std::left << std::setw(int(width)) << r.step << std::right << cell(r.a) << cell(r.b) << "\n";
+  for (const Row& r : other_rows)
+    out << "  " << std::left << std::setw(int(width)) << r.step << std::right << cell(r.both) << "\n";
+  out << "  " << std::left << std::setw(int(width)) << "total" << std::right << cell(total) << "\n";
+}
+
+/// A step's label as a JSON key: lower case, words joined by '_' ("work mesh" -> "work_mesh").
+inline std::string json_key(const std::string& label)
+{
+  std::string key;
+  for (char c : label) {
+    if (std::isalnum(static_cast<unsigned char>(c)))
+      key += char(std::tolower(static_cast<unsigned char>(c)));
+    else if (!key.empty() && key.back() != '_')
+      key += '_';
+  }
+  while (!key.empty() && key.back() == '_')
+    key.pop_back();
+  return key;
+}
+
+/// Writes `"timings": {...}`: seconds per step, nested by the groups of the labels ("A: x" under
+/// "source", "B: x" under "target", "fallback: x" under "fallback"), steps of one name added up;
+/// and, deprecated, the flat `"timings_s"` keyed by the labels themselves.
+inline void write_timings_json(std::ostream& js, const Timings& timings, const std::string& indent = "  ")
+{
+  struct Node
+  {
+    std::string key;
+    double seconds = 0;
+    std::vector<Node> children;
+    Node& child(const std::string& k)
+    {
+      for (Node& c : children)
+        if (c.key == k)
+          return c;
+      children.push_back(Node{k, 0, {}});
+      return children.back();
+    }
+  };
+  Node root;
+  for (const auto& [label, seconds] : timings) {
+    Node* node = &root;
+    std::string rest = label;
+    for (std::size_t at; (at = rest.find(": ")) != std::string::npos; rest = rest.substr(at + 2)) {
+      const std::string group = rest.substr(0, at);
+      node = &node->child(group == "A" ? "source" : group == "B" ? "target" : json_key(group));
+    }
+    node->child(json_key(rest)).seconds += seconds;
+  }
+  std::function<void(const Node&, const std::string&)> write = [&](const Node& n, const std::string& in) {
+    js << "{";
+    for (std::size_t k = 0; k < n.children.size(); ++k) {
+      const Node& c = n.children[k];
+      js << (k ? ", " : "") << json_string(c.key) << ": ";
+      if (c.children.empty())
+        js << json_number(c.seconds);
+      else
+        write(c, in);
+    }
+    js << "}";
+  };
+  js << indent << "\"timings\": ";
+  write(root, indent);
+  js << ",\n" << indent << "\"timings_s\": {";
+  for (std::size_t k = 0; k < timings.size(); ++k)
+    js << (k ? ", " : "") << json_string(timings[k].first) << ": " << json_number(timings[k].second);
+  js << "}";
+}
+
 /// Colour of t in [0, 1] on a blue - cyan - yellow - red ramp.
 inline std::array<int, 3> ramp_colour(double t)
 {
@@ -60,9 +265,8 @@ inline std::array<int, 3> ramp_colour(double t)
 inline void write_coloured_ply(const std::string& file, const Mesh& mesh,
                                const std::vector<std::array<int, 3>>& colours)
 {
-  std::ofstream out(file);
-  if (!out)
-    throw std::runtime_error("cannot write " + file);
+  Output_file output(file);
+  std::ofstream& out = output.stream();
   out << "ply\nformat ascii 1.0\nelement vertex " << mesh.number_of_vertices()
       << "\nproperty double x\nproperty double y\nproperty double z\n"
          "property uchar red\nproperty uchar green\nproperty uchar blue\nelement face "
@@ -80,6 +284,7 @@ inline void write_coloured_ply(const std::string& file, const Mesh& mesh,
       out << " " << v.idx();
     out << "\n";
   }
+  output.commit();
 }
 
 /// Writes closed polylines in CGAL's polylines format (one per line: n x y z ..., the first
@@ -87,9 +292,8 @@ inline void write_coloured_ply(const std::string& file, const Mesh& mesh,
 inline void write_closed_polylines(const std::string& file,
                                    const std::vector<std::vector<Point>>& polylines)
 {
-  std::ofstream out(file);
-  if (!out)
-    throw std::runtime_error("cannot write " + file);
+  Output_file output(file);
+  std::ofstream& out = output.stream();
   out << std::setprecision(17);
   for (const auto& pl : polylines) {
     if (pl.empty())
@@ -101,6 +305,7 @@ inline void write_closed_polylines(const std::string& file,
     }
     out << "\n";
   }
+  output.commit();
 }
 
 

@@ -80,6 +80,21 @@ inline void check_render_options(const Render_options& o)
     throw Usage_error("--view and --up must be different axes");
 }
 
+/// --size, --view and --up (with --png first when `with_png` is set: the commands that draw
+/// pictures of their outputs on request).
+inline std::vector<Option> picture_options(bool with_png)
+{
+  const Render_options d;
+  std::vector<Option> o;
+  if (with_png)
+    o.push_back({"png", "", "", "also draw each coloured mesh file written as a PNG beside it (needs f3d)"});
+  o.push_back({"size", "WIDTHxHEIGHT", std::to_string(d.width) + "x" + std::to_string(d.height), "picture size"});
+  o.push_back({"view", "+X|-X|+Y|-Y|+Z|-Z|auto", d.view,
+               "the side the camera looks from; auto: along the least extent"});
+  o.push_back({"up", "+X|-X|+Y|-Y|+Z|-Z|auto", d.up, "the picture's up direction"});
+  return o;
+}
+
 /// Parses --size WIDTHxHEIGHT, --view and --up into `o`.
 inline Render_options render_options(const Arguments& args)
 {
@@ -181,7 +196,7 @@ public:
       const std::filesystem::path png = std::filesystem::path(file).replace_extension(".png");
       try {
         render_png(file.string(), box, png.string(), m_options);
-        std::cout << "  drew " << png.string() << "\n";
+        console() << "  drew " << png.string() << "\n";
       } catch (const Render_error& e) {
         failed = e.what();
       }

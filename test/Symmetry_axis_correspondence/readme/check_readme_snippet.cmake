@@ -1,0 +1,30 @@
+# Runs README.md's C++ snippet on A (the camel, 9770 vertices) and B (the cow, 2904 vertices) in
+# WORK_DIR: it must exit with 0, print the method and the confidence, and write p2p.txt, one
+# vertex of B per vertex of A.
+#   cmake -DSNIPPET=<program> -DA=<camel.off> -DB=<cow.off> -DWORK_DIR=<dir> -P check_readme_snippet.cmake
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+execute_process(COMMAND "${SNIPPET}" "${A}" "${B}" WORKING_DIRECTORY "${WORK_DIR}"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}${err}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the README snippet: exit status ${rc}, expected 0")
+endif()
+set(expect "method (symaxis|bim), confidence 0\\.[0-9]+")
+if(NOT out MATCHES "${expect}")
+  message(FATAL_ERROR "the README snippet: the output does not match '${expect}'")
+endif()
+if(NOT EXISTS "${WORK_DIR}/p2p.txt")
+  message(FATAL_ERROR "the README snippet wrote no p2p.txt")
+endif()
+file(STRINGS "${WORK_DIR}/p2p.txt" lines)
+list(LENGTH lines n)
+if(NOT n EQUAL 9770)
+  message(FATAL_ERROR "p2p.txt has ${n} lines, expected 9770 (one per camel vertex)")
+endif()
+foreach(line IN LISTS lines)
+  if(NOT line MATCHES "^[0-9]+$" OR line GREATER_EQUAL 2904)
+    message(FATAL_ERROR "p2p.txt: '${line}' is not a vertex of the cow (0 to 2903)")
+  endif()
+endforeach()
+message(STATUS "README snippet: ${n} lines in p2p.txt, every one a vertex of the cow")
