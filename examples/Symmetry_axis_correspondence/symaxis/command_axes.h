@@ -5,6 +5,7 @@
 
 #include "command_info.h"
 #include "common.h"
+#include "file_vertices.h"
 #include "output.h"
 #include "render.h"
 
@@ -140,18 +141,6 @@ inline int run_axes(const std::vector<std::string>& argv)
   // file vertex ids <-> mesh vertex ids
   const std::size_t n_file = report.input_points.size();
   const std::vector<std::size_t>& file_of_vertex = report.mesh_vertex_to_input_vertex;
-  auto nearest_mesh_vertex = [&](const std::array<double, 3>& p) {
-    std::size_t best = 0;
-    double bd = std::numeric_limits<double>::infinity();
-    for (auto v : input.vertices()) {
-      const double d = CGAL::squared_distance(input.point(v), Point(p[0], p[1], p[2]));
-      if (d < bd) {
-        bd = d;
-        best = v.idx();
-      }
-    }
-    return best;
-  };
   auto input_vertex_of_work_vertex = [&](std::size_t w) { return work.input_vertex(w); };
 
 
@@ -161,10 +150,7 @@ inline int run_axes(const std::vector<std::string>& argv)
     Output_file map_file(out_dir / "symmetry_map.txt");
     std::ofstream& map = map_file.stream();
     for (std::size_t i = 0; i < n_file; ++i) {
-      std::size_t v = report.input_vertex_to_mesh_vertex[i];
-      if (v == SAC::Input_report::no_vertex)
-        v = nearest_mesh_vertex(report.input_points[i]);
-      map << file_of_vertex[best.input_map[v]] << "\n";
+      map << file_of_vertex[best.input_map[mesh_vertex_of_file_vertex(report, input, i)]] << "\n";
     }
     map_file.commit();
   }

@@ -3,6 +3,7 @@
 #define SYMAXIS_COMMAND_EVAL_H
 
 #include "common.h"
+#include "file_vertices.h"
 #include "output.h"
 
 #include <CGAL/Symmetry_axis_correspondence/Ground_truth.h>
@@ -25,19 +26,6 @@ namespace symaxis {
 namespace eval_detail {
 
 namespace SAC = CGAL::Symmetry_axis_correspondence;
-
-// The map file's ids are those of the files (BIM writes file ids); read_input() may have
-// merged or dropped points, so they are carried to the meshes.
-inline SAC::Surface_map<Mesh> read_map_file(const std::string& file, const Mesh& source,
-                                            const Mesh& target, const SAC::Input_report& sr,
-                                            const SAC::Input_report& tr)
-{
-  std::ifstream in(file);
-  if (!in)
-    throw SAC::Input_error(file, SAC::Input_problem::missing_file, "cannot open the map file");
-  return SAC::read_surface_map(in, source, target, sr.input_vertex_to_mesh_vertex,
-                               tr.input_vertex_to_mesh_vertex, file);
-}
 
 inline void print_summary(std::ostream& out, const char* title, const SAC::Error_summary& s)
 {

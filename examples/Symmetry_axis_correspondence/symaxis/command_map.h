@@ -3,6 +3,8 @@
 #define SYMAXIS_COMMAND_MAP_H
 
 #include "common.h"
+#include "map_summary.h"
+#include "file_vertices.h"
 #include "output.h"
 #include "render.h"
 
@@ -29,31 +31,6 @@ namespace symaxis {
 namespace map_detail {
 
 namespace SAC = CGAL::Symmetry_axis_correspondence;
-
-// file vertex id of every mesh vertex (for a split copy of a non-manifold vertex, its original's)
-inline const std::vector<std::size_t>& file_ids(const SAC::Input_report& report, const Mesh&)
-{
-  return report.mesh_vertex_to_input_vertex;
-}
-
-// the mesh vertex of file vertex i (the nearest one for a point no face uses)
-inline std::size_t mesh_vertex_of_file_vertex(const SAC::Input_report& report, const Mesh& mesh, std::size_t i)
-{
-  const std::size_t v = report.input_vertex_to_mesh_vertex[i];
-  if (v != SAC::Input_report::no_vertex)
-    return v;
-  const Point p(report.input_points[i][0], report.input_points[i][1], report.input_points[i][2]);
-  std::size_t best = 0;
-  double bd = std::numeric_limits<double>::infinity();
-  for (auto u : mesh.vertices()) {
-    const double d = CGAL::squared_distance(mesh.point(u), p);
-    if (d < bd) {
-      bd = d;
-      best = u.idx();
-    }
-  }
-  return best;
-}
 
 // --axis-pairs / --feature-pairs: one pair "i j" of 0-based file vertex ids of A and B per
 // line, '#' starting a comment; returned as mesh vertex pairs
@@ -83,22 +60,6 @@ read_vertex_pairs(const std::string& file, const SAC::Input_report& report_a, co
     pairs.emplace_back(mesh_vertex_of_file_vertex(report_a, mesh_a, a), mesh_vertex_of_file_vertex(report_b, mesh_b, b));
   }
   return pairs;
-}
-
-// colour by position in the bounding box
-inline std::vector<std::array<int, 3>> position_colours(const Mesh& mesh)
-{
-  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
-  std::vector<std::array<int, 3>> c(num_vertices(mesh));
-  for (auto v : mesh.vertices()) {
-    const Point& p = mesh.point(v);
-    auto channel = [&](int d, double x) {
-      const double lo = box.min(d), hi = box.max(d);
-      return int(std::lround(255.0 * (hi > lo ? (x - lo) / (hi - lo) : 0.5)));
-    };
-    c[v.idx()] = {channel(0, p.x()), channel(1, p.y()), channel(2, p.z())};
-  }
-  return c;
 }
 
 // map.txt, p2p.txt, A.colored.ply, B.colored.ply and both side by side in map.ply (shared by both
@@ -221,38 +182,6 @@ inline auto refinement_parameters(const Arguments& args)
         refinement_scale_radius(args), SAC::parameters::extremity_refit_radius(extremity_refit_radius(args)))));
 }
 
-// The two surfaces of one direction of a map, as read.
-struct Mapped_pair
-{
-  std::string file_a, file_b;
-  const Mesh& mesh_a;
-  const SAC::Input_report& report_a;
-  const Mesh& mesh_b;
-  const SAC::Input_report& report_b;
-  std::string stem_a() const { return std::filesystem::path(file_a).stem().string(); }
-  std::string stem_b() const { return std::filesystem::path(file_b).stem().string(); }
-  Mapped_pair reversed() const { return {file_b, file_a, mesh_b, report_b, mesh_a, report_a}; }
-};
-
-// the first fields of summary.json: format, kept and requested method, meshes
-inline void write_summary_head(std::ostream& js, const Mapped_pair& p, const std::string& kept,
-                               const std::string& requested, std::size_t work_a, std::size_t work_b)
-{
-  js << "{\n  \"format_version\": " << json_format_version << ",\n  \"method\": " << json_string(kept)
-     << ",\n  \"requested_method\": " << json_string(requested) << ",\n  \"source\": " << json_string(p.file_a)
-     << ",\n  \"target\": " << json_string(p.file_b) << ",\n  \"source_vertices\": " << p.report_a.input_points.size()
-     << ",\n  \"target_vertices\": " << p.report_b.input_points.size() << ",\n  \"work_vertices\": [" << work_a
-     << ", " << work_b << "]";
-}
-
-// the last fields of summary.json: the deprecated map_method, the timings
-inline void write_summary_tail(std::ostream& js, const std::string& kept, const Timings& timings)
-{
-  js << ",\n  \"map_method\": " << json_string(kept) << ",\n";
-  write_timings_json(js, timings);
-  js << "\n}\n";
-}
-
 // the files written, and the timing table, at the end of the report
 inline void report_outputs(const std::filesystem::path& out_dir, const std::vector<std::string>& files,
                            const Timings& timings)
@@ -272,30 +201,8 @@ inline void write_bim_direction(const Mapped_pair& p, const SAC::Blended_map<Mes
   timer.start();
   write_map_files(out_dir, result.map, p.report_a, p.mesh_a, p.report_b, p.mesh_b, p.stem_a(), p.stem_b(), pictures);
   timings.emplace_back("write", timer.time());
-  const std::vector<std::size_t>& ids_a = file_ids(p.report_a, p.mesh_a);
-  const std::vector<std::size_t>& ids_b = file_ids(p.report_b, p.mesh_b);
-  // a triplet of input vertices in file vertex ids
-  auto triplet_ids = [&](const std::array<std::size_t, 3>& t, const std::vector<std::size_t>& ids) {
-    std::string s = "[";
-    for (int k = 0; k < 3; ++k)
-      s += (k ? ", " : "") + std::to_string(ids[t[k]]);
-    return s + "]";
-  };
-  write_output_file(out_dir / "summary.json", [&](std::ostream& js) {
-    write_summary_head(js, p, "bim", "bim", result.number_of_work_vertices[0], result.number_of_work_vertices[1]);
-    js << ",\n  \"number_of_candidate_triplets\": " << result.number_of_candidate_triplets
-       << ",\n  \"number_of_candidate_maps\": " << result.number_of_evaluated_maps
-       << ",\n  \"refitted_extremities\": " << result.number_of_refitted_extremities
-       << ",\n  \"isometric_distortion\": " << json_number(result.isometric_distortion)
-       << ",\n  \"mean_confidence\": " << json_number(result.mean_confidence)
-       << ",\n  \"confidence\": " << json_number(result.mean_confidence) << ",\n  \"blended\": [";
-    for (std::size_t k = 0; k < result.blended_triplets.size(); ++k)
-      js << (k ? "," : "") << "\n    {\"source\": " << triplet_ids(result.blended_triplets[k].source, ids_a)
-         << ", \"target\": " << triplet_ids(result.blended_triplets[k].target, ids_b)
-         << ", \"confidence\": " << json_number(result.blended_confidences[k]) << "}";
-    js << "\n  ]";
-    write_summary_tail(js, "bim", timings);
-  });
+  write_output_file(out_dir / "summary.json",
+                    [&](std::ostream& js) { js << bim_summary_json(p, result, timings); });
   console() << p.file_a << " -> " << p.file_b << ": Blended Intrinsic Maps, confidence "
             << std::setprecision(3) << result.mean_confidence << "\n"
             << "  work meshes " << result.number_of_work_vertices[0] << " / " << result.number_of_work_vertices[1]
@@ -341,13 +248,10 @@ inline void write_symaxis_direction(const Mapped_pair& p, const SAC::Surface_ana
   CGAL::Real_timer timer;
   timer.start();
   const bool from_bim = result.method == SAC::Correspondence_method::blended_intrinsic_maps;
-  const std::string kept = from_bim ? "bim" : "symaxis";
   write_map_files(out_dir, result.map, p.report_a, p.mesh_a, p.report_b, p.mesh_b, p.stem_a(), p.stem_b(), pictures);
 
   // axes.ply: both inputs side by side, the axis correspondences in matching colours along the
   // first axis, the feature pairs in matching colours, everything else grey
-  const std::vector<std::size_t>& ids_a = file_ids(p.report_a, p.mesh_a);
-  const std::vector<std::size_t>& ids_b = file_ids(p.report_b, p.mesh_b);
   const SAC::Axis_alignment& al = result.alignment;
   {
     std::vector<std::array<int, 3>> ca(num_vertices(p.mesh_a), std::array<int, 3>{190, 190, 190});
@@ -371,34 +275,7 @@ inline void write_symaxis_direction(const Mapped_pair& p, const SAC::Surface_ana
   timings.emplace_back("write", timer.time());
 
   write_output_file(out_dir / "summary.json", [&](std::ostream& js) {
-    write_summary_head(js, p, kept, "symaxis", num_vertices(a.work_mesh().mesh()), num_vertices(b.work_mesh().mesh()));
-    js << ",\n  \"axes\": [" << a.axes().size() << ", " << b.axes().size() << "],\n  \"axis_a\": " << al.axis_1
-       << ",\n  \"axis_b\": " << al.axis_2 << ",\n  \"axis_kinds\": ["
-       << json_string(a.axes()[al.axis_1].kind == SAC::Symmetry_kind::extrinsic ? "extrinsic" : "intrinsic") << ", "
-       << json_string(b.axes()[al.axis_2].kind == SAC::Symmetry_kind::extrinsic ? "extrinsic" : "intrinsic")
-       << "],\n  \"direction\": " << json_string(al.reversed ? "backwards" : "forwards")
-       << ",\n  \"alignment_cost\": " << json_number(al.cost) << ",\n  \"given_axis_pairs\": " << given_axis_pairs
-       << ",\n  \"given_feature_pairs\": " << given_feature_pairs
-       << ",\n  \"number_of_axis_correspondences\": " << al.vertex_pairs.size()
-       << ",\n  \"number_of_features\": [" << result.features_1.size() << ", " << result.features_2.size()
-       << "],\n  \"number_of_feature_correspondences\": " << result.feature_pairs.size()
-       << ",\n  \"feature_correspondences\": [";
-    for (std::size_t k = 0; k < result.feature_pairs.size(); ++k)
-      js << (k ? ", " : "") << "{\"source\": " << ids_a[result.features_1[result.feature_pairs[k].first].vertex]
-         << ", \"target\": " << ids_b[result.features_2[result.feature_pairs[k].second].vertex]
-         << ", \"cost\": " << json_number(result.feature_pair_costs[k]) << "}";
-    js << "],\n  \"axis_correspondences\": [";
-    for (std::size_t k = 0; k < al.vertex_pairs.size(); ++k)
-      js << (k ? ", " : "") << "[" << ids_a[al.vertex_pairs[k].first] << ", " << ids_b[al.vertex_pairs[k].second]
-         << "]";
-    js << "],\n  \"number_of_triplets\": " << result.number_of_triplets
-       << ",\n  \"number_of_blended_maps\": " << result.blended_work_triplets.size()
-       << ",\n  \"confidence\": " << json_number(result.confidence)
-       << ",\n  \"symmetry_axis_confidence\": " << json_number(result.symmetry_axis_confidence)
-       << ",\n  \"bim_confidence\": "
-       << (result.blended_intrinsic_map_confidence < 0 ? std::string("null")
-                                                       : json_number(result.blended_intrinsic_map_confidence));
-    write_summary_tail(js, kept, timings);
+    js << symaxis_summary_json(p, a, b, result, given_axis_pairs, given_feature_pairs, timings);
   });
 
   console() << p.file_a << " -> " << p.file_b << ": "

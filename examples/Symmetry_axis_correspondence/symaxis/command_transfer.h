@@ -3,9 +3,8 @@
 #ifndef SYMAXIS_COMMAND_TRANSFER_H
 #define SYMAXIS_COMMAND_TRANSFER_H
 
-#include "command_eval.h" // read_map_file()
-#include "command_map.h"  // position_colours(), mesh_vertex_of_file_vertex()
 #include "common.h"
+#include "file_vertices.h"
 #include "output.h"
 #include "render.h"
 
@@ -508,7 +507,7 @@ inline int run_transfer(const std::vector<std::string>& argv)
   case Data_kind::colours: {
     dim = 3;
     what = "position colours";
-    for (const auto& c : map_detail::position_colours(data_mesh))
+    for (const auto& c : position_colours(data_mesh))
       data.insert(data.end(), {double(c[0]), double(c[1]), double(c[2])});
     break;
   }
@@ -530,7 +529,7 @@ inline int run_transfer(const std::vector<std::string>& argv)
     break;
   }
   }
-  const SAC::Surface_map<Mesh> map = eval_detail::read_map_file(map_file, mesh_a, mesh_b, report_a, report_b);
+  const SAC::Surface_map<Mesh> map = read_map_file(map_file, mesh_a, mesh_b, report_a, report_b);
 
   // carried onto the result's mesh vertices, then by file vertex of the result's mesh
   const std::vector<Corner_weights> where = pull ? image_corners(map) : locate_on_source(map);
@@ -544,7 +543,7 @@ inline int run_transfer(const std::vector<std::string>& argv)
   const std::size_t n_file = result_report.input_points.size();
   std::vector<double> values(n_file * dim);
   for (std::size_t i = 0; i < n_file; ++i) {
-    const std::size_t v = map_detail::mesh_vertex_of_file_vertex(result_report, result_mesh, i);
+    const std::size_t v = mesh_vertex_of_file_vertex(result_report, result_mesh, i);
     for (std::size_t k = 0; k < dim; ++k)
       values[i * dim + k] = carried[v * dim + k];
   }

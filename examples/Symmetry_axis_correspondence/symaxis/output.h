@@ -261,6 +261,22 @@ inline std::array<int, 3> ramp_colour(double t)
   return {int(255 * r), int(255 * std::min(1.0, g)), int(255 * b)};
 }
 
+/// A colour per vertex by its position in the bounding box (red along x, green y, blue z).
+inline std::vector<std::array<int, 3>> position_colours(const Mesh& mesh)
+{
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
+  std::vector<std::array<int, 3>> c(num_vertices(mesh));
+  for (auto v : mesh.vertices()) {
+    const Point& p = mesh.point(v);
+    auto channel = [&](int d, double x) {
+      const double lo = box.min(d), hi = box.max(d);
+      return int(std::lround(255.0 * (hi > lo ? (x - lo) / (hi - lo) : 0.5)));
+    };
+    c[v.idx()] = {channel(0, p.x()), channel(1, p.y()), channel(2, p.z())};
+  }
+  return c;
+}
+
 /// Writes `mesh` as an ASCII PLY with one colour per vertex (vertex index order).
 inline void write_coloured_ply(const std::string& file, const Mesh& mesh,
                                const std::vector<std::array<int, 3>>& colours)
