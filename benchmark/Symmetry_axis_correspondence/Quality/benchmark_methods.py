@@ -413,7 +413,7 @@ def main():
                       "steps": st, "curve": read_curve(os.path.join(out, "curve.csv")),
                       "map_method": None})
             try:
-                r["map_method"] = json.load(open(os.path.join(out, "summary.json"))).get("map_method")
+                r["map_method"] = json.load(open(os.path.join(out, "summary.json"))).get("method")
             except (OSError, ValueError):
                 pass
             if fgt is not None and (a.ablation or given):

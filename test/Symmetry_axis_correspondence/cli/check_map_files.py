@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Reads the map.txt and summary.json files that `symaxis map` writes as a user would (numpy,
-json) and checks every field against the mesh files, as README.md documents them.
+json) and checks every field against the mesh files, as the manual's page on the program
+(doc/Symmetry_axis_correspondence/symaxis.txt) documents them.
 
 usage: check_map_files.py [DIR ...] [--map MAP SOURCE TARGET ...] [--require-split-vertex TEXT]
 
