@@ -29,6 +29,7 @@
 #include <CGAL/version.h>
 
 #include <algorithm>
+#include <csignal>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -74,6 +75,15 @@ void print_usage(std::ostream& out)
       << symaxis::exit_code_help();
 }
 
+// SIGINT and SIGTERM remove the temporary files of the outputs being written, then end the run as
+// the signal would have: no output is left half written
+extern "C" void end_on_signal(int signal)
+{
+  symaxis::remove_temporary_files();
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
 const Command* find_command(const std::string& name)
 {
   for (const Command& c : commands)
@@ -86,6 +96,8 @@ const Command* find_command(const std::string& name)
 
 int main(int argc, char** argv)
 {
+  std::signal(SIGINT, end_on_signal);
+  std::signal(SIGTERM, end_on_signal);
   if (argc < 2) {
     print_usage(std::cerr);
     return symaxis::exit_usage;

@@ -12,6 +12,7 @@
 #include <CGAL/Symmetry_axis_correspondence/Blended_map.h>
 #include <CGAL/Symmetry_axis_correspondence/Conformal_map.h>
 #include <CGAL/Symmetry_axis_correspondence/Conformal_surface.h>
+#include <CGAL/Symmetry_axis_correspondence/Input_error.h>
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/dense_map/carry_to_input.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/dense_map/covering_set.h>
@@ -84,7 +85,9 @@ std::vector<Point3> blended_intrinsic_map_on_work_meshes(const Conformal_surface
   const std::vector<std::size_t>& fa = sa.feature_points();
   const std::vector<std::size_t>& fb = sb.feature_points();
   if (fa.size() < 3 || fb.size() < 3)
-    throw std::invalid_argument("blended_intrinsic_map: fewer than 3 feature points on a surface");
+    throw Input_error("", Input_problem::unsupported_surface,
+                      "Blended Intrinsic Maps need at least 3 feature points (extremities) on each surface; the "
+                      "source has " + std::to_string(fa.size()) + " and the target " + std::to_string(fb.size()));
   const double ra = 1.0 / std::sqrt(sa.area()), rb = 1.0 / std::sqrt(sb.area());
   auto da = [&](std::size_t i, std::size_t j) { return sa.feature_distances()[i][fa[j]] * ra; };
   auto db = [&](std::size_t i, std::size_t j) { return sb.feature_distances()[i][fb[j]] * rb; };
@@ -333,7 +336,8 @@ Blended_map<TriangleMesh> blended_intrinsic_map(const Work_mesh<TriangleMesh>& a
 /// \param tm2 the target surface, of the same kind
 /// \param np named parameters of `Work_mesh`, `Conformal_surface` and
 ///   `blended_intrinsic_map()`
-/// \throws Input_error when a surface is not genus zero, connected and manifold
+/// \throws Input_error when a surface is not genus zero, connected and manifold, or has fewer
+///   than 3 feature points
 /// \returns the dense map from `tm1` to `tm2`, on their input vertices; `timings` begins with
 ///   the work meshes and the conformal analyses
 template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>

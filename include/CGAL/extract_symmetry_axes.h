@@ -5,6 +5,7 @@
 #define CGAL_SYMMETRY_AXIS_CORRESPONDENCE_EXTRACT_SYMMETRY_AXES_H
 
 #include <CGAL/Symmetry_axis_correspondence/Conformal_surface.h>
+#include <CGAL/Symmetry_axis_correspondence/Input_error.h>
 #include <CGAL/Symmetry_axis_correspondence/Symmetry_axis.h>
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/geodesic_features.h>
@@ -278,14 +279,16 @@ struct Surface_symmetry_axes
 /// genus are searched on the surface itself. Intrinsic self-maps need genus zero, so when no
 /// axis is found there (and `wrap_mode` is `Wrap_mode::automatic`, `symmetry_kind_selection` not
 /// `extrinsic`) the search goes on on its genus-zero wrap (`Wrap_mode::always`), which the result
-/// then holds.
+/// then holds. When only intrinsic symmetries are asked for, a surface of higher genus goes to
+/// its wrap at once.
 /// \tparam TriangleMesh a model of `FaceListGraph`
 /// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
 /// \param tm the input triangle mesh, which must outlive the result
 /// \param np the named parameters of `Work_mesh` and of `extract_symmetry_axes()`;
 ///   `plane_candidates_output` receives the candidates of every search, `timings_output` also the
 ///   seconds of the steps "work mesh" and "genus-zero wrap"
-/// \throws Input_error when the surface has no work mesh (see `Work_mesh`)
+/// \throws Input_error when the surface has no work mesh (see `Work_mesh`), or when only
+///   intrinsic symmetries are asked for on a surface of higher genus with `Wrap_mode::never`
 /// \returns the axes, their work mesh and the candidate planes
 template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
 Surface_symmetry_axes<TriangleMesh>
@@ -313,7 +316,13 @@ extract_surface_symmetry_axes(const TriangleMesh& tm, const CGAL_NP_CLASS& np = 
   result.work_mesh = std::make_unique<Work_mesh<TriangleMesh>>(tm, own);
   *outputs.timings++ = std::make_pair(std::string("work mesh"), timer.time());
   result.surface_genus = result.work_mesh->genus();
-  search();
+  const bool intrinsic_only = settings.symmetry_kind_selection == Symmetry_kind_selection::intrinsic;
+  if (intrinsic_only && result.surface_genus > 0 && work_settings.wrap_mode == Wrap_mode::never)
+    throw Input_error("", Input_problem::unsupported_surface,
+                      "intrinsic symmetries need a surface of genus zero; this one has genus " +
+                        std::to_string(result.surface_genus) + " and its genus-zero wrap is refused (wrap never)");
+  if (!(intrinsic_only && result.surface_genus > 0))
+    search(); // intrinsic self-maps only exist on genus zero: the wrap below
   if (internal::search_again_on_wrap(!result.axes.empty(), result.surface_genus, work_settings.wrap_mode,
                                      settings.symmetry_kind_selection)) {
     timer.reset();

@@ -72,7 +72,9 @@ struct Correspondence_settings
 /// confidence of the pair's Blended Intrinsic Maps. Unless `blended_intrinsic_map_fallback` is `false`, the pair's Blended
 /// Intrinsic Maps (`blended_intrinsic_map()` on the analyses' work meshes and conformal
 /// surfaces, so at the cost of its candidate maps only) are computed too, and the map of higher
-/// confidence is kept; `method` says which, and both confidences are reported.
+/// confidence is kept; `method` says which, and both confidences are reported. They need 3
+/// feature points on each surface: with fewer, the symmetry-axis map is kept and
+/// `blended_intrinsic_map_confidence` stays -1.
 ///
 /// \param a the analysis of the source surface
 /// \param b the analysis of the target surface
@@ -133,7 +135,8 @@ find_surface_correspondence(const Surface_analysis<TriangleMesh>& a, const Surfa
   out.timings.insert(out.timings.end(), kept.timings.begin(), kept.timings.end());
   kept.timings.clear();
   std::string prefix;
-  if (settings.blended_intrinsic_map_fallback) {
+  if (settings.blended_intrinsic_map_fallback && a.conformal_surface().feature_points().size() >= 3 &&
+      b.conformal_surface().feature_points().size() >= 3) {
     // the two blends are compared before refinement (which does not change their confidence),
     // and only the one kept is refined and carried to the input
     Blended_map<TriangleMesh> bim(a.input_mesh(), b.input_mesh());

@@ -91,12 +91,14 @@ inline int run_axes(const std::vector<std::string>& argv)
   // the work mesh and the axes; with no plane on a surface of higher genus, the search goes on
   // on its genus-zero wrap
   std::vector<std::pair<std::string, double>> steps;
-  const SAC::Surface_symmetry_axes<Mesh> found = SAC::extract_surface_symmetry_axes(
-    input, SAC::parameters::number_of_work_vertices(std::size_t(target),
-             SAC::parameters::wrap_mode(wrap,
-               SAC::parameters::symmetry_threshold(threshold,
-                 SAC::parameters::timings_output(std::back_inserter(steps),
-                   SAC::parameters::symmetry_kind_selection(kind))))));
+  const SAC::Surface_symmetry_axes<Mesh> found = naming_file(file, [&] {
+    return SAC::extract_surface_symmetry_axes(
+      input, SAC::parameters::number_of_work_vertices(std::size_t(target),
+               SAC::parameters::wrap_mode(wrap,
+                 SAC::parameters::symmetry_threshold(threshold,
+                   SAC::parameters::timings_output(std::back_inserter(steps),
+                     SAC::parameters::symmetry_kind_selection(kind))))));
+  });
   for (const auto& st : steps) {
     auto it = std::find_if(timings.begin(), timings.end(), [&](const auto& t) { return t.first == st.first; });
     if (it == timings.end())
@@ -105,7 +107,10 @@ inline int run_axes(const std::vector<std::string>& argv)
       it->second += st.second;
   }
   if (found.searched_on_wrap)
-    console() << file << ": no symmetry plane on the genus-" << found.surface_genus
+    console() << file << ": "
+              << (kind == SAC::Symmetry_kind_selection::intrinsic ? "intrinsic symmetries need genus zero"
+                                                                  : "no symmetry plane")
+              << " on the genus-" << found.surface_genus
               << " surface; searching intrinsic symmetry on its genus-zero wrap\n";
   const std::vector<SAC::Symmetry_axis<Point>>& axes = found.axes;
   const std::vector<SAC::Symmetry_plane>& candidates = found.plane_candidates;
@@ -197,7 +202,18 @@ inline int run_axes(const std::vector<std::string>& argv)
       colours[input_vertex_of_work_vertex(w)] = {255, 0, 255};
     const std::filesystem::path ply = out_dir / (std::filesystem::path(file).stem().string() + ".symmetry.ply");
     write_coloured_ply(ply.string(), input, colours);
-    pictures.add(ply, input);
+    if (pictures.enabled()) { // the same colours, the axis as a tube, seen from the symmetry plane
+      Axis_figure figure;
+      figure.mesh = &input;
+      figure.colours = colours;
+      figure.axis = best.polyline;
+      figure.plane = best.plane;
+      Axis_views views = axis_views({figure}, {}, pictures.aspect());
+      pictures.add_scene(std::filesystem::path(ply).replace_extension(".png"), std::move(views.scene),
+                         axis_views_caption({std::filesystem::path(file).filename().string()}, views.layout,
+                                            "the axis of its best symmetry (magenta) over the distance to the "
+                                            "mirror image (blue: none, red: most)"));
+    }
   }
   timings.emplace_back("write", timer.time());
   {

@@ -224,14 +224,16 @@ inline int run_map_bim(const Mapped_pair& p, const Arguments& args, const std::f
               wrap_mode(args), SAC::parameters::maximum_number_of_candidate_maps(candidate_maps(args),
                                                                                   refinement_parameters(args))));
   progress("blended intrinsic maps: work meshes, geodesics, flattening, candidate maps, blend, refinement");
-  const SAC::Blended_map<Mesh> result = SAC::blended_intrinsic_map(p.mesh_a, p.mesh_b, np);
+  const SAC::Blended_map<Mesh> result =
+    naming_file(p.file_a + " -> " + p.file_b, [&] { return SAC::blended_intrinsic_map(p.mesh_a, p.mesh_b, np); });
   Timings all = timings;
   all.insert(all.end(), result.timings.begin(), result.timings.end());
   progress("writing");
   write_bim_direction(p, result, out_dir, all, pictures);
   if (args.has("reverse")) {
     progress("the reverse map: blended intrinsic maps from " + p.file_b + " to " + p.file_a);
-    const SAC::Blended_map<Mesh> reverse = SAC::blended_intrinsic_map(p.mesh_b, p.mesh_a, np);
+    const SAC::Blended_map<Mesh> reverse =
+      naming_file(p.file_b + " -> " + p.file_a, [&] { return SAC::blended_intrinsic_map(p.mesh_b, p.mesh_a, np); });
     write_bim_direction(p.reversed(), reverse, out_dir / "reverse", reverse.timings, pictures);
   }
   pictures.draw();

@@ -396,6 +396,20 @@ inline std::filesystem::path output_directory(const Arguments& args, const std::
   return args.get("out", fallback);
 }
 
+/// Runs `f()`; an `Input_error` it throws about no file in particular (a library step on a mesh
+/// in memory) is thrown again naming `file`.
+template <class F>
+decltype(auto) naming_file(const std::string& file, F&& f)
+{
+  try {
+    return f();
+  } catch (const CGAL::Symmetry_axis_correspondence::Input_error& e) {
+    if (!e.file().empty())
+      throw;
+    throw CGAL::Symmetry_axis_correspondence::Input_error(file, e.problem(), e.what());
+  }
+}
+
 /// Reads two input files at once (`read_input()` on each, on two threads). A bad first file is
 /// reported before a bad second one, as when they are read one after the other.
 template <class Mesh>

@@ -7,6 +7,8 @@
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <cstring>
@@ -35,6 +37,55 @@ inline void create_output_directory(const std::filesystem::path& dir)
                        (ec ? ec.message() : std::string("a file of that name is in the way")));
 }
 
+namespace output_detail {
+
+// The temporary files being written, removed by `remove_temporary_files()` when a signal ends the
+// run: a fixed table, so that the signal handler only reads memory and calls unlink().
+constexpr std::size_t max_temporary_files = 64;
+inline std::array<std::array<char, 4096>, max_temporary_files>& temporary_paths()
+{
+  static std::array<std::array<char, 4096>, max_temporary_files> paths{};
+  return paths;
+}
+inline std::array<std::atomic<bool>, max_temporary_files>& temporary_in_use()
+{
+  static std::array<std::atomic<bool>, max_temporary_files> used{};
+  return used;
+}
+
+// takes a slot for `path` (none when the table is full or the path too long: the file is then
+// only left behind by a signal, never given its name)
+inline int register_temporary(const std::string& path)
+{
+  if (path.size() + 1 > temporary_paths()[0].size())
+    return -1;
+  for (std::size_t k = 0; k < max_temporary_files; ++k) {
+    bool expected = false;
+    if (temporary_in_use()[k].compare_exchange_strong(expected, true)) {
+      std::memcpy(temporary_paths()[k].data(), path.c_str(), path.size() + 1);
+      return int(k);
+    }
+  }
+  return -1;
+}
+
+inline void unregister_temporary(int slot)
+{
+  if (slot >= 0)
+    temporary_in_use()[std::size_t(slot)].store(false);
+}
+
+} // namespace output_detail
+
+/// Removes the temporary files of the `Output_file`s being written; async-signal-safe, for the
+/// handlers of SIGINT and SIGTERM.
+inline void remove_temporary_files()
+{
+  for (std::size_t k = 0; k < output_detail::max_temporary_files; ++k)
+    if (output_detail::temporary_in_use()[k].load())
+      ::unlink(output_detail::temporary_paths()[k].data());
+}
+
 /// One output file, written under a temporary name in its folder and renamed to its own name by
 /// `commit()`: a run that stops before (an error, a signal) leaves the previous file or none,
 /// never a partial one. Write through `stream()`, or give `temporary_path()` to a writer that
@@ -45,6 +96,7 @@ public:
   explicit Output_file(std::filesystem::path path)
     : m_path(std::move(path))
     , m_temporary(m_path.parent_path() / (".partial-" + std::to_string(::getpid()) + "-" + m_path.filename().string()))
+    , m_slot(output_detail::register_temporary(m_temporary.string()))
   {
   }
   Output_file(const Output_file&) = delete;
@@ -56,6 +108,7 @@ public:
       m_stream.close();
       std::filesystem::remove(m_temporary, ec);
     }
+    output_detail::unregister_temporary(m_slot);
   }
   /// The stream on the temporary file (opened on first use). \throws Output_error
   std::ofstream& stream()
@@ -88,6 +141,7 @@ public:
 
 private:
   std::filesystem::path m_path, m_temporary;
+  int m_slot;
   std::ofstream m_stream;
   bool m_committed = false;
 };

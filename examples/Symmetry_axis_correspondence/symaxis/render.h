@@ -1,9 +1,11 @@
-// Pictures without a display: a mesh file (vertex colours included) drawn to PNG by Debian's f3d,
-// under xvfb-run when there is no X display. Used by `symaxis render` and by --png.
+// Pictures without a display: a mesh file (vertex colours included), or a scene built for the
+// picture (picture_scenes.h), drawn to PNG by Debian's f3d, under xvfb-run when there is no X
+// display, with a label at the top (f3d's file-name text). Used by `symaxis render` and by --png.
 #ifndef SYMAXIS_RENDER_H
 #define SYMAXIS_RENDER_H
 
 #include "common.h"
+#include "picture_scenes.h"
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 
@@ -11,14 +13,19 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <unistd.h>
 
 namespace symaxis {
 
@@ -87,11 +94,15 @@ inline std::vector<Option> picture_options(bool with_png)
   const Render_options d;
   std::vector<Option> o;
   if (with_png)
-    o.push_back({"png", "", "", "also draw each coloured mesh file written as a PNG beside it (needs f3d)"});
+    o.push_back({"png", "", "", "also draw each coloured mesh file written as a PNG beside it (needs f3d); the\n"
+                                "pictures of symmetry axes show each mesh from above and below its symmetry plane"});
   o.push_back({"size", "WIDTHxHEIGHT", std::to_string(d.width) + "x" + std::to_string(d.height), "picture size"});
   o.push_back({"view", "+X|-X|+Y|-Y|+Z|-Z|auto", d.view,
-               "the side the camera looks from; auto: along the least extent"});
-  o.push_back({"up", "+X|-X|+Y|-Y|+Z|-Z|auto", d.up, "the picture's up direction"});
+               with_png ? "the side the camera looks from; auto: along the least extent (not for the\n"
+                          "axis pictures, which are always seen from the symmetry plane)"
+                        : "the side the camera looks from; auto: along the least extent"});
+  o.push_back({"up", "+X|-X|+Y|-Y|+Z|-Z|auto", d.up,
+               with_png ? "the picture's up direction (not for the axis pictures)" : "the picture's up direction"});
   return o;
 }
 
@@ -115,17 +126,131 @@ inline Render_options render_options(const Arguments& args)
   return o;
 }
 
-/// Draws `mesh_file` (PLY, OBJ or STL, which f3d reads; PLY vertex colours are shown as they
-/// are) to `png_file`; `box` is the mesh's bounding box, for the camera.
-/// \throws Render_error when f3d is not installed or fails
-inline void render_png(const std::string& mesh_file, const CGAL::Bbox_3& box, const std::string& png_file,
-                       const Render_options& o)
+namespace render_detail {
+
+// f3d's file-name text: a fixed font of about 14.6 pixels a character and 26 a line, below a
+// margin of 8, its first line behind "(1/1) "
+constexpr int label_character = 15, label_line = 26, label_margin = 8;
+
+/// `label` (lines separated by '\n') word-wrapped to a picture `width` pixels wide, at most a
+/// third of `height` high: the first lines and the last are kept.
+inline std::vector<std::string> wrap_label(const std::string& label, int width, int height)
 {
-  using render_detail::quoted;
-  if (!render_detail::have_program("f3d"))
+  const std::size_t columns = std::size_t(std::max(12, (width - 16) / label_character));
+  std::vector<std::string> lines;
+  std::istringstream in(label);
+  for (std::string text; std::getline(in, text);) {
+    std::string line;
+    std::istringstream words(text);
+    for (std::string word; words >> word;) {
+      std::size_t room = columns - (lines.empty() ? 6 : 0); // "(1/1) "
+      if (!line.empty() && line.size() + 1 + word.size() > room) {
+        lines.push_back(line);
+        line.clear();
+        room = columns;
+      }
+      for (; word.size() > room; room = columns) { // a word longer than a line is cut
+        lines.push_back(word.substr(0, room));
+        word = word.substr(room);
+      }
+      line += (line.empty() ? "" : " ") + word;
+    }
+    if (!line.empty())
+      lines.push_back(line);
+  }
+  const std::size_t most = std::size_t(std::max(1, (height / 3 - label_margin) / label_line));
+  if (lines.size() > most) {
+    const std::string last = lines.back();
+    lines.resize(most - 1);
+    lines.push_back(last);
+  }
+  return lines;
+}
+
+/// The lines of a label as a file name: f3d shows the name of the file it draws. Commas split
+/// f3d's file arguments, which is why the file is given through its folder.
+inline std::string label_file_name(const std::vector<std::string>& lines)
+{
+  std::string name;
+  for (const std::string& line : lines)
+    name += (name.empty() ? "" : "\n") + line;
+  for (char& c : name)
+    if (c == '/' || c == '\0')
+      c = '-';
+  if (!name.empty() && name[0] == '.')
+    name[0] = '_';
+  return name.size() > 250 ? name.substr(name.size() - 250) : name; // NAME_MAX
+}
+
+/// A new empty folder for the files of one picture, removed with everything in it.
+class Temporary_folder
+{
+public:
+  Temporary_folder()
+  {
+    static int count = 0;
+    std::error_code ec;
+    const std::filesystem::path base = std::filesystem::temp_directory_path(ec);
+    for (int attempt = 0; attempt < 100 && m_path.empty(); ++attempt) {
+      const std::filesystem::path p =
+        base / ("symaxis-picture-" + std::to_string(::getpid()) + "-" + std::to_string(count++));
+      if (std::filesystem::create_directory(p, ec))
+        m_path = p;
+    }
+    if (m_path.empty())
+      throw Render_error("cannot create a temporary folder for a picture in " + base.string());
+  }
+  Temporary_folder(const Temporary_folder&) = delete;
+  Temporary_folder& operator=(const Temporary_folder&) = delete;
+  ~Temporary_folder()
+  {
+    std::error_code ec;
+    std::filesystem::remove_all(m_path, ec);
+  }
+  const std::filesystem::path& path() const { return m_path; }
+
+private:
+  std::filesystem::path m_path;
+};
+
+/// Writes `scene` as a binary PLY with vertex colours (quicker for f3d to read than text). \throws Render_error
+inline void write_scene_ply(const std::filesystem::path& file, const Scene& scene)
+{
+  const std::uint16_t one = 1;
+  const bool little = *reinterpret_cast<const unsigned char*>(&one) == 1;
+  std::ofstream out(file, std::ios::binary);
+  out << "ply\nformat binary_" << (little ? "little" : "big") << "_endian 1.0\nelement vertex " << scene.points.size()
+      << "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\n"
+         "property uchar blue\nelement face "
+      << scene.triangles.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
+  auto put = [&out](auto x) { // in the machine's byte order, which the header names
+    out.write(reinterpret_cast<const char*>(&x), sizeof x);
+  };
+  for (std::size_t i = 0; i < scene.points.size(); ++i) {
+    for (double x : scene.points[i])
+      put(float(x));
+    for (int c : scene.colours[i])
+      put(static_cast<unsigned char>(std::clamp(c, 0, 255)));
+  }
+  for (const auto& t : scene.triangles) {
+    put(static_cast<unsigned char>(3));
+    for (std::size_t v : t)
+      put(std::int32_t(v));
+  }
+  if (!out.flush())
+    throw Render_error("cannot write a picture's scene to " + file.string());
+}
+
+/// Runs f3d on `input` (a mesh file, or a folder holding one), the camera fitting `box`, and
+/// `text_lines` lines of the file's name shown at the top (0: none), the box kept below them.
+/// \throws Render_error when f3d is not installed or fails
+inline void run_f3d(const std::string& input, const CGAL::Bbox_3& box, const std::string& png_file,
+                    const Render_options& o, int text_lines)
+{
+  if (!have_program("f3d"))
     throw Render_error("no renderer: pictures need Debian's f3d (apt-get install f3d xvfb)");
   const bool display = std::getenv("DISPLAY") != nullptr && *std::getenv("DISPLAY") != '\0';
-  if (!display && !render_detail::have_program("xvfb-run"))
+  if (!display && !have_program("xvfb-run"))
     throw Render_error("no display and no xvfb-run: pictures need Debian's xvfb without a display");
 
   const std::array<double, 3> lo = {box.xmin(), box.ymin(), box.zmin()}, hi = {box.xmax(), box.ymax(), box.zmax()};
@@ -136,9 +261,9 @@ inline void render_png(const std::string& mesh_file, const CGAL::Bbox_3& box, co
   }
   std::pair<int, int> view{0, 1}, up{1, 1};
   if (o.up != "auto")
-    up = render_detail::parse_axis(o.up, "up");
+    up = parse_axis(o.up, "up");
   if (o.view != "auto")
-    view = render_detail::parse_axis(o.view, "view");
+    view = parse_axis(o.view, "view");
   else // the least extent, across the up direction when that is given
     for (int i = 0, best = -1; i < 3; ++i)
       if ((o.up == "auto" || i != up.first) && (best < 0 || extent[i] < extent[best]))
@@ -146,12 +271,19 @@ inline void render_png(const std::string& mesh_file, const CGAL::Bbox_3& box, co
   if (o.up == "auto")
     up.first = view.first == 1 ? 2 : 1;
   const int across = 3 - view.first - up.first;
-  // distance at which the box fits a 30-degree vertical field of view, with a margin
+  // distance at which the box fits a 30-degree vertical field of view, with a margin, in the
+  // height left under the text
   const double t = std::tan(15.0 * 3.14159265358979 / 180.0);
   const double aspect = double(o.width) / double(o.height);
-  const double fit = std::max(0.5 * extent[up.first] / t, 0.5 * extent[across] / (t * aspect));
+  const double text = text_lines > 0 ? double(label_margin + text_lines * label_line + 6) : 0.0;
+  const double free_height = std::max(0.5, 1.0 - text / double(o.height));
+  const double fit = std::max(0.5 * extent[up.first] / (t * free_height), 0.5 * extent[across] / (t * aspect));
   const double distance = 1.1 * fit + 0.5 * extent[view.first] + 1e-12;
-  std::array<double, 3> eye = centre, vup = {0, 0, 0};
+  // the focal point raised by half the text's height: the box sits in the middle of the rest
+  const double raise = (text / double(o.height)) * (1.1 * fit) * t;
+  std::array<double, 3> focus = centre, vup = {0, 0, 0};
+  focus[up.first] += up.second * raise;
+  std::array<double, 3> eye = focus;
   eye[view.first] += view.second * distance;
   vup[up.first] = up.second;
 
@@ -159,20 +291,52 @@ inline void render_png(const std::string& mesh_file, const CGAL::Bbox_3& box, co
   cmd.precision(17);
   if (!display)
     cmd << "xvfb-run -a ";
-  cmd << "f3d " << quoted(mesh_file) << " " << quoted("--output=" + png_file) << " --resolution=" << o.width << ","
-      << o.height << " --scalars --comp=-2 --fxaa --camera-view-angle=30"
-      << " --camera-position=" << eye[0] << "," << eye[1] << "," << eye[2] << " --camera-focal-point=" << centre[0]
-      << "," << centre[1] << "," << centre[2] << " --camera-view-up=" << vup[0] << "," << vup[1] << "," << vup[2]
+  cmd << "f3d " << quoted(input) << " " << quoted("--output=" + png_file) << " --resolution=" << o.width << ","
+      << o.height << " --scalars --comp=-2 --fxaa --camera-view-angle=30" << (text_lines > 0 ? " --filename" : "")
+      << " --camera-position=" << eye[0] << "," << eye[1] << "," << eye[2] << " --camera-focal-point=" << focus[0]
+      << "," << focus[1] << "," << focus[2] << " --camera-view-up=" << vup[0] << "," << vup[1] << "," << vup[2]
       << " >/dev/null 2>&1";
   std::error_code ec;
   std::filesystem::remove(png_file, ec);
   const int status = std::system(cmd.str().c_str());
   if (status != 0 || !std::filesystem::exists(png_file) || std::filesystem::file_size(png_file) == 0)
-    throw Render_error("f3d could not draw " + mesh_file + " to " + png_file);
+    throw Render_error("f3d could not draw " + input + " to " + png_file);
 }
 
-/// The pictures a subcommand draws with --png [--size WxH] [--view A] [--up A]: each coloured
-/// mesh file it writes, drawn beside it with the extension .png once every other file is written.
+} // namespace render_detail
+
+/// Draws `mesh_file` (PLY, OBJ or STL, which f3d reads; PLY vertex colours are shown as they
+/// are) to `png_file`; `box` is the mesh's bounding box, for the camera. A non-empty `label`
+/// (lines separated by '\n'; its last line must end in the file's extension) is written at the
+/// top of the picture: the file is drawn through a link of that name in a temporary folder.
+/// \throws Render_error when f3d is not installed or fails
+inline void render_png(const std::string& mesh_file, const CGAL::Bbox_3& box, const std::string& png_file,
+                       const Render_options& o, const std::string& label = "")
+{
+  if (label.empty())
+    return render_detail::run_f3d(mesh_file, box, png_file, o, 0);
+  const std::vector<std::string> lines = render_detail::wrap_label(label, o.width, o.height);
+  const render_detail::Temporary_folder folder;
+  std::error_code ec;
+  std::filesystem::create_symlink(std::filesystem::absolute(mesh_file, ec),
+                                  folder.path() / render_detail::label_file_name(lines), ec);
+  if (ec)
+    throw Render_error("cannot link " + mesh_file + " for its picture: " + ec.message());
+  render_detail::run_f3d(folder.path().string(), box, png_file, o, int(lines.size()));
+}
+
+/// The camera the scenes of `picture_scenes.h` are built for: on +Z, +Y up, at the size of `o`.
+inline Render_options scene_camera(const Render_options& o)
+{
+  Render_options c = o;
+  c.view = "+Z";
+  c.up = "+Y";
+  return c;
+}
+
+/// The pictures a subcommand draws with --png [--size WxH] [--view A] [--up A], once every other
+/// file is written: each coloured mesh file it writes, drawn beside it with the extension .png,
+/// or a scene built for the picture (the axis pictures), each labelled at the top.
 class Pictures
 {
 public:
@@ -183,20 +347,46 @@ public:
       m_options = render_options(args);
   }
   bool enabled() const { return m_enabled; }
-  void add(const std::filesystem::path& mesh_file, const Mesh& geometry)
+  /// The pictures' width over their height.
+  double aspect() const { return double(m_options.width) / double(m_options.height); }
+  /// True when --view and --up are auto: a side-by-side file (`write_side_by_side_ply()`) then
+  /// shows its first mesh on the left.
+  bool automatic_camera() const { return m_options.view == "auto" && m_options.up == "auto"; }
+  /// `mesh_file` drawn beside it with the camera of --view and --up, labelled with `caption`
+  /// (lines separated by '\n'; may be empty) over the file's name.
+  void add(const std::filesystem::path& mesh_file, const Mesh& geometry, const std::string& caption = "")
   {
     if (m_enabled)
-      m_files.emplace_back(mesh_file, CGAL::Polygon_mesh_processing::bbox(geometry));
+      m_jobs.push_back({mesh_file, std::filesystem::path(mesh_file).replace_extension(".png"),
+                        CGAL::Polygon_mesh_processing::bbox(geometry), caption, std::nullopt});
+  }
+  /// `scene`, built for `scene_camera()`, drawn to `png_file` (--view and --up do not apply),
+  /// labelled with `caption` over the name of the file it stands for: `png_file` with the
+  /// extension .ply.
+  void add_scene(const std::filesystem::path& png_file, Scene scene, const std::string& caption)
+  {
+    if (m_enabled) {
+      const CGAL::Bbox_3 box = scene.bbox();
+      m_jobs.push_back({std::filesystem::path(png_file).replace_extension(".ply"), png_file, box, caption,
+                        std::move(scene)});
+    }
   }
   /// Draws them all, then throws Render_error if any could not be drawn.
   void draw() const
   {
     std::string failed;
-    for (const auto& [file, box] : m_files) {
-      const std::filesystem::path png = std::filesystem::path(file).replace_extension(".png");
+    for (const Job& job : m_jobs) {
+      const std::string label = (job.caption.empty() ? "" : job.caption + "\n") + job.file.filename().string();
       try {
-        render_png(file.string(), box, png.string(), m_options);
-        console() << "  drew " << png.string() << "\n";
+        if (job.scene) { // the scene's file, named as the label, alone in a temporary folder
+          const Render_options camera = scene_camera(m_options);
+          const std::vector<std::string> lines = render_detail::wrap_label(label, camera.width, camera.height);
+          const render_detail::Temporary_folder folder;
+          render_detail::write_scene_ply(folder.path() / render_detail::label_file_name(lines), *job.scene);
+          render_detail::run_f3d(folder.path().string(), job.box, job.png.string(), camera, int(lines.size()));
+        } else
+          render_png(job.file.string(), job.box, job.png.string(), m_options, label);
+        console() << "  drew " << job.png.string() << "\n";
       } catch (const Render_error& e) {
         failed = e.what();
       }
@@ -206,9 +396,16 @@ public:
   }
 
 private:
+  struct Job
+  {
+    std::filesystem::path file, png; // the file drawn (or stood for by the scene), the picture
+    CGAL::Bbox_3 box;
+    std::string caption;
+    std::optional<Scene> scene;
+  };
   bool m_enabled;
   Render_options m_options;
-  std::vector<std::pair<std::filesystem::path, CGAL::Bbox_3>> m_files;
+  std::vector<Job> m_jobs;
 };
 
 } // namespace symaxis

@@ -384,6 +384,21 @@ if(EXISTS "${CGAL_DATA}")
   endif()
 endif()
 
+# --- inputs the pipeline cannot take whole: an input error or a result, never an internal error --
+# a square torus (genus 1): intrinsic axes are searched on its genus-zero wrap, or refused with
+# --wrap never
+file(WRITE "${WORK_DIR}/torus.off" "OFF\n16 16 0\n2 -2 0\n2 2 0\n-2 2 0\n-2 -2 0\n2 -2 1\n2 2 1\n-2 2 1\n-2 -2 1\n1 -1 0\n1 1 0\n-1 1 0\n-1 -1 0\n1 -1 1\n1 1 1\n-1 1 1\n-1 -1 1\n4 4 5 13 12\n4 0 8 9 1\n4 0 1 5 4\n4 8 12 13 9\n4 5 6 14 13\n4 1 9 10 2\n4 1 2 6 5\n4 9 13 14 10\n4 6 7 15 14\n4 2 10 11 3\n4 2 3 7 6\n4 10 14 15 11\n4 7 4 12 15\n4 3 11 8 0\n4 3 0 4 7\n4 11 15 12 8\n")
+expect(0 "intrinsic symmetries need genus zero on the genus-1 surface; searching intrinsic symmetry on its genus-zero wrap"
+       axes "${WORK_DIR}/torus.off" --kind intrinsic --vertices 2000 --out "${WORK_DIR}/torus_intrinsic")
+expect(2 "torus.off: intrinsic symmetries need a surface of genus zero; this one has genus 1"
+       axes "${WORK_DIR}/torus.off" --kind intrinsic --wrap never --out "${WORK_DIR}/torus_never")
+# two octahedra sharing a vertex: two extremities only; the symmetry-axis map is made without
+# the Blended Intrinsic Maps, which need three and refuse the pair by name
+file(WRITE "${WORK_DIR}/octa2.off" "OFF\n11 16 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n3 0 0\n2 1 0\n2 -1 0\n2 0 1\n2 0 -1\n3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n3 6 7 9\n3 7 0 9\n3 0 8 9\n3 8 6 9\n3 7 6 10\n3 0 7 10\n3 8 0 10\n3 6 8 10\n")
+expect(0 "the symmetry-axis map is kept" map "${WORK_DIR}/octa2.off" "${WORK_DIR}/octa2.off" --vertices 2000 --out "${WORK_DIR}/octa2_map")
+expect(2 "octa2.off -> .*octa2.off: Blended Intrinsic Maps need at least 3 feature points"
+       map "${WORK_DIR}/octa2.off" "${WORK_DIR}/octa2.off" --vertices 2000 --method bim --out "${WORK_DIR}/octa2_bim")
+
 # --- symaxis wrap and --wrap ------------------------------------------------------------------
 # a soup of two overlapping boxes, mirror-symmetric about x = 0: two components
 file(WRITE "${WORK_DIR}/boxes.off" "OFF\n16 12 0\n-1 -0.3 -0.3\n1 -0.3 -0.3\n-1 0.3 -0.3\n1 0.3 -0.3\n-1 -0.3 0.3\n1 -0.3 0.3\n-1 0.3 0.3\n1 0.3 0.3\n-0.3 -0.3 -1\n0.3 -0.3 -1\n-0.3 0.3 -1\n0.3 0.3 -1\n-0.3 -0.3 0\n0.3 -0.3 0\n-0.3 0.3 0\n0.3 0.3 0\n4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n4 8 10 11 9\n4 12 13 15 14\n4 8 9 13 12\n4 10 14 15 11\n4 8 12 14 10\n4 9 11 15 13\n")
