@@ -7,7 +7,10 @@ packages=(cmake g++ make libcgal-dev libcgal-demo libeigen3-dev libtbb-dev libbo
           doxygen     # the reference manual (target doc) and its warning test
           gnuplot-nox # the benchmark drivers' error-curve plots
           python3 python3-numpy  # the test that reads the CLI's map files as a user would
-          python3-jsonschema)    # the test that validates the CLI's JSON files against their schemas
+          python3-jsonschema     # the test that validates the CLI's JSON files against their schemas
+          pybind11-dev python3-pybind11 python3-pytest  # the Python module symaxis and its tests
+          python3-matplotlib     # the Python example map_and_plot.py
+          clang-14 libfuzzer-14-dev)  # the fuzz targets (scripts/run_fuzz.sh)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -29,6 +29,18 @@ endif()
 gtest_discover_tests(symaxis_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "SYMAXIS_BINARY_DIR=${CMAKE_BINARY_DIR}")
 
+# The table of bad (and good but nasty) input files of bad_inputs.h, written to a folder with a
+# manifest.tsv (symaxis_write_bad_inputs DIR) for the robustness benchmark and the fuzz seed
+# corpora; no CGAL in it, it builds in seconds.
+add_executable(symaxis_write_bad_inputs write_bad_inputs.cpp)
+target_include_directories(symaxis_write_bad_inputs PRIVATE ${PROJECT_SOURCE_DIR}/include)
+# Every entry is also a seed of its format's fuzz target (fuzz/corpus/fuzz_read_<ext>/).
+add_test(NAME bad_inputs_in_fuzz_corpus
+  COMMAND ${CMAKE_COMMAND} -DWRITER=$<TARGET_FILE:symaxis_write_bad_inputs>
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/bad_inputs -DCORPUS=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/check_seed_corpus.cmake)
+set_tests_properties(bad_inputs_in_fuzz_corpus PROPERTIES TIMEOUT 60)
+
 # The package's architecture floors on the source tree (include order, header sizes, defaults
 # read in settings readers only, the examples on the public API), and a proof that it can fail.
 set(SYMAXIS_STRUCTURE_CHECK "${CMAKE_CURRENT_SOURCE_DIR}/structure/check_package_structure.cmake")
@@ -65,6 +77,11 @@ if(TARGET symaxis)
               --manual ${CMAKE_SOURCE_DIR}/doc/Symmetry_axis_correspondence/symaxis.txt)
     set_tests_properties(symaxis_cli_help PROPERTIES TIMEOUT 300 LABELS cli)
   endif()
+  # a run ended by a signal while it writes leaves every output whole or absent
+  add_test(NAME symaxis_interrupted_outputs
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_interrupted_outputs.py $<TARGET_FILE:symaxis>
+            /usr/share/doc/libcgal-dev/data.tar.gz ${CMAKE_CURRENT_BINARY_DIR}/cli_interrupted)
+  set_tests_properties(symaxis_interrupted_outputs PROPERTIES TIMEOUT 600 LABELS cli SKIP_REGULAR_EXPRESSION "skipped: ")
 endif()
 
 # The map.txt and summary.json files that symaxis_cli writes, read as a user would (python3 and
@@ -103,5 +120,38 @@ if(TARGET symaxis)
   set_tests_properties(symaxis_transfer PROPERTIES TIMEOUT 300 LABELS cli SKIP_REGULAR_EXPRESSION "skipped: ")
 endif()
 
+# The pictures of --png read back pixel by pixel (check_pictures.py, Debian's python3 and numpy):
+# the axis seen along the symmetry plane on a generated body that the view along the least
+# extent shows edge-on, the tube and feature spheres of camel -> cow's axes.png, the labels.
+# Skipped when f3d or xvfb-run is missing.
+if(TARGET symaxis)
+  add_test(NAME symaxis_pictures
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_pictures.py $<TARGET_FILE:symaxis>
+            ${CMAKE_CURRENT_BINARY_DIR}/cli_pictures)
+  set_tests_properties(symaxis_pictures PROPERTIES TIMEOUT 300 LABELS cli SKIP_REGULAR_EXPRESSION "skipped: ")
+endif()
+
 # The C++ snippet of README.md, compiled and run (test readme_snippet).
 add_subdirectory(readme)
+
+# The Python module symaxis (python/), with pytest (Debian's python3-pytest), label python: its maps,
+# axes, transfers and evaluations against the symaxis program on generated meshes (python_module),
+# its errors (python_errors), SCAPE mesh000 -> mesh001 from the shared data (python_scape, skipped
+# when absent) and the example map_and_plot.py on CGAL's camel and cow (python_example). Not in
+# the sanitizer pass, which builds the unit suites only.
+if(TARGET symaxis_python AND NOT SYMAXIS_SANITIZE)
+  set(SYMAXIS_PYTEST_ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "PYTHONDONTWRITEBYTECODE=1"
+    "SYMAXIS_DEFAULT_DATA_DIR=${SYMAXIS_DATA_DIR}" "SYMAXIS_TEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/python"
+    "SYMAXIS_BINARY_DIR=${CMAKE_BINARY_DIR}" "CMAKE_COMMAND=${CMAKE_COMMAND}")
+  if(TARGET symaxis)
+    list(APPEND SYMAXIS_PYTEST_ENVIRONMENT "SYMAXIS_EXECUTABLE=$<TARGET_FILE:symaxis>")
+  endif()
+  foreach(suite module errors scape example)
+    add_test(NAME python_${suite}
+      COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider
+              ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
+    set_tests_properties(python_${suite} PROPERTIES LABELS python TIMEOUT 900
+      ENVIRONMENT "${SYMAXIS_PYTEST_ENVIRONMENT}" SKIP_REGULAR_EXPRESSION "(^|\n)[0-9]+ skipped in [0-9.]+s")
+  endforeach()
+endif()

@@ -8,6 +8,7 @@
 #include <CGAL/Symmetry_axis_correspondence/Ground_truth.h>
 #include <CGAL/Symmetry_axis_correspondence/evaluate_correspondence.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
+#include <CGAL/blended_intrinsic_map.h>
 #include <CGAL/find_surface_correspondence.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -257,6 +258,34 @@ TEST(SurfaceCorrespondence, FallbackKeepsTheMoreConfidentMap)
   EXPECT_LT(e.mean, 0.03);
   std::cout << "  confidence: symmetry axes " << without.confidence << ", Blended Intrinsic Maps "
             << bim.mean_confidence << "; the kept map's mean error " << e.mean << "\n";
+}
+
+// Two octahedra sharing a vertex have two extremities: the Blended Intrinsic Maps, which need
+// three feature points, refuse the pair with an input error, and the fallback skips them.
+TEST(SurfaceCorrespondence, FallbackSkipsBlendedIntrinsicMapsOnTwoFeatures)
+{
+  const std::string off = "OFF\n11 16 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n3 0 0\n2 1 0\n"
+                          "2 -1 0\n2 0 1\n2 0 -1\n3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n"
+                          "3 3 1 5\n3 0 3 5\n3 6 7 9\n3 7 0 9\n3 0 8 9\n3 8 6 9\n3 7 6 10\n3 0 7 10\n"
+                          "3 8 0 10\n3 6 8 10\n";
+  const std::filesystem::path file = scratch_dir("two_octahedra") / "two_octahedra.off";
+  std::ofstream(file) << off;
+  Mesh m;
+  SAC::read_input(file.string(), m);
+  const auto np = SAC::parameters::number_of_work_vertices(1500);
+  const SAC::Surface_analysis<Mesh> a(m, np);
+  ASSERT_LT(a.conformal_surface().feature_points().size(), 3u);
+  const SAC::Surface_correspondence<Mesh> r = SAC::find_surface_correspondence(a, a);
+  EXPECT_EQ(r.method, SAC::Correspondence_method::symmetry_axes);
+  EXPECT_EQ(r.blended_intrinsic_map_confidence, -1);
+  EXPECT_EQ(r.map.size(), num_vertices(m));
+  try {
+    SAC::blended_intrinsic_map(m, m, np);
+    ADD_FAILURE() << "Blended Intrinsic Maps with two feature points did not throw";
+  } catch (const SAC::Input_error& e) {
+    EXPECT_EQ(e.problem(), SAC::Input_problem::unsupported_surface);
+    EXPECT_NE(std::string(e.what()).find("at least 3 feature points"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SurfaceCorrespondence, GivenAxisLandmarksAndFeaturePairsReplaceTheirStages)

@@ -360,6 +360,32 @@ TEST(SymmetryAxes, NoSymmetryNoAxis)
   }
 }
 
+// Intrinsic self-maps exist on genus zero only: asked for on a torus, they are searched on its
+// genus-zero wrap, or refused with an input error when the wrap is refused too.
+TEST(SymmetryAxes, IntrinsicAxesOfATorusAreSearchedOnItsWrap)
+{
+  std::vector<Point> p;
+  std::vector<Triangle> t;
+  torus_soup(32, 12, 2.0, 0.6, p, t);
+  const Mesh torus = mesh_from_soup(p, t);
+  const auto np = SAC::parameters::number_of_work_vertices(
+    1500, SAC::parameters::symmetry_kind_selection(SAC::Symmetry_kind_selection::intrinsic));
+  const SAC::Surface_symmetry_axes<Mesh> found = SAC::extract_surface_symmetry_axes(torus, np);
+  EXPECT_EQ(found.surface_genus, 1);
+  EXPECT_TRUE(found.searched_on_wrap);
+  ASSERT_TRUE(found.work_mesh);
+  EXPECT_EQ(found.work_mesh->genus(), 0);
+  for (const auto& axis : found.axes)
+    EXPECT_EQ(axis.kind, SAC::Symmetry_kind::intrinsic);
+  try {
+    SAC::extract_surface_symmetry_axes(torus, SAC::parameters::wrap_mode(SAC::Wrap_mode::never, np));
+    ADD_FAILURE() << "intrinsic axes of a torus without its wrap did not throw";
+  } catch (const SAC::Input_error& e) {
+    EXPECT_EQ(e.problem(), SAC::Input_problem::unsupported_surface);
+    EXPECT_NE(std::string(e.what()).find("genus 1"), std::string::npos) << e.what();
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Real data
 
