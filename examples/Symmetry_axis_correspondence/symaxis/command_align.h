@@ -135,9 +135,34 @@ inline int run_align(const std::vector<std::string>& argv)
       paint_around(a.input, al.vertex_pairs[k].first, c, 1, ca);
       paint_around(b.input, al.vertex_pairs[k].second, c, 1, cb);
     }
-    pictures.add(out_dir / "alignment.ply",
-                 write_side_by_side_ply((out_dir / "alignment.ply").string(), a.input, b.input, ca, cb,
-                                        al.vertex_pairs));
+    write_side_by_side_ply((out_dir / "alignment.ply").string(), a.input, b.input, ca, cb, al.vertex_pairs);
+    if (pictures.enabled()) { // each axis as a tube in the colours of its pairs, from its symmetry plane
+      std::vector<Axis_figure> figures(2);
+      std::vector<std::size_t> pair_vertices[2];
+      std::vector<Colour> pair_colours;
+      for (std::size_t k = 0; k < al.vertex_pairs.size(); ++k) {
+        pair_vertices[0].push_back(al.vertex_pairs[k].first);
+        pair_vertices[1].push_back(al.vertex_pairs[k].second);
+        pair_colours.push_back(ramp_colour(double(k) / double(std::max<std::size_t>(1, al.vertex_pairs.size()))));
+      }
+      const Aligned_input* inputs[2] = {&a, &b};
+      const std::size_t axis[2] = {al.axis_1, al.axis_2};
+      for (int i = 0; i < 2; ++i) {
+        Axis_figure& f = figures[i];
+        f.mesh = &inputs[i]->input;
+        f.colours.assign(num_vertices(inputs[i]->input), Colour{190, 190, 190});
+        if (axis[i] < inputs[i]->axes.size()) {
+          f.axis = inputs[i]->axes[axis[i]].polyline;
+          f.plane = inputs[i]->axes[axis[i]].plane;
+        }
+        f.axis_colours = nearest_colours(f.axis, inputs[i]->input, pair_vertices[i], pair_colours);
+      }
+      Axis_views views = axis_views(figures, al.vertex_pairs, pictures.aspect());
+      pictures.add_scene(out_dir / "alignment.png", std::move(views.scene),
+                         axis_views_caption({std::filesystem::path(a.file).filename().string(),
+                                             std::filesystem::path(b.file).filename().string()},
+                                            views.layout, "aligned symmetry axes, aligned points in one colour"));
+    }
   }
   timings.emplace_back("write", timer.time());
   {

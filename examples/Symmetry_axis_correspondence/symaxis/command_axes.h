@@ -198,21 +198,22 @@ inline int run_axes(const std::vector<std::string>& argv)
     std::vector<std::array<int, 3>> colours(num_vertices(input));
     for (std::size_t v = 0; v < colours.size(); ++v)
       colours[v] = ramp_colour(fmax > 0 ? f[v] / fmax : 0);
+    // the picture's colours: a tube marks the axis there
+    const std::vector<Colour> picture_colours = pictures.enabled() ? colours : std::vector<Colour>();
     for (std::size_t w : best.loop)
       colours[input_vertex_of_work_vertex(w)] = {255, 0, 255};
     const std::filesystem::path ply = out_dir / (std::filesystem::path(file).stem().string() + ".symmetry.ply");
     write_coloured_ply(ply.string(), input, colours);
-    if (pictures.enabled()) { // the same colours, the axis as a tube, seen from the symmetry plane
+    if (pictures.enabled()) { // the mirror distance, the axis as a tube, seen along the symmetry plane
       Axis_figure figure;
       figure.mesh = &input;
-      figure.colours = colours;
+      figure.colours = picture_colours;
       figure.axis = best.polyline;
       figure.plane = best.plane;
       Axis_views views = axis_views({figure}, {}, pictures.aspect());
       pictures.add_scene(std::filesystem::path(ply).replace_extension(".png"), std::move(views.scene),
                          axis_views_caption({std::filesystem::path(file).filename().string()}, views.layout,
-                                            "the axis of its best symmetry (magenta) over the distance to the "
-                                            "mirror image (blue: none, red: most)"));
+                                            "best axis (magenta); mirror distance: blue 0 to red max"));
     }
   }
   timings.emplace_back("write", timer.time());

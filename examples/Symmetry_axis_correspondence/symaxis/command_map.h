@@ -62,12 +62,13 @@ read_vertex_pairs(const std::string& file, const SAC::Input_report& report_a, co
   return pairs;
 }
 
-// map.txt, p2p.txt, A.colored.ply, B.colored.ply and both side by side in map.ply (shared by both
-// methods), in file vertex ids
+// map.txt, p2p.txt, the coloured meshes `coloured_a` and `coloured_b` (A.colored.ply and
+// B.colored.ply) and both side by side in map.ply (shared by both methods), in file vertex ids;
+// `caption` is the caption of map.ply's picture
 inline void write_map_files(const std::filesystem::path& out_dir, const SAC::Surface_map<Mesh>& map,
                             const SAC::Input_report& report_a, const Mesh& mesh_a, const SAC::Input_report& report_b,
-                            const Mesh& mesh_b, const std::string& stem_a, const std::string& stem_b,
-                            Pictures& pictures)
+                            const Mesh& mesh_b, const std::string& coloured_a, const std::string& coloured_b,
+                            Pictures& pictures, const std::string& caption)
 {
   create_output_directory(out_dir);
   const std::vector<std::size_t>& ids_b = file_ids(report_b, mesh_b);
@@ -101,13 +102,23 @@ inline void write_map_files(const std::filesystem::path& out_dir, const SAC::Sur
           out << ids_b[map.nearest_target_vertex(mesh_vertex_of_file_vertex(report_a, mesh_a, i))] << '\n';
       });
     },
-    [&] { write_coloured_ply((out_dir / (stem_a + ".colored.ply")).string(), mesh_a, colours_a); },
-    [&] { write_coloured_ply((out_dir / (stem_b + ".colored.ply")).string(), mesh_b, colours_b); },
+    [&] { write_coloured_ply((out_dir / coloured_a).string(), mesh_a, colours_a); },
+    [&] { write_coloured_ply((out_dir / coloured_b).string(), mesh_b, colours_b); },
     [&] {
       side_by_side =
         write_side_by_side_ply((out_dir / "map.ply").string(), mesh_a, mesh_b, colours_a, colours_b, pairs);
     });
-  pictures.add(out_dir / "map.ply", side_by_side);
+  pictures.add(out_dir / "map.ply", side_by_side, caption);
+}
+
+// the caption of map.png: the two meshes (A on the left in the automatic view) and the map kept
+inline std::string map_caption(const Mapped_pair& p, const Pictures& pictures, const std::string& method,
+                               double confidence)
+{
+  const bool sides = pictures.automatic_camera();
+  return std::filesystem::path(p.file_a).filename().string() + (sides ? " (left)" : "") + " -> " +
+         std::filesystem::path(p.file_b).filename().string() + (sides ? " (right)" : "") + ": " + method +
+         ", confidence " + format("%.2f", confidence);
 }
 
 // progress messages on stderr unless --quiet
@@ -199,7 +210,8 @@ inline void write_bim_direction(const Mapped_pair& p, const SAC::Blended_map<Mes
 {
   CGAL::Real_timer timer;
   timer.start();
-  write_map_files(out_dir, result.map, p.report_a, p.mesh_a, p.report_b, p.mesh_b, p.stem_a(), p.stem_b(), pictures);
+  write_map_files(out_dir, result.map, p.report_a, p.mesh_a, p.report_b, p.mesh_b, p.coloured_file_a(), p.coloured_file_b(), pictures,
+                  map_caption(p, pictures, "Blended Intrinsic Maps", result.mean_confidence));
   timings.emplace_back("write", timer.time());
   write_output_file(out_dir / "summary.json",
                     [&](std::ostream& js) { js << bim_summary_json(p, result, timings); });
@@ -211,7 +223,7 @@ inline void write_bim_direction(const Mapped_pair& p, const SAC::Blended_map<Mes
             << "  candidate triplets " << result.number_of_candidate_triplets << ", maps evaluated "
             << result.number_of_evaluated_maps << ", blended " << result.blended_triplets.size() << "\n";
   report_outputs(out_dir,
-                 {"map.txt", "p2p.txt", "summary.json", p.stem_a() + ".colored.ply", p.stem_b() + ".colored.ply",
+                 {"map.txt", "p2p.txt", "summary.json", p.coloured_file_a(), p.coloured_file_b(),
                   "map.ply"},
                  timings);
 }
@@ -250,7 +262,11 @@ inline void write_symaxis_direction(const Mapped_pair& p, const SAC::Surface_ana
   CGAL::Real_timer timer;
   timer.start();
   const bool from_bim = result.method == SAC::Correspondence_method::blended_intrinsic_maps;
-  write_map_files(out_dir, result.map, p.report_a, p.mesh_a, p.report_b, p.mesh_b, p.stem_a(), p.stem_b(), pictures);
+  write_map_files(out_dir, result.map, p.report_a, p.mesh_a, p.report_b, p.mesh_b, p.coloured_file_a(), p.coloured_file_b(), pictures,
+                  map_caption(p, pictures,
+                              from_bim ? "Blended Intrinsic Maps (kept over the symmetry-axis map)"
+                                       : "symmetry-axis map",
+                              result.confidence));
 
   // axes.ply: both inputs side by side, the axis correspondences in matching colours along the
   // first axis, the feature pairs in matching colours, everything else grey
@@ -271,8 +287,34 @@ inline void write_symaxis_direction(const Mapped_pair& p, const SAC::Surface_ana
       paint_around(p.mesh_a, result.features_1[result.feature_pairs[k].first].vertex, c, rings, ca);
       paint_around(p.mesh_b, result.features_2[result.feature_pairs[k].second].vertex, c, rings, cb);
     }
-    pictures.add(out_dir / "axes.ply", write_side_by_side_ply((out_dir / "axes.ply").string(), p.mesh_a, p.mesh_b,
-                                                              ca, cb, al.vertex_pairs));
+    write_side_by_side_ply((out_dir / "axes.ply").string(), p.mesh_a, p.mesh_b, ca, cb, al.vertex_pairs);
+    if (pictures.enabled()) { // each aligned axis as a tube, the feature pairs as spheres, from each symmetry plane
+      std::vector<Axis_figure> figures(2);
+      const SAC::Surface_analysis<Mesh>* analyses[2] = {&a, &b};
+      const Mesh* meshes[2] = {&p.mesh_a, &p.mesh_b};
+      const std::size_t axis[2] = {al.axis_1, al.axis_2};
+      for (int i = 0; i < 2; ++i) {
+        figures[i].mesh = meshes[i];
+        figures[i].colours.assign(num_vertices(*meshes[i]), Colour{190, 190, 190});
+        if (axis[i] < analyses[i]->axes().size()) {
+          figures[i].axis = analyses[i]->axes()[axis[i]].polyline;
+          figures[i].plane = analyses[i]->axes()[axis[i]].plane;
+        }
+      }
+      for (std::size_t k = 0; k < result.feature_pairs.size(); ++k) {
+        const double size = 1 + 0.5 * double(k / palette.size()); // a repeated colour: a larger sphere
+        const auto va = Mesh::Vertex_index(Mesh::size_type(result.features_1[result.feature_pairs[k].first].vertex));
+        const auto vb = Mesh::Vertex_index(Mesh::size_type(result.features_2[result.feature_pairs[k].second].vertex));
+        figures[0].markers.push_back({p.mesh_a.point(va), palette[k % palette.size()], size});
+        figures[1].markers.push_back({p.mesh_b.point(vb), palette[k % palette.size()], size});
+      }
+      Axis_views views = axis_views(figures, al.vertex_pairs, pictures.aspect());
+      pictures.add_scene(out_dir / "axes.png", std::move(views.scene),
+                         axis_views_caption({std::filesystem::path(p.file_a).filename().string(),
+                                             std::filesystem::path(p.file_b).filename().string()},
+                                            views.layout,
+                                            "aligned symmetry axes (magenta), feature pairs (a colour each)"));
+    }
   }
   timings.emplace_back("write", timer.time());
 
@@ -295,7 +337,7 @@ inline void write_symaxis_direction(const Mapped_pair& p, const SAC::Surface_ana
             << ", triplets " << result.number_of_triplets << ", blended " << result.blended_work_triplets.size()
             << "\n";
   report_outputs(out_dir,
-                 {"map.txt", "p2p.txt", "summary.json", p.stem_a() + ".colored.ply", p.stem_b() + ".colored.ply",
+                 {"map.txt", "p2p.txt", "summary.json", p.coloured_file_a(), p.coloured_file_b(),
                   "map.ply", "axes.ply"},
                  timings);
 }
@@ -398,7 +440,8 @@ inline const Command_spec& map_spec()
         "refinement (0: none)"}},
       2, 2,
       "writes in the output folder: map.txt (per file vertex of A: target vertex, face, three barycentric\n"
-      "weights), p2p.txt (the target vertex alone), summary.json, A.colored.ply, B.colored.ply, map.ply and,\n"
+      "weights), p2p.txt (the target vertex alone), summary.json, A.colored.ply, B.colored.ply (A.source.colored.ply\n"
+      "and A.target.colored.ply when both files are named A), map.ply and,\n"
       "for the symmetry-axis method, axes.ply; progress goes to stderr"};
     for (const Option& o : picture_options(true))
       s.options.push_back(o);

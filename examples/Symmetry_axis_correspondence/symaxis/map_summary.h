@@ -29,6 +29,10 @@ struct Mapped_pair
   const SAC::Input_report& report_b;
   std::string stem_a() const { return std::filesystem::path(file_a).stem().string(); }
   std::string stem_b() const { return std::filesystem::path(file_b).stem().string(); }
+  /// the coloured PLY files of A and B: NAME.colored.ply, or NAME.source.colored.ply and
+  /// NAME.target.colored.ply when both files have one NAME
+  std::string coloured_file_a() const { return stem_a() + (stem_a() == stem_b() ? ".source" : "") + ".colored.ply"; }
+  std::string coloured_file_b() const { return stem_b() + (stem_a() == stem_b() ? ".target" : "") + ".colored.ply"; }
   Mapped_pair reversed() const { return {file_b, file_a, mesh_b, report_b, mesh_a, report_a}; }
 };
 

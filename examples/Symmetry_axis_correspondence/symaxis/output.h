@@ -75,6 +75,14 @@ inline void unregister_temporary(int slot)
     temporary_in_use()[std::size_t(slot)].store(false);
 }
 
+// a number per temporary file of the run: two files written at once under one name (a mistake
+// of the caller) cannot share a temporary file
+inline std::size_t next_temporary_number()
+{
+  static std::atomic<std::size_t> next{0};
+  return next++;
+}
+
 } // namespace output_detail
 
 /// Removes the temporary files of the `Output_file`s being written; async-signal-safe, for the
@@ -95,7 +103,9 @@ class Output_file
 public:
   explicit Output_file(std::filesystem::path path)
     : m_path(std::move(path))
-    , m_temporary(m_path.parent_path() / (".partial-" + std::to_string(::getpid()) + "-" + m_path.filename().string()))
+    , m_temporary(m_path.parent_path() / (".partial-" + std::to_string(::getpid()) + "-" +
+                                          std::to_string(output_detail::next_temporary_number()) + "-" +
+                                          m_path.filename().string()))
     , m_slot(output_detail::register_temporary(m_temporary.string()))
   {
   }

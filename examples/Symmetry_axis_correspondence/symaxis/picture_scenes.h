@@ -304,6 +304,30 @@ inline View_frame view_frame(const Axis_figure& f)
   return {along, towards};
 }
 
+/// A colour per point of `axis`: that of the nearest of the mesh vertices `vertices`, which
+/// have `colours` (the colours of aligned vertex pairs carried onto the axis tube).
+inline std::vector<Colour> nearest_colours(const std::vector<Point>& axis, const Mesh& mesh,
+                                           const std::vector<std::size_t>& vertices,
+                                           const std::vector<Colour>& colours)
+{
+  if (vertices.empty())
+    return {axis_tube_colour};
+  std::vector<Colour> out;
+  for (const Point& p : axis) {
+    std::size_t best = 0;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < vertices.size(); ++k) {
+      const double d = CGAL::squared_distance(p, mesh.point(Mesh::Vertex_index(Mesh::size_type(vertices[k]))));
+      if (d < best_d) {
+        best_d = d;
+        best = k;
+      }
+    }
+    out.push_back(colours[best]);
+  }
+  return out;
+}
+
 /// How the two views of each mesh are laid out in an axis picture.
 enum class View_layout
 {
@@ -434,16 +458,17 @@ inline Axis_views axis_views(const std::vector<Axis_figure>& figures,
 }
 
 /// The caption of an axis picture of the meshes `names` (one or two) laid out as `layout`:
-/// which mesh is where, `what` is shown, and which view is which.
+/// which mesh is where, `what` is shown, and which view is which (a line each for two meshes).
 inline std::string axis_views_caption(const std::vector<std::string>& names, View_layout layout,
                                       const std::string& what)
 {
   const bool rows = layout == View_layout::side_by_side;
-  std::string who = names.empty() ? std::string() : names[0];
-  if (names.size() == 2)
-    who = names[0] + (rows ? " (top row)" : " (left)") + " and " + names[1] + (rows ? " (bottom row)" : " (right)");
-  return who + ": " + what + "\n" + (names.size() == 2 ? "each" : "the") + " seen from its symmetry plane: from above" +
-         (rows ? " (left)" : " (top)") + " and from below" + (rows ? " (right)" : " (bottom)");
+  const std::string views = std::string(" along the symmetry plane: from above") + (rows ? " (left)" : " (top)") +
+                            ", from below" + (rows ? " (right)" : " (bottom)");
+  if (names.size() != 2)
+    return (names.empty() ? std::string() : names[0]) + ": " + what + "\nseen" + views;
+  return names[0] + (rows ? " (top row), " : " (left), ") + names[1] + (rows ? " (bottom row)" : " (right)") +
+         "\n" + what + "\neach seen" + views;
 }
 
 } // namespace symaxis

@@ -13,6 +13,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -43,6 +44,7 @@ struct Render_options
 {
   int width = 1200, height = 800;
   std::string view = "auto", up = "auto";
+  double view_angle = 30; ///< the vertical field of view, in degrees
 };
 
 namespace render_detail {
@@ -95,11 +97,11 @@ inline std::vector<Option> picture_options(bool with_png)
   std::vector<Option> o;
   if (with_png)
     o.push_back({"png", "", "", "also draw each coloured mesh file written as a PNG beside it (needs f3d); the\n"
-                                "pictures of symmetry axes show each mesh from above and below its symmetry plane"});
+                                "axis pictures show each mesh from above and below, along its symmetry plane"});
   o.push_back({"size", "WIDTHxHEIGHT", std::to_string(d.width) + "x" + std::to_string(d.height), "picture size"});
   o.push_back({"view", "+X|-X|+Y|-Y|+Z|-Z|auto", d.view,
                with_png ? "the side the camera looks from; auto: along the least extent (not for the\n"
-                          "axis pictures, which are always seen from the symmetry plane)"
+                          "axis pictures, always seen along the symmetry plane)"
                         : "the side the camera looks from; auto: along the least extent"});
   o.push_back({"up", "+X|-X|+Y|-Y|+Z|-Z|auto", d.up,
                with_png ? "the picture's up direction (not for the axis pictures)" : "the picture's up direction"});
@@ -133,51 +135,58 @@ namespace render_detail {
 constexpr int label_character = 15, label_line = 26, label_margin = 8;
 
 /// `label` (lines separated by '\n') word-wrapped to a picture `width` pixels wide, at most a
-/// third of `height` high: the first lines and the last are kept.
+/// third of `height` high: whole lines are dropped from the end, the last one (the file's name)
+/// is kept; none in a picture too small for one.
 inline std::vector<std::string> wrap_label(const std::string& label, int width, int height)
 {
   const std::size_t columns = std::size_t(std::max(12, (width - 16) / label_character));
-  std::vector<std::string> lines;
+  std::vector<std::vector<std::string>> wrapped; // each line of the label, wrapped
   std::istringstream in(label);
   for (std::string text; std::getline(in, text);) {
+    const std::size_t room = columns - (wrapped.empty() ? 6 : 0); // behind the "(1/1) " of the first
+    std::vector<std::string> lines;
     std::string line;
     std::istringstream words(text);
     for (std::string word; words >> word;) {
-      std::size_t room = columns - (lines.empty() ? 6 : 0); // "(1/1) "
       if (!line.empty() && line.size() + 1 + word.size() > room) {
         lines.push_back(line);
         line.clear();
-        room = columns;
       }
-      for (; word.size() > room; room = columns) { // a word longer than a line is cut
+      for (; word.size() > room; word = word.substr(room)) // a word longer than a line is cut
         lines.push_back(word.substr(0, room));
-        word = word.substr(room);
-      }
       line += (line.empty() ? "" : " ") + word;
     }
     if (!line.empty())
       lines.push_back(line);
+    if (!lines.empty())
+      wrapped.push_back(lines);
   }
-  const std::size_t most = std::size_t(std::max(1, (height / 3 - label_margin) / label_line));
-  if (lines.size() > most) {
-    const std::string last = lines.back();
-    lines.resize(most - 1);
-    lines.push_back(last);
-  }
-  return lines;
+  const int most = (height / 3 - label_margin) / label_line;
+  if (wrapped.empty() || most < 1)
+    return {};
+  const std::vector<std::string>& last = wrapped.back();
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i + 1 < wrapped.size() && out.size() + wrapped[i].size() + last.size() <= std::size_t(most);
+       ++i)
+    out.insert(out.end(), wrapped[i].begin(), wrapped[i].end());
+  out.insert(out.end(), last.end() - std::ptrdiff_t(std::min(std::size_t(most), last.size())), last.end());
+  return out;
 }
 
-/// The lines of a label as a file name: f3d shows the name of the file it draws. Commas split
-/// f3d's file arguments, which is why the file is given through its folder.
+/// The lines of a label as a file name (f3d shows the name of the file it draws), or a plain
+/// name (a scene's) without lines. Commas split f3d's file arguments, which is why the file is
+/// given through its folder.
 inline std::string label_file_name(const std::vector<std::string>& lines)
 {
   std::string name;
   for (const std::string& line : lines)
     name += (name.empty() ? "" : "\n") + line;
+  if (name.empty())
+    return "picture.ply";
   for (char& c : name)
     if (c == '/' || c == '\0')
       c = '-';
-  if (!name.empty() && name[0] == '.')
+  if (name[0] == '.') // not a hidden file
     name[0] = '_';
   return name.size() > 250 ? name.substr(name.size() - 250) : name; // NAME_MAX
 }
@@ -271,9 +280,9 @@ inline void run_f3d(const std::string& input, const CGAL::Bbox_3& box, const std
   if (o.up == "auto")
     up.first = view.first == 1 ? 2 : 1;
   const int across = 3 - view.first - up.first;
-  // distance at which the box fits a 30-degree vertical field of view, with a margin, in the
-  // height left under the text
-  const double t = std::tan(15.0 * 3.14159265358979 / 180.0);
+  // distance at which the box fits the vertical field of view, with a margin, in the height
+  // left under the text
+  const double t = std::tan(0.5 * o.view_angle * 3.14159265358979 / 180.0);
   const double aspect = double(o.width) / double(o.height);
   const double text = text_lines > 0 ? double(label_margin + text_lines * label_line + 6) : 0.0;
   const double free_height = std::max(0.5, 1.0 - text / double(o.height));
@@ -287,16 +296,21 @@ inline void run_f3d(const std::string& input, const CGAL::Bbox_3& box, const std
   eye[view.first] += view.second * distance;
   vup[up.first] = up.second;
 
+  // run from the input's folder: a comma in f3d's file argument would split it
+  std::error_code ec;
+  const std::filesystem::path in = std::filesystem::absolute(input, ec);
+  const std::filesystem::path png = std::filesystem::absolute(png_file, ec);
   std::ostringstream cmd;
   cmd.precision(17);
+  cmd << "cd " << quoted(in.parent_path().string()) << " && ";
   if (!display)
     cmd << "xvfb-run -a ";
-  cmd << "f3d " << quoted(input) << " " << quoted("--output=" + png_file) << " --resolution=" << o.width << ","
-      << o.height << " --scalars --comp=-2 --fxaa --camera-view-angle=30" << (text_lines > 0 ? " --filename" : "")
-      << " --camera-position=" << eye[0] << "," << eye[1] << "," << eye[2] << " --camera-focal-point=" << focus[0]
-      << "," << focus[1] << "," << focus[2] << " --camera-view-up=" << vup[0] << "," << vup[1] << "," << vup[2]
+  cmd << "f3d " << quoted("./" + in.filename().string()) << " " << quoted("--output=" + png.string())
+      << " --resolution=" << o.width << "," << o.height << " --scalars --comp=-2 --fxaa --camera-view-angle="
+      << o.view_angle << (text_lines > 0 ? " --filename" : "") << " --camera-position=" << eye[0] << ","
+      << eye[1] << "," << eye[2] << " --camera-focal-point=" << focus[0] << "," << focus[1] << "," << focus[2]
+      << " --camera-view-up=" << vup[0] << "," << vup[1] << "," << vup[2]
       << " >/dev/null 2>&1";
-  std::error_code ec;
   std::filesystem::remove(png_file, ec);
   const int status = std::system(cmd.str().c_str());
   if (status != 0 || !std::filesystem::exists(png_file) || std::filesystem::file_size(png_file) == 0)
@@ -316,6 +330,8 @@ inline void render_png(const std::string& mesh_file, const CGAL::Bbox_3& box, co
   if (label.empty())
     return render_detail::run_f3d(mesh_file, box, png_file, o, 0);
   const std::vector<std::string> lines = render_detail::wrap_label(label, o.width, o.height);
+  if (lines.empty()) // too small a picture for text
+    return render_detail::run_f3d(mesh_file, box, png_file, o, 0);
   const render_detail::Temporary_folder folder;
   std::error_code ec;
   std::filesystem::create_symlink(std::filesystem::absolute(mesh_file, ec),
@@ -325,12 +341,15 @@ inline void render_png(const std::string& mesh_file, const CGAL::Bbox_3& box, co
   render_detail::run_f3d(folder.path().string(), box, png_file, o, int(lines.size()));
 }
 
-/// The camera the scenes of `picture_scenes.h` are built for: on +Z, +Y up, at the size of `o`.
+/// The camera the scenes of `picture_scenes.h` are built for: on +Z, +Y up, at the size of `o`,
+/// from afar (a 10-degree field of view): nearly parallel rays keep the parts of a mesh nearer
+/// the camera (the legs of an animal seen from below) from spreading outwards.
 inline Render_options scene_camera(const Render_options& o)
 {
   Render_options c = o;
   c.view = "+Z";
   c.up = "+Y";
+  c.view_angle = 10;
   return c;
 }
 
