@@ -5,17 +5,7 @@
 #   MODE=corruption: the check must fail on copies of MAP_DIR/pinched_map (in OUT_DIR), each
 #                    corrupted in one way, with the message naming the fault, and pass on the
 #                    copy left as it is.
-set(python "")
-string(REPLACE "|" ";" candidates "${PYTHONS}")
-foreach(p IN LISTS candidates)
-  if(p AND EXISTS "${p}")
-    execute_process(COMMAND "${p}" -c "import numpy" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
-    if(rc EQUAL 0)
-      set(python "${p}")
-      break()
-    endif()
-  endif()
-endforeach()
+include("${CMAKE_CURRENT_LIST_DIR}/python_with_numpy.cmake")
 if(python STREQUAL "")
   message("skipped: no python3 with numpy among '${PYTHONS}' (Debian: python3-numpy)")
   return()

@@ -5,17 +5,7 @@
 # that has numpy; prints "skipped: ..." (the test's skip expression) when none has. Then the
 # error cases (exit codes and messages are a contract), and the proof that the check fails on a
 # corrupted output.
-set(python "")
-string(REPLACE "|" ";" candidates "${PYTHONS}")
-foreach(p IN LISTS candidates)
-  if(p AND EXISTS "${p}")
-    execute_process(COMMAND "${p}" -c "import numpy" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
-    if(rc EQUAL 0)
-      set(python "${p}")
-      break()
-    endif()
-  endif()
-endforeach()
+include("${CMAKE_CURRENT_LIST_DIR}/python_with_numpy.cmake")
 if(python STREQUAL "")
   message("skipped: no python3 with numpy among '${PYTHONS}' (Debian: python3-numpy)")
   return()
