@@ -29,6 +29,18 @@ endif()
 gtest_discover_tests(symaxis_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "SYMAXIS_BINARY_DIR=${CMAKE_BINARY_DIR}")
 
+# The table of bad (and good but nasty) input files of bad_inputs.h, written to a folder with a
+# manifest.tsv (symaxis_write_bad_inputs DIR) for the robustness benchmark and the fuzz seed
+# corpora; no CGAL in it, it builds in seconds.
+add_executable(symaxis_write_bad_inputs write_bad_inputs.cpp)
+target_include_directories(symaxis_write_bad_inputs PRIVATE ${PROJECT_SOURCE_DIR}/include)
+add_dependencies(symaxis_tests symaxis_write_bad_inputs) # built whenever the tests are
+# Every entry is also a seed of its format's fuzz target (fuzz/corpus/fuzz_read_<ext>/).
+add_test(NAME bad_inputs_in_fuzz_corpus
+  COMMAND ${CMAKE_COMMAND} -DWRITER=$<TARGET_FILE:symaxis_write_bad_inputs>
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/bad_inputs -DCORPUS=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/check_seed_corpus.cmake)
+set_tests_properties(bad_inputs_in_fuzz_corpus PROPERTIES TIMEOUT 60)
 
 # The package's architecture floors on the source tree (include order, header sizes, defaults
 # read in settings readers only, the examples on the public API), and a proof that it can fail.

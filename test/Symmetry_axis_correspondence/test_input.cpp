@@ -1,4 +1,5 @@
 // Reading, validation, repair and classification of input files.
+#include "bad_inputs.h"
 #include "test_support.h"
 
 #include <CGAL/Symmetry_axis_correspondence/Mesh_classification.h>
@@ -7,8 +8,11 @@
 
 #include <CGAL/IO/polygon_soup_io.h>
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 namespace SAC = CGAL::Symmetry_axis_correspondence;
@@ -63,82 +67,75 @@ TEST(InputErrors, MissingFile)
                SAC::Input_problem::missing_file, "no such file");
 }
 
-TEST(InputErrors, EmptyFile)
+// Every entry of the shared table of bad (and good but nasty) files: the problem and the
+// message read_input() reports, or a valid mesh for the good ones. One test per entry, named
+// after its file.
+class BadInputTable : public ::testing::TestWithParam<std::size_t>
+{};
+
+TEST_P(BadInputTable, ReadsOrReportsTheExpectedProblem)
 {
-  expect_error(write_file("empty.off", ""), SAC::Input_problem::unreadable_file, "empty");
+  const symaxis_bad_inputs::Bad_input& b = symaxis_bad_inputs::bad_inputs()[GetParam()];
+  // a folder of its own: the other tests write files of the same names
+  const std::filesystem::path file = scratch_dir("bad_inputs") / b.name;
+  std::ofstream(file, std::ios::binary).write(b.bytes.data(), std::streamsize(b.bytes.size()));
+  if (b.problem) {
+    expect_error(file.string(), *b.problem, b.message);
+    return;
+  }
+  Mesh m;
+  SAC::Input_report r;
+  ASSERT_NO_THROW(r = SAC::read_input(file.string(), m)) << b.name;
+  EXPECT_TRUE(m.is_valid(false)) << b.name;
+  EXPECT_GT(num_faces(m), 0u) << b.name;
+  EXPECT_GT(r.area, 0) << b.name;
+  EXPECT_EQ(r.input_vertex_to_mesh_vertex.size(), r.number_of_input_points) << b.name;
 }
 
-TEST(InputErrors, UnknownFormat)
+namespace {
+
+std::vector<std::size_t> bad_input_indices()
 {
-  expect_error(write_file("points.xyz", "0 0 0\n"), SAC::Input_problem::unknown_format,
-               "unknown format 'xyz'");
+  std::vector<std::size_t> ids(symaxis_bad_inputs::bad_inputs().size());
+  for (std::size_t i = 0; i < ids.size(); ++i)
+    ids[i] = i;
+  return ids;
 }
 
-TEST(InputErrors, Garbage)
+} // namespace
+
+INSTANTIATE_TEST_SUITE_P(Files, BadInputTable, ::testing::ValuesIn(bad_input_indices()),
+                         [](const ::testing::TestParamInfo<std::size_t>& info) {
+                           std::string name = symaxis_bad_inputs::bad_inputs()[info.param].name;
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c)))
+                               c = '_';
+                           return name;
+                         });
+
+TEST(InputErrors, TableNamesAreUniqueAndEveryFormatIsCovered)
 {
-  expect_error(write_file("garbage.off", "this is not a mesh\n"), SAC::Input_problem::unreadable_file,
-               "no OFF header");
+  std::set<std::string> names;
+  std::map<std::string, int> bad_per_format;
+  for (const auto& b : symaxis_bad_inputs::bad_inputs()) {
+    EXPECT_TRUE(names.insert(b.name).second) << "duplicate entry " << b.name;
+    if (b.problem)
+      ++bad_per_format[SAC::internal::lower_extension(b.name)];
+    else
+      EXPECT_TRUE(b.message.empty()) << b.name;
+  }
+  for (const char* ext : {"off", "obj", "ply", "stl"})
+    EXPECT_GE(bad_per_format[ext], 8) << ext;
 }
 
-TEST(InputErrors, NoFaces)
+// A file whose name ends in a known extension but whose bytes are another format's.
+TEST(InputErrors, WrongFormatForTheExtension)
 {
-  expect_error(write_file("nofaces.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"),
-               SAC::Input_problem::no_faces, "no faces");
-}
-
-TEST(InputErrors, NanCoordinateOff)
-{
-  expect_error(write_file("nan.off", "OFF\n3 1 0\n0 0 0\n1 0 0\nnan 1 0\n3 0 1 2\n"),
-               SAC::Input_problem::invalid_coordinate, "line 5: vertex 2 has a non-finite");
-}
-
-TEST(InputErrors, InfiniteCoordinateObj)
-{
-  expect_error(write_file("inf.obj", "v 0 0 0\nv 1 inf 0\nv 0 1 0\nf 1 2 3\n"),
-               SAC::Input_problem::invalid_coordinate, "vertex 1 has a non-finite");
-}
-
-TEST(InputErrors, NanCoordinateAsciiPly)
-{
-  expect_error(write_file("nan.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
-                                     "property float y\nproperty float z\nelement face 1\n"
-                                     "property list uchar int vertex_indices\nend_header\n"
-                                     "0 0 0\n1 0 0\n0 nan 0\n3 0 1 2\n"),
-               SAC::Input_problem::invalid_coordinate, "vertex 2 has a non-finite");
-}
-
-TEST(InputErrors, NanCoordinateBinaryStl)
-{
-  // binary STL: 80-byte header, count, then per facet normal + 3 vertices + attribute
-  std::string s(80, ' ');
-  const std::uint32_t n = 1;
-  s.append(reinterpret_cast<const char*>(&n), 4);
-  const float v[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, std::nanf(""), 1, 0};
-  s.append(reinterpret_cast<const char*>(v), sizeof v);
-  s.append(2, '\0');
-  expect_error(write_file("nan.stl", s), SAC::Input_problem::invalid_coordinate, "non-finite");
-}
-
-TEST(InputErrors, IndexOutOfRangeOff)
-{
-  expect_error(write_file("index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"),
-               SAC::Input_problem::index_out_of_range, "face 0 refers to vertex 7");
-}
-
-TEST(InputErrors, IndexOutOfRangeObj)
-{
-  expect_error(write_file("index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n"),
-               SAC::Input_problem::index_out_of_range, "line 5: face 1 refers to vertex 8");
-}
-
-TEST(InputErrors, ZeroArea)
-{
-  // faces that are not degenerate by index, but all corners collinear
-  expect_error(write_file("line.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n"),
-               SAC::Input_problem::no_faces, "degenerate");
-  // same point repeated
-  expect_error(write_file("point.off", "OFF\n3 1 0\n1 1 1\n1 1 1\n1 1 1\n3 0 1 2\n"),
-               SAC::Input_problem::no_faces, "degenerate");
+  for (const auto& b : symaxis_bad_inputs::bad_inputs())
+    if (b.name == "octahedron_binary.stl")
+      expect_error(write_file("binary_stl_named.obj", b.bytes), SAC::Input_problem::unreadable_file, "");
+  expect_error(write_file("off_named.ply", octahedron_off), SAC::Input_problem::unreadable_file,
+               "CGAL cannot parse the file as PLY");
 }
 
 TEST(InputRead, OctahedronAllFormats)

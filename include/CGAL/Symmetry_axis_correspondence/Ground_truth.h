@@ -85,10 +85,16 @@ inline std::size_t ground_truth_index(double value, std::size_t bound, const std
   if (!(value >= 0.0) || value != std::floor(value))
     ground_truth_fail(file, Input_problem::unreadable_file, line,
                       std::string(what) + " " + std::to_string(value) + " is not a non-negative integer");
-  if (value >= static_cast<double>(bound))
+  if (value >= static_cast<double>(bound)) {
+    // a cast of a value beyond long long is undefined: such values are printed as doubles
+    std::ostringstream v;
+    if (value < 9e18)
+      v << static_cast<long long>(value);
+    else
+      v << value;
     ground_truth_fail(file, Input_problem::index_out_of_range, line,
-                      std::string(what) + " " + std::to_string(static_cast<long long>(value)) +
-                        " is outside [0, " + std::to_string(bound) + ")");
+                      std::string(what) + " " + v.str() + " is outside [0, " + std::to_string(bound) + ")");
+  }
   return static_cast<std::size_t>(value);
 }
 

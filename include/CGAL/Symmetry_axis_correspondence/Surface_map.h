@@ -323,10 +323,16 @@ Surface_map<TriangleMesh> read_surface_map(std::istream& in, const TriangleMesh&
     throw Input_error(file, p, "line " + std::to_string(line) + " " + what);
   };
   auto index = [&](double x, std::size_t bound, std::size_t line, const char* what) {
-    if (!(x >= 0.0) || x != std::floor(x) || x >= double(bound))
+    if (!(x >= 0.0) || x != std::floor(x) || x >= double(bound)) {
+      // a cast of a value beyond long long (or NaN) is undefined: such values are printed as doubles
+      std::ostringstream v;
+      if (std::abs(x) < 9e18)
+        v << static_cast<long long>(x);
+      else
+        v << x;
       fail(Input_problem::index_out_of_range, line,
-           std::string("has ") + what + " index " + std::to_string(static_cast<long long>(x)) +
-             " outside [0, " + std::to_string(bound) + ")");
+           std::string("has ") + what + " index " + v.str() + " outside [0, " + std::to_string(bound) + ")");
+    }
     return static_cast<std::size_t>(x);
   };
   std::vector<Face_location> images(num_vertices(source));
@@ -352,7 +358,7 @@ Surface_map<TriangleMesh> read_surface_map(std::istream& in, const TriangleMesh&
       const std::size_t t = target_input_to_mesh[index(v[0], target_input_to_mesh.size(), line, "vertex")];
       if (t == none || t >= tv.size())
         fail(Input_problem::index_out_of_range, line,
-             "maps to target point " + std::to_string(static_cast<long long>(v[0])) + ", which no face uses");
+             "maps to target point " + std::to_string(static_cast<std::size_t>(v[0])) + ", which no face uses");
       loc = CGAL::Polygon_mesh_processing::locate_vertex<double>(tv[t], target);
     } else if (v.size() == 5) {
       const std::size_t f = index(v[1], tf.size(), line, "face");

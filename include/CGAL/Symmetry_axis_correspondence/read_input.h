@@ -27,6 +27,9 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <memory>
+#include <new>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -88,6 +91,30 @@ inline std::string lower_extension(const std::string& file)
   return ext;
 }
 
+// The largest number of corners of one polygon read from a file.
+constexpr std::size_t max_polygon_corners = std::size_t(1) << 16;
+
+// The allocator of a polygon's corners, whose max_size() is max_polygon_corners: CGAL's readers
+// resize a polygon to the corner count a file announces before reading the corners, so that a
+// corrupt count (a binary OFF face of 2^31 corners) throws std::length_error instead of
+// allocating gigabytes.
+template <class T>
+struct Capped_allocator : std::allocator<T>
+{
+  template <class U>
+  struct rebind
+  {
+    using other = Capped_allocator<U>;
+  };
+  Capped_allocator() = default;
+  template <class U>
+  Capped_allocator(const Capped_allocator<U>&) noexcept
+  {}
+  std::size_t max_size() const noexcept { return max_polygon_corners; }
+};
+
+using Polygon = std::vector<std::size_t, Capped_allocator<std::size_t>>;
+
 } // namespace internal
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
@@ -96,11 +123,15 @@ inline std::string lower_extension(const std::string& file)
 ///
 /// Reading goes through `CGAL::IO::read_polygon_soup()`. Bad input throws `Input_error` whose
 /// message names the file, the problem and the offending element: missing or unreadable file,
-/// unknown format, no faces, NaN or infinite coordinates, out-of-range indices, faces of fewer
-/// than three vertices, zero total area. Points with identical coordinates are merged, polygons
-/// are triangulated (quads along their shorter diagonal, larger polygons by
-/// `CGAL::Polygon_mesh_processing::triangulate_hole_polyline()`), and faces with repeated or
-/// collinear corners and duplicated faces are dropped; the report counts each. The soup is then
+/// unknown format, counts or declarations that the file cannot back (a header announcing more
+/// elements than its size holds, a face of more than 65536 vertices, a malformed colour of a
+/// COFF file, a PLY property of an unknown type), no faces, NaN or infinite coordinates,
+/// out-of-range indices, faces of fewer than three vertices, zero total area. Points with
+/// identical coordinates are merged, polygons are triangulated (quads along their shorter
+/// diagonal, polygons of up to 100 vertices by
+/// `CGAL::Polygon_mesh_processing::triangulate_hole_polyline()`, larger ones and those through
+/// the same point twice as a fan), and faces with repeated or collinear corners and duplicated
+/// faces are dropped; the report counts each. The soup is then
 /// oriented (`CGAL::Polygon_mesh_processing::orient_polygon_soup()`, which splits non-manifold
 /// vertices) and built into `tm`; a closed connected manifold is oriented outward.
 ///
@@ -160,13 +191,27 @@ Input_report read_input(const std::string& filename, TriangleMesh& tm,
   std::transform(report.format.begin(), report.format.end(), report.format.begin(),
                  [](unsigned char c) { return char(std::toupper(c)); });
 
+  // counts and declarations that CGAL's readers would trust blindly are checked first
+  const std::uintmax_t size = std::filesystem::file_size(filename, ec);
+  if (auto d = internal::check_before_reading(filename, ext, ec ? 0 : size))
+    fail(d->problem, d->message);
   std::vector<Point> points;
-  std::vector<std::vector<std::size_t>> polygons;
-  const bool read_ok =
-    CGAL::IO::read_polygon_soup(filename, points, polygons, CGAL::parameters::verbose(false));
+  std::vector<internal::Polygon> polygons;
+  bool read_ok = false;
+  try {
+    read_ok = CGAL::IO::read_polygon_soup(filename, points, polygons, CGAL::parameters::verbose(false));
+  } catch (const std::length_error&) { // a polygon longer than max_polygon_corners
+    fail(Input_problem::unreadable_file, "a face has more than " +
+                                           std::to_string(internal::max_polygon_corners) + " vertices");
+  } catch (const std::bad_alloc&) {
+    fail(Input_problem::unreadable_file, "the file announces more data than the memory can hold");
+  }
   if (!read_ok) {
     if (auto d = internal::diagnose_text_file(filename, ext))
       fail(d->problem, d->message);
+    if (ext == "stl")
+      if (auto d = internal::diagnose_binary_stl(filename, ec ? 0 : size))
+        fail(d->problem, d->message);
     fail(Input_problem::unreadable_file, "CGAL cannot parse the file as " + report.format);
   }
   lap("read");

@@ -74,12 +74,21 @@ Soup_repair_counts repair_soup(const std::vector<Point>& points, const std::vect
       }
       continue;
     }
-    // general polygon: minimum-area triangulation of its boundary (handles non-planar polygons)
+    // general polygon: minimum-area triangulation of its boundary (handles non-planar polygons).
+    // Its search is restricted to the edges of the corners' 3D Delaunay triangulation, but takes
+    // all diagonals when that triangulation is flat (a planar polygon) and all triangles when it
+    // fails: cubic in the number of corners, hours for a few thousand. So larger polygons, and
+    // polygons through the same point twice (not simple polygons), get the fan. (CGAL's planar
+    // alternative, use_2d_constrained_delaunay_triangulation, dereferences a null pointer on
+    // some degenerate polygons.)
     std::vector<Point> boundary;
     for (std::size_t id : p)
       boundary.push_back(points[id]);
     std::vector<CGAL::Triple<int, int, int>> tris;
-    CGAL::Polygon_mesh_processing::triangulate_hole_polyline(boundary, std::back_inserter(tris));
+    constexpr std::size_t max_corners_of_search = 100;
+    if (p.size() <= max_corners_of_search &&
+        std::set<Point>(boundary.begin(), boundary.end()).size() == boundary.size())
+      CGAL::Polygon_mesh_processing::triangulate_hole_polyline(boundary, std::back_inserter(tris));
     if (tris.size() + 2 == p.size()) {
       for (const auto& t : tris)
         raw.push_back({p[std::size_t(t.first)], p[std::size_t(t.second)], p[std::size_t(t.third)]});

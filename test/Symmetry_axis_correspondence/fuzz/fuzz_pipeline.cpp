@@ -1,0 +1,50 @@
+// The first steps of the method on small OFF inputs: read_input(), the work mesh (remeshed to
+// 200 vertices, never wrapped), its classification and the search of symmetry planes
+// (extrinsic only). Inputs of more than 300 vertices are skipped: the target looks for crashes
+// and hangs on odd geometry, not for the cost of big meshes.
+#include "fuzz_support.h"
+
+#include <CGAL/Symmetry_axis_correspondence/Mesh_classification.h>
+#include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
+#include <CGAL/extract_symmetry_axes.h>
+
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+
+#include <cmath>
+#include <iterator>
+#include <vector>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+  using namespace symaxis_fuzz;
+  Mesh mesh;
+  SAC::Input_report report;
+  if (!read(data, size, "off", mesh, &report) || num_vertices(mesh) > 300)
+    return 0;
+  // Known issue, skipped so that the target keeps looking for others: the isotropic remeshing
+  // of the work mesh splits a needle (a diagonal much longer than sqrt(area)) into a number of
+  // triangles quadratic in that ratio, gigabytes for one vertex far out
+  // (known_issues/needle_remeshing_blowup.off).
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  if (!(diagonal <= 20 * std::sqrt(report.area)))
+    return 0;
+  try {
+    const SAC::Work_mesh<Mesh> work(mesh, SAC::parameters::number_of_work_vertices(
+                                            200, SAC::parameters::wrap_mode(SAC::Wrap_mode::never)));
+    require(work.mesh().is_valid(false), "a valid work mesh");
+    const SAC::Mesh_classification c = SAC::classify_mesh(work.mesh());
+    require(c.is_closed_genus_zero_manifold(), "a closed genus-zero work mesh");
+    std::vector<SAC::Symmetry_axis<Point>> axes;
+    SAC::extract_symmetry_axes(work, std::back_inserter(axes),
+                               SAC::parameters::symmetry_kind_selection(
+                                 SAC::Symmetry_kind_selection::extrinsic,
+                                 SAC::parameters::number_of_symmetry_samples(300)));
+    for (const auto& a : axes)
+      require(std::isfinite(a.quality) && !a.polyline.empty(), "an axis with a finite quality and a polyline");
+  } catch (const SAC::Input_error&) {
+    // an input that is not usable without the shrink-wrap: rejected, as the program does
+  }
+  return 0;
+}
