@@ -3,7 +3,9 @@
 # then runs the unit suites again under AddressSanitizer and UBSan (a Debug build at -O1).
 # Real-data tests read ../shared/data (or $SYMAXIS_DATA_DIR) and skip when it is absent.
 # SYMAXIS_BUILD_DIR (default build) is the Release folder, with -asan appended the sanitizer
-# one; SYMAXIS_SANITIZER_TESTS=0 skips the sanitizer pass. A pass fails when CTest runs no test
+# one; SYMAXIS_SANITIZER_TESTS=0 skips the sanitizer pass. Last, the libFuzzer targets run for
+# 60 s each (scripts/run_fuzz.sh, in $SYMAXIS_BUILD_DIR-fuzz; SYMAXIS_FUZZ_TESTS=0 skips them,
+# SYMAXIS_FUZZ_SECONDS changes the time). A pass fails when CTest runs no test
 # or not every test that `ctest -N` counts, so a folder configured without tests never passes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -48,4 +50,9 @@ if [ "${SYMAXIS_SANITIZER_TESTS:-1}" != 0 ]; then
   # the unit suites; the real-data ones and the repeated-run checks are covered in Release
   run_ctest "$asan" -E 'RealData|install_and_consume|symaxis_cli|DeterministicAcrossThreadCounts'
   echo "run_tests.sh: sanitizer build and tests done after ${SECONDS} s"
+fi
+
+if [ "${SYMAXIS_FUZZ_TESTS:-1}" != 0 ]; then
+  SYMAXIS_FUZZ_BUILD_DIR="$build-fuzz" bash scripts/run_fuzz.sh
+  echo "run_tests.sh: fuzzing done after ${SECONDS} s"
 fi

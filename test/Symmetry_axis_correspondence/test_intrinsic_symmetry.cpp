@@ -261,6 +261,40 @@ TEST(IntrinsicSymmetry, ExtrinsicFirstThenForcedIntrinsic)
   EXPECT_THROW(SAC::extract_symmetry_axes(work, wrong, std::back_inserter(none)), std::invalid_argument);
 }
 
+// The work of the search is bounded by a count, maximum_number_of_symmetry_maps: with a budget
+// of 6 self-triplet maps at most 6 are evaluated and every candidate blends only those; with 0
+// none is, and the outcome is "no intrinsic axis", not an open-ended search.
+TEST(IntrinsicSymmetry, SearchStopsAtItsBudgetOfSelfMaps)
+{
+  const Bent_shape shape = bent_mirror_shape(4, 12.0);
+  const SAC::Work_mesh<Mesh> work(shape.mesh);
+  const SAC::Conformal_surface<Mesh> surface(work.mesh());
+  std::vector<Point> positions;
+  for (auto v : vertices(work.mesh()))
+    positions.push_back(work.mesh().point(v));
+  std::vector<std::pair<std::string, double>> steps;
+  std::size_t unbounded = 0;
+  SAC::internal::intrinsic_symmetry_candidates(surface, positions, SAC::internal::Intrinsic_symmetry_settings(),
+                                               steps, &unbounded);
+  ASSERT_GT(unbounded, 6u) << "the default budget must leave more than 6 self-triplet maps here";
+  SAC::Symmetry_axes_settings tiny;
+  tiny.maximum_number_of_symmetry_maps = 6;
+  std::size_t evaluated = 0;
+  const std::vector<SAC::internal::Intrinsic_symmetry_candidate> candidates =
+    SAC::internal::intrinsic_symmetry_candidates(surface, positions, SAC::internal::Intrinsic_symmetry_settings(tiny),
+                                                 steps, &evaluated);
+  EXPECT_EQ(evaluated, 6u);
+  for (const auto& c : candidates)
+    for (std::size_t m : c.members)
+      EXPECT_LT(m, 6u) << "a candidate blends a map beyond the budget";
+
+  std::vector<Axis> none;
+  SAC::extract_symmetry_axes(work, surface, std::back_inserter(none),
+                             SAC::parameters::symmetry_kind_selection(SAC::Symmetry_kind_selection::intrinsic,
+                               SAC::parameters::maximum_number_of_symmetry_maps(std::size_t(0))));
+  EXPECT_TRUE(none.empty());
+}
+
 // The same output with one thread and with all.
 TEST(IntrinsicSymmetry, DeterministicAcrossThreadCounts)
 {

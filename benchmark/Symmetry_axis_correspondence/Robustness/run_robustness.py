@@ -90,6 +90,8 @@ def main():
     paths = {m: os.path.join(data, m) for m in meshes}
     if a.corpus:
         for f in sorted(os.listdir(a.corpus)):
+            if f == "manifest.tsv":
+                continue
             rel = "corpus/" + f
             meshes.append(rel)
             paths[rel] = os.path.join(a.corpus, f)

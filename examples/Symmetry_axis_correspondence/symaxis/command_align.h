@@ -68,7 +68,7 @@ inline const Command_spec& align_spec()
     const SAC::Axis_alignment_settings d;
     Command_spec s{
       "align", "A B", "optimal alignment of the symmetry axes of two surfaces (cyclic dynamic time warping)",
-      {out_option("A_to_B"), vertices_option(), wrap_option(), symmetry_threshold_option(),
+      {out_option("A_to_B"), vertices_option(), wrap_option(), binary_option(), symmetry_threshold_option(),
        {"samples", "N", default_text(SAC::Axis_descriptor_settings().number_of_axis_samples),
         "samples along each axis (at least 3)"},
        {"gap", "G", default_text(d.gap_cost), "cost of a skipped sample in the alignment"},

@@ -57,7 +57,7 @@ inline const Command_spec& axes_spec()
 {
   static const Command_spec spec = [] {
     Command_spec s{"axes", "MESH", "reflective symmetry planes (or intrinsic self-maps) and their axis curves",
-                   {out_option("NAME"), vertices_option(), wrap_option(), symmetry_threshold_option(),
+                   {out_option("NAME"), vertices_option(), wrap_option(), binary_option(), symmetry_threshold_option(),
                     symmetry_kind_option()},
                    1, 1,
                    "writes axes.json, symmetry_map.txt, axes.polylines.txt and NAME.symmetry.ply in the output folder;\n"

@@ -420,7 +420,7 @@ inline const Command_spec& map_spec()
        {"method", "symaxis|bim", "symaxis", "symaxis: the symmetry-axis method (Blended Intrinsic Maps kept instead\n"
                                             "when its confidence is higher); bim: Blended Intrinsic Maps alone"},
        {"reverse", "", "", "also write the map from B to A, in the subfolder reverse/"},
-       vertices_option(), wrap_option(),
+       vertices_option(), wrap_option(), binary_option(),
        {"candidates", "N", default_text(SAC::Blended_intrinsic_map_settings().maximum_number_of_candidate_maps),
         "candidate triplet maps evaluated (--method bim)"},
        {"no-fallback", "", "", "keep the symmetry-axis map, never the Blended Intrinsic Maps one (--method symaxis)"},

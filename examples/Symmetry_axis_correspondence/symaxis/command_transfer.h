@@ -377,7 +377,9 @@ inline void write_result_mesh(std::ostream& out, const Mesh& mesh, const SAC::In
     }
     return;
   }
-  out << "ply\nformat ascii 1.0\ncomment " << comment << "\nelement vertex " << n
+  const bool binary = binary_ply(n);
+  out << "ply\nformat " << (binary ? "binary_little_endian" : "ascii") << " 1.0\ncomment " << comment
+      << "\nelement vertex " << n
       << "\nproperty double x\nproperty double y\nproperty double z\n"
          "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   if (labels != nullptr)
@@ -385,6 +387,26 @@ inline void write_result_mesh(std::ostream& out, const Mesh& mesh, const SAC::In
   if (quality != nullptr)
     out << "property float quality\n";
   out << "element face " << mesh.number_of_faces() << "\nproperty list uchar int vertex_indices\nend_header\n";
+  if (binary) {
+    std::string buffer;
+    for (std::size_t i = 0; i < n; ++i) {
+      for (double x : report.input_points[i])
+        append_little_endian(buffer, x);
+      for (int k = 0; k < 3; ++k)
+        append_little_endian(buffer, static_cast<unsigned char>(colours[i][k]));
+      if (labels != nullptr)
+        append_little_endian(buffer, static_cast<std::int32_t>((*labels)[i]));
+      if (quality != nullptr)
+        append_little_endian(buffer, float((*quality)[i]));
+    }
+    for (auto f : mesh.faces()) {
+      append_little_endian(buffer, static_cast<unsigned char>(mesh.degree(f)));
+      for (auto v : vertices_around_face(mesh.halfedge(f), mesh))
+        append_little_endian(buffer, static_cast<std::int32_t>(file_of[v.idx()]));
+    }
+    out.write(buffer.data(), std::streamsize(buffer.size()));
+    return;
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const auto& p = report.input_points[i];
     out << p[0] << " " << p[1] << " " << p[2] << " " << colours[i][0] << " " << colours[i][1] << " " << colours[i][2];
@@ -421,6 +443,7 @@ inline const Command_spec& transfer_spec()
       {"scalars", "FILE", "", "one number per vertex of A, interpolated"},
       {"uv", "", "", "the texture coordinates of A (an OBJ with vt records), interpolated"},
       {"pull", "", "", "carry data of B onto A instead (--labels/--scalars: per vertex of B)"},
+      binary_option(),
       {"out", "FILE", "B.transferred.ply, B.transferred.obj for --uv, A.transferred.* with --pull",
        "the result (.ply, or .obj for --uv); default in the current folder", 'o'}};
     for (const Option& o : picture_options(true))

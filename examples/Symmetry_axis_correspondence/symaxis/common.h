@@ -175,6 +175,13 @@ inline bool& quiet_flag()
   return quiet;
 }
 
+/// Whether --binary (binary PLY outputs) was given to the running subcommand.
+inline bool& binary_ply_flag()
+{
+  static bool binary = false;
+  return binary;
+}
+
 /// The stream of a subcommand's report: std::cout, or nothing under --quiet.
 inline std::ostream& console()
 {
@@ -251,6 +258,7 @@ public:
       throw Usage_error("usage: symaxis " + spec.name + " " + spec.positional + " [options] (see symaxis " +
                         spec.name + " --help)");
     quiet_flag() = has("quiet");
+    binary_ply_flag() = has("binary");
     if (has("threads")) {
       const long n = get_integer("threads", 0);
       if (n < 1)

@@ -11,6 +11,7 @@
 #include <atomic>
 #include <cctype>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <array>
@@ -341,16 +342,76 @@ inline std::vector<std::array<int, 3>> position_colours(const Mesh& mesh)
   return c;
 }
 
-/// Writes `mesh` as an ASCII PLY with one colour per vertex (vertex index order).
+/// Above this many vertices the PLY outputs are binary whatever `--binary` says: as text, a
+/// mesh of two million triangles takes hundreds of MB and tens of seconds to write.
+constexpr std::size_t binary_ply_above_vertices = 1000000;
+
+/// Whether a PLY output of `number_of_vertices` vertices is written as binary (little-endian).
+inline bool binary_ply(std::size_t number_of_vertices)
+{
+  return binary_ply_flag() || number_of_vertices > binary_ply_above_vertices;
+}
+
+/// The option --binary of the subcommands that write PLY files.
+inline Option binary_option()
+{
+  return {"binary", "", "",
+          "write the PLY outputs as binary little-endian PLY (always so above " +
+            std::to_string(binary_ply_above_vertices) + " vertices)"};
+}
+
+/// Appends the little-endian bytes of `x` to `buffer` (binary PLY).
+template <class T>
+inline void append_little_endian(std::string& buffer, T x)
+{
+  char bytes[sizeof(T)];
+  std::memcpy(bytes, &x, sizeof(T));
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+  std::reverse(bytes, bytes + sizeof(T));
+#endif
+  buffer.append(bytes, sizeof(T));
+}
+
+/// Writes `mesh` as a PLY with one colour per vertex (vertex index order): ASCII, or binary
+/// little-endian when `binary_ply()` says so, with the same header otherwise.
 inline void write_coloured_ply(const std::string& file, const Mesh& mesh,
                                const std::vector<std::array<int, 3>>& colours)
 {
   Output_file output(file);
   std::ofstream& out = output.stream();
-  out << "ply\nformat ascii 1.0\nelement vertex " << mesh.number_of_vertices()
+  const bool binary = binary_ply(mesh.number_of_vertices());
+  out << "ply\nformat " << (binary ? "binary_little_endian" : "ascii") << " 1.0\nelement vertex "
+      << mesh.number_of_vertices()
       << "\nproperty double x\nproperty double y\nproperty double z\n"
          "property uchar red\nproperty uchar green\nproperty uchar blue\nelement face "
       << mesh.number_of_faces() << "\nproperty list uchar int vertex_indices\nend_header\n";
+  if (binary) {
+    std::string buffer; // written in blocks of about 1 MB
+    auto flush = [&](bool last) {
+      if (last || buffer.size() > (1u << 20)) {
+        out.write(buffer.data(), std::streamsize(buffer.size()));
+        buffer.clear();
+      }
+    };
+    for (auto v : mesh.vertices()) {
+      const Point& p = mesh.point(v);
+      const auto& c = colours[v.idx()];
+      for (double x : {p.x(), p.y(), p.z()})
+        append_little_endian(buffer, x);
+      for (int k = 0; k < 3; ++k)
+        append_little_endian(buffer, static_cast<unsigned char>(c[k]));
+      flush(false);
+    }
+    for (auto f : mesh.faces()) {
+      append_little_endian(buffer, static_cast<unsigned char>(mesh.degree(f)));
+      for (auto v : vertices_around_face(mesh.halfedge(f), mesh))
+        append_little_endian(buffer, static_cast<std::int32_t>(v.idx()));
+      flush(false);
+    }
+    flush(true);
+    output.commit();
+    return;
+  }
   out << std::setprecision(17);
   for (auto v : mesh.vertices()) {
     const Point& p = mesh.point(v);
@@ -359,7 +420,7 @@ inline void write_coloured_ply(const std::string& file, const Mesh& mesh,
         << "\n";
   }
   for (auto f : mesh.faces()) {
-    out << "3";
+    out << mesh.degree(f);
     for (auto v : vertices_around_face(mesh.halfedge(f), mesh))
       out << " " << v.idx();
     out << "\n";

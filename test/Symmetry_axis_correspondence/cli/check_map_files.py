@@ -4,6 +4,7 @@ json) and checks every field against the mesh files, as the manual's page on the
 (doc/Symmetry_axis_correspondence/symaxis.txt) documents them.
 
 usage: check_map_files.py [DIR ...] [--map MAP SOURCE TARGET ...] [--require-split-vertex TEXT]
+                          [--require-binary-ply TEXT]
 
 Each DIR is searched for map.txt files; the meshes of each are the "source" and "target" of the
 summary.json beside it. --map checks MAP against the mesh files SOURCE and TARGET (and the
@@ -11,6 +12,8 @@ summary.json beside MAP when there is one). --require-split-vertex TEXT fails un
 checked map whose path contains TEXT has rows mapped, through at least two of its fans of
 faces, onto a vertex where the target file's surface is pinched (a non-manifold vertex that the
 reader splits into copies): the case in which column 0 must name the file point of a copy.
+The coloured PLY files beside each map.txt with a summary.json are read too (ASCII or binary);
+--require-binary-ply TEXT fails unless those of the maps whose path contains TEXT are binary.
 
 map.txt: line i for file vertex i of the source, "target_vertex face w0 w1 w2": the file vertex
 of the target at the corner of largest weight, the index of the target's triangle (the file's
@@ -120,7 +123,9 @@ def read_ply(path):
                 elements[-1][2].append((w[4], PLY_TYPES[w[2]], PLY_TYPES[w[3]]))
             else:
                 elements[-1][2].append((w[2], None, PLY_TYPES[w[1]]))
-    points, faces = [], []
+    points, faces, colours = [], [], []
+    if fmt not in ("ascii", "binary_little_endian", "binary_big_endian"):
+        raise Check_error(path + ": unknown PLY format %r" % fmt)
     if fmt == "ascii":
         tokens = body.split()
         pos = 0
@@ -148,8 +153,15 @@ def read_ply(path):
                     record[pname] = [value(t) for _ in range(value(count_type))]
             if name == "vertex":
                 points.append((float(record["x"]), float(record["y"]), float(record["z"])))
+                if "red" in record:
+                    colours.append((record["red"], record["green"], record["blue"]))
             elif name == "face":
                 faces.append(record.get("vertex_indices", record.get("vertex_index")))
+    if fmt == "ascii" and pos != len(tokens):
+        raise Check_error(path + ": %d values after the last element" % (len(tokens) - pos))
+    if fmt != "ascii" and pos != len(body):
+        raise Check_error(path + ": %d bytes after the last element" % (len(body) - pos))
+    read_ply.last = {"format": fmt, "colours": colours}
     return points, faces
 
 
@@ -348,6 +360,44 @@ def is_fraction(x):
     return isinstance(x, (int, float)) and not isinstance(x, bool) and 0 <= x <= 1
 
 
+def check_coloured_meshes(directory, source, target, problems, binary):
+    """The coloured PLY files beside a map.txt (A.colored.ply, B.colored.ply, map.ply, axes.ply;
+    A.source.colored.ply and A.target.colored.ply when both meshes have one name): each read as
+    a PLY (ASCII or binary), a colour in [0, 255] per vertex, every face a triangle of its
+    vertices; the coloured meshes have the vertices of their file, the side-by-side ones both
+    (when the reader neither merges nor splits points of either file: otherwise the counts are
+    not checked). With `binary`, each must be a binary PLY (symaxis map --binary)."""
+    stem = lambda f: os.path.splitext(os.path.basename(f.path))[0]
+    same = stem(source) == stem(target)
+    exact = all(not t.pinched and len(t.file_point) == len(t.points) for t in (source, target))
+    n_source, n_target = len(source.points), len(target.points)
+    expected = {stem(source) + (".source" if same else "") + ".colored.ply": n_source,
+                stem(target) + (".target" if same else "") + ".colored.ply": n_target,
+                "map.ply": n_source + n_target}
+    if os.path.exists(os.path.join(directory, "axes.ply")):
+        expected["axes.ply"] = n_source + n_target
+    for name, n in sorted(expected.items()):
+        path = os.path.join(directory, name)
+        try:
+            points, faces = read_ply(path)
+        except (OSError, ValueError, IndexError, KeyError, struct.error, Check_error) as e:
+            problems.append("%s: cannot read it as a PLY file (%s)" % (path, e))
+            continue
+        info = read_ply.last
+        if binary and info["format"] == "ascii":
+            problems.append(path + ": an ASCII PLY, --binary asked for a binary one")
+        if exact and len(points) != n:
+            problems.append("%s: %d vertices, expected %d" % (path, len(points), n))
+        c = numpy.array(info["colours"], dtype=numpy.int64).reshape(-1, 3)
+        if c.shape[0] != len(points) or (c.size and (c.min() < 0 or c.max() > 255)):
+            problems.append("%s: not one colour in [0, 255] per vertex" % path)
+        if not numpy.all(numpy.isfinite(numpy.array(points, dtype=float))):
+            problems.append(path + ": a coordinate is not finite")
+        bad = [f for f in faces if len(f) != 3 or min(f) < 0 or max(f) >= len(points)]
+        if bad or not faces:
+            problems.append("%s: %d faces are not triangles of its vertices (of %d)" % (path, len(bad), len(faces)))
+
+
 def check_summary(path, n_source, n_target, problems):
     try:
         with open(path) as f:
@@ -389,7 +439,7 @@ def check_summary(path, n_source, n_target, problems):
 # --- driver ----------------------------------------------------------------------------------
 
 def main(argv):
-    dirs, maps, require = [], [], []
+    dirs, maps, require, binary = [], [], [], []
     i = 0
     while i < len(argv):
         a = argv[i]
@@ -398,6 +448,9 @@ def main(argv):
             i += 4
         elif a == "--require-split-vertex" and i + 1 < len(argv):
             require.append(argv[i + 1])
+            i += 2
+        elif a == "--require-binary-ply" and i + 1 < len(argv):
+            binary.append(argv[i + 1])
             i += 2
         elif a.startswith("--"):
             print(__doc__.split("\n\n")[1], file=sys.stderr)
@@ -441,6 +494,17 @@ def main(argv):
             summary = os.path.join(os.path.dirname(m), "summary.json")
         if summary is not None:
             check_summary(summary, len(meshes[source]), len(meshes[("target", target)].points), problems)
+            if any(os.path.exists(os.path.join(os.path.dirname(m), f)) for f in ("map.ply",)):
+                try:
+                    if ("target", source) not in meshes:
+                        meshes[("target", source)] = Target(source)
+                    check_coloured_meshes(os.path.dirname(m), meshes[("target", source)],
+                                          meshes[("target", target)], problems,
+                                          any(text in m for text in binary))
+                except Check_error as e:
+                    problems.append("%s: %s" % (m, e))
+            elif any(text in m for text in binary):
+                problems.append(m + ": no map.ply beside it")
         print("%s: %s (%d rows, target %s)" % (m, "ok" if len(problems) == before else "FAILED",
                                                len(meshes[source]), target))
     for text in require:

@@ -327,7 +327,7 @@ if(EXISTS "${CGAL_DATA}")
     if(NOT seconds GREATER_EQUAL 0)
       message(FATAL_ERROR "summary.json has no timings.source.work_mesh:\n${js}")
     endif()
-    expect(0 "" map "${camel}" "${camel}" --out "${WORK_DIR}/camel_self" --quiet --no-fallback --reverse)
+    expect(0 "" map "${camel}" "${camel}" --out "${WORK_DIR}/camel_self" --quiet --no-fallback --reverse --binary)
     # --reverse: the map from B to A in reverse/, with the same files
     foreach(f map.txt p2p.txt summary.json camel.source.colored.ply camel.target.colored.ply map.ply axes.ply)
       if(NOT EXISTS "${WORK_DIR}/camel_self/reverse/${f}")

@@ -19,7 +19,7 @@ function(run_check)
 endfunction()
 
 if(MODE STREQUAL "check")
-  run_check("${MAP_DIR}" --require-split-vertex pinched_map)
+  run_check("${MAP_DIR}" --require-split-vertex pinched_map --require-binary-ply camel_self)
   message("${out}")
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "check_map_files.py failed (exit ${rc})")
