@@ -6,6 +6,8 @@
 
 #include <CGAL/Polygon_mesh_processing/distance.h>
 
+#include <tbb/global_control.h>
+
 #include <algorithm>
 
 namespace SAC = CGAL::Symmetry_axis_correspondence;
@@ -205,6 +207,73 @@ TEST(WorkMesh, RefusesSurfacesThatNeedTheWrap)
   } catch (const SAC::Input_error& e) {
     EXPECT_EQ(e.problem(), SAC::Input_problem::unsupported_surface);
     EXPECT_NE(std::string(e.what()).find("more than 10%"), std::string::npos) << e.what();
+  }
+}
+
+// Each remeshing pass works under a budget (`maximum_remeshing_growth`): no pass grows past it,
+// and when every pass is stopped the work mesh is the input unremeshed.
+TEST(WorkMesh, RemeshingStopsAtItsBudget)
+{
+  const Mesh sphere = icosphere(2); // 162 vertices
+  SAC::Work_mesh_settings s;
+  s.number_of_work_vertices = 2000;
+  const SAC::Work_mesh<Mesh> free_run(sphere, s);
+  ASSERT_TRUE(free_run.is_remeshed());
+  EXPECT_NEAR(double(num_vertices(free_run.mesh())) / 2000.0, 1.0, 0.15);
+  s.maximum_remeshing_growth = 0.5; // at most 1000 vertices in any pass: the target is out of reach
+  const SAC::Work_mesh<Mesh> bounded(sphere, s);
+  EXPECT_LE(num_vertices(bounded.mesh()), 1000u);
+  s.maximum_remeshing_growth = 0.5 * 162.0 / 2000.0; // below the input itself: every pass stops
+  const SAC::Work_mesh<Mesh> stopped(sphere, s);
+  EXPECT_FALSE(stopped.is_remeshed());
+  EXPECT_EQ(stopped.target_edge_length(), 0.0);
+  EXPECT_EQ(num_vertices(stopped.mesh()), num_vertices(sphere));
+  EXPECT_LT(max_round_trip_error(stopped, sphere), 1e-9);
+}
+
+// A needle (one vertex of a coarse sphere pulled 10^5 radii away): splitting its long edges makes
+// edges back to the tip as long, the vertex count growing with the square of the needle's
+// length over the edge length; under the default budget the work mesh is built at once, closed
+// genus zero, no pass above the budget.
+TEST(WorkMesh, NeedleSurfaceEndsWithinTheBudget)
+{
+  Mesh needle = icosphere(1); // 42 vertices
+  needle.point(*vertices(needle).begin()) = Point(1e5, 0, 0);
+  SAC::Work_mesh_settings s;
+  s.number_of_work_vertices = 200;
+  s.wrap_mode = SAC::Wrap_mode::never;
+  const SAC::Work_mesh<Mesh> w(needle, s);
+  EXPECT_TRUE(SAC::classify_mesh(w.mesh()).is_closed_genus_zero_manifold());
+  EXPECT_LE(double(num_vertices(w.mesh())), s.maximum_remeshing_growth * 200.0);
+}
+
+// A surface far above the target is coarsened by edge collapses before its remeshing: the work
+// mesh has the target's size and topology and hugs the input, every input vertex located on it.
+TEST(WorkMesh, LargeSurfaceCoarsenedBeforeRemeshing)
+{
+  const Mesh sphere = icosphere(7); // 163842 vertices, above 50000
+  const SAC::Work_mesh<Mesh> w(sphere, SAC::parameters::number_of_work_vertices(std::size_t(3000)));
+  ASSERT_TRUE(w.is_remeshed());
+  const auto& t = w.timings();
+  EXPECT_TRUE(std::any_of(t.begin(), t.end(), [](const auto& p) { return p.first == "coarsen"; }));
+  EXPECT_NEAR(double(num_vertices(w.mesh())) / 3000.0, 1.0, 0.1);
+  EXPECT_TRUE(SAC::classify_mesh(w.mesh()).is_closed_genus_zero_manifold());
+  EXPECT_GT(w.deviation(), 0.0);
+  EXPECT_LT(w.deviation(), 0.1 * w.target_edge_length());
+  for (auto v : vertices(sphere)) {
+    const double r = std::sqrt(CGAL::squared_distance(
+      w.point_on_work_mesh(w.input_vertex_location(v.idx())), Point(0, 0, 0)));
+    ASSERT_NEAR(r, 1.0, 0.01) << "input vertex " << v.idx();
+  }
+  // the same on one thread
+  tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+  const SAC::Work_mesh<Mesh> again(sphere, SAC::parameters::number_of_work_vertices(std::size_t(3000)));
+  ASSERT_EQ(num_vertices(again.mesh()), num_vertices(w.mesh()));
+  for (auto v : w.mesh().vertices())
+    ASSERT_EQ(again.mesh().point(v), w.mesh().point(v)) << "vertex " << v.idx();
+  for (auto v : vertices(sphere)) {
+    ASSERT_EQ(again.input_vertex_location(v.idx()).first, w.input_vertex_location(v.idx()).first);
+    ASSERT_EQ(again.input_vertex_location(v.idx()).second, w.input_vertex_location(v.idx()).second);
   }
 }
 

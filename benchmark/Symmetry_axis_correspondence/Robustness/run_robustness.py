@@ -1,13 +1,13 @@
 #!/usr/bin/env python3
 """Robustness benchmark: every mesh of the data folder (and of a generated bad-input corpus)
-through `symaxis info`, `axes` (each --kind), `wrap`, and `map` against a fixed mesh of its class,
-in the manner of CGAL Alpha_wrap_3's robustness benchmark. For each run: the outcome, the exit
+through `symaxis info`, `axes` (each --kind), `wrap`, and `align` and `map` against a fixed mesh
+of its class, in the manner of CGAL Alpha_wrap_3's robustness benchmark. For each run: the outcome, the exit
 code, the seconds and the peak memory. Prints a markdown table per model and the success rate
 per command: a run succeeds when it exits 0, or 2 (a bad input, reported), or 3 (no symmetry),
 within the time limit; exit 4 (internal error), a signal or a timeout are failures.
 
 usage: run_robustness.py SYMAXIS [--data DIR] [--corpus DIR] [--out DIR] [--timeout S]
-                         [--commands info,axes,wrap,map] [--wraps auto] [--only SUBSTRING]
+                         [--commands info,axes,wrap,align,map] [--wraps auto] [--only SUBSTRING]
 The data folder is --data, else $SYMAXIS_DATA_DIR, else ../shared/data beside the repository.
 --corpus names a folder of generated files (symaxis_write_bad_inputs DIR writes one).
 Results are appended to OUT/results.csv as they come (a rerun skips what is there).
@@ -71,7 +71,7 @@ def main():
     ap.add_argument("--corpus")
     ap.add_argument("--out", default="robustness")
     ap.add_argument("--timeout", type=float, default=180)
-    ap.add_argument("--commands", default="info,axes,wrap,map")
+    ap.add_argument("--commands", default="info,axes,wrap,align,map")
     ap.add_argument("--kinds", default="auto,extrinsic,intrinsic")
     ap.add_argument("--wraps", default="auto")
     ap.add_argument("--only", default="")
@@ -121,6 +121,10 @@ def main():
                 for k in a.kinds.split(","):
                     runs.append(("axes --kind %s%s" % (k, suffix),
                                  ["axes", paths[m], "--kind", k, "--wrap", wrap, "--out", os.path.join(work, "axes")]))
+            if "align" in commands:
+                p = partner(m, meshes, data)
+                runs.append(("align" + suffix, ["align", paths[m], paths[p], "--wrap", wrap, "--quiet",
+                                                 "--out", os.path.join(work, "align")]))
             if "map" in commands:
                 p = partner(m, meshes, data)
                 runs.append(("map" + suffix, ["map", paths[m], paths[p], "--wrap", wrap, "--quiet",

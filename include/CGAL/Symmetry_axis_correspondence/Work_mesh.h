@@ -24,6 +24,7 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <array>
@@ -90,6 +91,12 @@ struct Work_mesh_settings : Wrap_settings
   bool allow_higher_genus = false;
   /// when the work mesh is the genus-zero wrap of the input (named parameter `wrap_mode`)
   Wrap_mode wrap_mode = Wrap_mode::automatic;
+  /// the work budget of each isotropic remeshing pass of the work mesh: a pass is stopped when
+  /// its mesh grows past this many times the larger of the vertex counts of the surface remeshed
+  /// and of `number_of_work_vertices` (a spiky surface can otherwise grow quadratically), and
+  /// counts as too fine; when every pass is stopped, the work mesh is the surface unremeshed
+  /// (named parameter `maximum_remeshing_growth`)
+  double maximum_remeshing_growth = internal::default_maximum_remeshing_growth;
 
   /// reads the named parameters of `Work_mesh` (those of `Wrap_settings::from_named_parameters()`
   /// too), each default being the member's initial value.
@@ -111,6 +118,8 @@ struct Work_mesh_settings : Wrap_settings
     s.allow_higher_genus =
       choose_parameter(get_parameter(np, internal_np::allow_higher_genus), s.allow_higher_genus);
     s.wrap_mode = choose_parameter(get_parameter(np, internal_np::wrap_mode), s.wrap_mode);
+    s.maximum_remeshing_growth =
+      choose_parameter(get_parameter(np, internal_np::maximum_remeshing_growth), s.maximum_remeshing_growth);
     return s;
   }
 };
@@ -122,7 +131,10 @@ struct Work_mesh_settings : Wrap_settings
 /// For a closed, connected, manifold, genus-zero input, the work mesh is a copy isotropically
 /// remeshed (`CGAL::Polygon_mesh_processing::isotropic_remeshing()`) to about
 /// `number_of_work_vertices` vertices, or the untouched copy when the input already has within
-/// `work_mesh_tolerance` of that many vertices. Each input vertex is located on the work mesh
+/// `work_mesh_tolerance` of that many vertices. An input of more than 50000 vertices and more
+/// than 5 times `number_of_work_vertices` is first coarsened by edge collapses (shortest first,
+/// keeping its topology) to 3 times `number_of_work_vertices`, so that making the work mesh
+/// takes time and memory linear in the input. Each input vertex is located on the work mesh
 /// (face and barycentric coordinates: exact for an untouched copy, the closest point otherwise)
 /// and each work vertex on the input, so maps found on the work mesh can be reported on the
 /// user's own vertices. A connected manifold genus-zero input with holes (as many scans, e.g.
@@ -187,6 +199,13 @@ public:
   ///     \cgalParamType{`unsigned int`}
   ///     \cgalParamDefault{3}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{maximum_remeshing_growth}
+  ///     \cgalParamDescription{the work budget of each remeshing pass: a pass is stopped when its
+  ///       mesh grows past this many times the larger of the vertex counts of the surface remeshed
+  ///       and of the target; when every pass is stopped, the work mesh is the surface unremeshed}
+  ///     \cgalParamType{`double`}
+  ///     \cgalParamDefault{10}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{wrap_mode}
   ///     \cgalParamDescription{when the work mesh is the genus-zero wrap of the input}
   ///     \cgalParamType{`Wrap_mode`}
@@ -232,26 +251,40 @@ public:
                           " non-manifold edges, genus " + std::to_string(c.genus) +
                           "): it needs the genus-zero shrink-wrap");
     m_area = CGAL::to_double(CGAL::Polygon_mesh_processing::area(input));
+    // the tree on the input (serial, a few seconds on millions of faces) is built on another
+    // thread while the work mesh is made (serial too)
+    tbb::task_group input_tree_task;
+    input_tree_task.run([this] { build_input_tree(); });
 
     // The closed surface: the input, with its holes (if any) triangulated and refined. The
     // input's vertices stay where they are, so their locations remain exact.
     Closed_surface closed;
     copy_input(closed);
     if (!c.is_closed() && !fill_holes(closed.mesh, timer)) {
+      input_tree_task.wait();
       build_wrap();
       return;
     }
-    const double ratio = double(num_vertices(closed.mesh)) / double(m_settings.number_of_work_vertices);
+    const std::size_t closed_size = num_vertices(closed.mesh);
+    const double ratio = double(closed_size) / double(m_settings.number_of_work_vertices);
+    const bool remesh = std::abs(ratio - 1.0) > m_settings.work_mesh_tolerance &&
+                        m_settings.number_of_work_vertices >= 4;
     std::vector<std::pair<vertex_descriptor, vertex_descriptor>> closed_to_work;
-    copy_untouched(closed.mesh, closed_to_work);
-    m_timings.emplace_back("copy", timer.time());
-    timer.reset();
-    if (std::abs(ratio - 1.0) > m_settings.work_mesh_tolerance &&
-        m_settings.number_of_work_vertices >= 4) {
-      remesh_to_target(closed.mesh, closed_to_work);
-      m_timings.emplace_back("remesh", timer.time());
+    if (remesh && closed_size > coarsening_threshold()) {
+      m_timings.emplace_back("copy", timer.time());
       timer.reset();
+      coarsen_and_remesh(closed, timer);
+    } else {
+      copy_untouched(closed.mesh, closed_to_work);
+      m_timings.emplace_back("copy", timer.time());
+      timer.reset();
+      if (remesh) {
+        remesh_to_target(closed.mesh, closed_to_work);
+        m_timings.emplace_back("remesh", timer.time());
+        timer.reset();
+      }
     }
+    input_tree_task.wait();
     locate_both_ways(closed, closed_to_work);
     m_timings.emplace_back("locate", timer.time());
   }
@@ -415,8 +448,10 @@ public:
     return count;
   }
 
-  /// seconds of each construction step (fill holes, copy, remesh, locate; or wrap, locate).
-  /// \returns seconds of each construction step (fill holes, copy, remesh, locate; or wrap, locate)
+  /// seconds of each construction step (fill holes, copy, coarsen, remesh, locate; or wrap,
+  /// locate).
+  /// \returns seconds of each construction step (fill holes, copy, coarsen, remesh, locate; or
+  ///   wrap, locate)
   const std::vector<std::pair<std::string, double>>& timings() const { return m_timings; }
 
 private:
@@ -516,29 +551,92 @@ private:
                                             std::back_inserter(closed_to_work)));
   }
 
-  // The work mesh is `closed` remeshed to about `number_of_work_vertices` vertices
-  // (`remesh_to_vertex_count()`: at most 5 passes, the first within 5% ending the search); if
-  // that changed the topology, the untouched copy again.
-  void remesh_to_target(const TriangleMesh& closed,
-                        std::vector<std::pair<vertex_descriptor, vertex_descriptor>>& closed_to_work)
+  // Surfaces of more vertices than this are coarsened by edge collapses before their remeshing
+  // (`coarsen_and_remesh()`): isotropic remeshing takes time and memory in proportion to the
+  // surface it starts from. Below it (every benchmark mesh), the surface is remeshed directly.
+  std::size_t coarsening_threshold() const
   {
-    m_remeshed = true;
+    return (std::max)(std::size_t(50000), 5 * m_settings.number_of_work_vertices);
+  }
+
+  // the search of `remesh_to_vertex_count()` for the work mesh: at most 5 passes, the first
+  // within 5% ending it, each under the budget `maximum_remeshing_growth`
+  internal::Vertex_count_search remeshing_search() const
+  {
     internal::Vertex_count_search search;
     search.target = m_settings.number_of_work_vertices;
     search.area = m_area;
     search.number_of_passes = 5;
     search.tolerance = 0.05;
     search.number_of_iterations = m_settings.number_of_remeshing_iterations;
+    search.maximum_growth = m_settings.maximum_remeshing_growth;
+    return search;
+  }
+
+  // whether the remeshed `m_work` kept the topology of the input (remeshing must never change it)
+  bool remeshing_kept_topology() const
+  {
+    if (is_empty(m_work))
+      return false;
+    const Mesh_classification cw = classify_mesh(m_work);
+    return cw.is_closed() && cw.is_manifold() && cw.is_connected() && cw.genus == m_genus;
+  }
+
+  // The work mesh is `closed` remeshed to about `number_of_work_vertices` vertices
+  // (`remesh_to_vertex_count()`); if every pass was over budget or the topology changed, the
+  // untouched copy again.
+  void remesh_to_target(const TriangleMesh& closed,
+                        std::vector<std::pair<vertex_descriptor, vertex_descriptor>>& closed_to_work)
+  {
+    m_remeshed = true;
     TriangleMesh source; // a compact copy
     CGAL::copy_face_graph(closed, source);
-    m_edge_length = internal::remesh_to_vertex_count(source, search, m_work);
-    const Mesh_classification cw = classify_mesh(m_work);
-    if (!cw.is_closed() || !cw.is_manifold() || !cw.is_connected() || cw.genus != m_genus) {
-      // remeshing must never change the topology; keep the closed input if it did
+    m_work = TriangleMesh();
+    m_edge_length = internal::remesh_to_vertex_count(source, remeshing_search(), m_work);
+    if (m_edge_length <= 0 || !remeshing_kept_topology()) {
       m_remeshed = false;
       m_edge_length = 0;
       copy_untouched(closed, closed_to_work);
     }
+  }
+
+  // The work mesh of a large surface: `closed` (freed here) coarsened in place by edge collapses
+  // to 3 times `number_of_work_vertices` (`coarsen_by_edge_collapse()`, linear in its size), then
+  // remeshed to about `number_of_work_vertices` from that compact small copy; if every pass was
+  // over budget or the topology changed, the coarse copy itself. The input vertices are then
+  // located by closest point, as on any remeshed work mesh.
+  void coarsen_and_remesh(Closed_surface& closed, CGAL::Real_timer& timer)
+  {
+    m_remeshed = true;
+    internal::coarsen_by_edge_collapse(closed.mesh, 3 * m_settings.number_of_work_vertices, m_area);
+    TriangleMesh source; // a compact copy
+    CGAL::copy_face_graph(closed.mesh, source);
+    closed.mesh = TriangleMesh();
+    std::vector<std::pair<vertex_descriptor, vertex_descriptor>>().swap(closed.input_to_closed);
+    m_timings.emplace_back("coarsen", timer.time());
+    timer.reset();
+    m_work = TriangleMesh();
+    m_edge_length = internal::remesh_to_vertex_count(source, remeshing_search(), m_work);
+    if (m_edge_length <= 0 || !remeshing_kept_topology()) {
+      m_work = std::move(source);
+      m_edge_length = mean_edge_length(m_work);
+    }
+    m_timings.emplace_back("remesh", timer.time());
+    timer.reset();
+  }
+
+  // the mean length of the edges of `tm`
+  static double mean_edge_length(const TriangleMesh& tm)
+  {
+    double length = 0;
+    std::size_t count = 0;
+    for (auto e : edges(tm)) {
+      length += std::sqrt(CGAL::to_double(CGAL::squared_distance(
+        get(CGAL::vertex_point, tm, source(halfedge(e, tm), tm)),
+        get(CGAL::vertex_point, tm, target(halfedge(e, tm), tm)))));
+      ++count;
+    }
+    return count > 0 ? length / double(count) : 0;
   }
 
   // Locates the input vertices on the work mesh and the work vertices on the input: through
@@ -578,7 +676,8 @@ private:
   {
     m_input_on_work.resize(num_vertices(m_input));
     m_work_on_input.resize(num_vertices(m_work));
-    build_input_tree();
+    if (!m_input_tree)
+      build_input_tree();
     CGAL::Polygon_mesh_processing::build_AABB_tree(m_work, tree_w);
     tree_w.accelerate_distance_queries(); // built now: parallel queries are then read-only
   }
@@ -635,15 +734,7 @@ private:
     m_wrap_report = wrap_genus_zero(m_input, m_work, wrap_settings);
     m_timings.emplace_back("wrap", timer.time());
     timer.reset();
-    double length = 0;
-    std::size_t count = 0;
-    for (auto e : edges(m_work)) {
-      length += std::sqrt(CGAL::to_double(CGAL::squared_distance(
-        get(CGAL::vertex_point, m_work, source(halfedge(e, m_work), m_work)),
-        get(CGAL::vertex_point, m_work, target(halfedge(e, m_work), m_work)))));
-      ++count;
-    }
-    m_edge_length = count > 0 ? length / double(count) : 0;
+    m_edge_length = mean_edge_length(m_work);
     Tree tree_w;
     start_locations(tree_w);
     locate_input_by_closest_point(tree_w);

@@ -66,6 +66,12 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(allow_higher_genus)
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_remeshing_iterations)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// The work budget of each remeshing pass of the work mesh: a pass is stopped when its mesh grows
+/// past this many times the larger of the vertex counts of the surface remeshed and of the target
+/// (default 10).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(maximum_remeshing_growth)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// The `Wrap_mode` of `Work_mesh` (default `Wrap_mode::automatic`).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(wrap_mode)

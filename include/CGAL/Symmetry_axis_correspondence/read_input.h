@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -115,13 +116,126 @@ struct Capped_allocator : std::allocator<T>
 
 using Polygon = std::vector<std::size_t, Capped_allocator<std::size_t>>;
 
+// Reads `filename` when it is an ASCII OFF file of the plainest layout: the line "OFF", the line
+// of the three counts, then one line of three coordinates per vertex and one line "n i_1 ... i_n"
+// per face (3 <= n <= max_polygon_corners, indices in range), blank lines allowed, nothing else
+// (no comment, colour, normal, sign '+', inf or nan). Those files read here in one pass over the
+// file in memory (`std::from_chars`, correctly rounded as CGAL's stream reading is) to the same
+// points and polygons as `CGAL::IO::read_polygon_soup()`, many times faster on large files.
+// Returns false, `points` and `polygons` empty, for any other file: CGAL's reader reads it then.
+template <class Point>
+bool read_plain_off(const std::string& filename, std::vector<Point>& points,
+                    std::vector<Polygon>& polygons)
+{
+  std::ifstream in(filename, std::ios::binary);
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (!in || size < 4)
+    return false;
+  in.seekg(0);
+  std::string text(std::size_t(size), '\0');
+  if (!in.read(&text[0], size))
+    return false;
+  const char* p = text.data();
+  const char* const end = p + text.size();
+  auto skip_blanks = [&] {
+    while (p < end && (*p == ' ' || *p == '\t' || *p == '\r'))
+      ++p;
+  };
+  auto end_of_line = [&] { // true at a line end (consumed) or the end of the file
+    skip_blanks();
+    if (p == end)
+      return true;
+    if (*p != '\n')
+      return false;
+    ++p;
+    return true;
+  };
+  auto skip_blank_lines = [&] {
+    for (;;) {
+      const char* line = p;
+      skip_blanks();
+      if (p < end && *p == '\n') {
+        ++p;
+        continue;
+      }
+      p = line;
+      return;
+    }
+  };
+  auto read_count = [&](std::size_t& x) {
+    skip_blanks();
+    const auto r = std::from_chars(p, end, x);
+    if (r.ec != std::errc() || r.ptr == p)
+      return false;
+    p = r.ptr;
+    return true;
+  };
+  auto read_coordinate = [&](double& x) {
+    skip_blanks();
+    const char* digits = (p < end && *p == '-') ? p + 1 : p;
+    if (digits == end || !(std::isdigit(static_cast<unsigned char>(*digits)) || *digits == '.'))
+      return false; // inf, nan, '+' or no number
+    const auto r = std::from_chars(p, end, x);
+    if (r.ec != std::errc() || r.ptr == p)
+      return false;
+    p = r.ptr;
+    return true;
+  };
+  auto give_up = [&] {
+    points.clear();
+    polygons.clear();
+    return false;
+  };
+  if (text.compare(0, 3, "OFF") != 0)
+    return false;
+  p += 3;
+  std::size_t nv = 0, nf = 0, ne = 0;
+  if (!end_of_line())
+    return false;
+  skip_blank_lines();
+  if (!read_count(nv) || !read_count(nf) || !read_count(ne) || !end_of_line())
+    return false;
+  // each vertex and face takes at least 6 characters: larger counts are CGAL's to diagnose
+  if (nv > text.size() / 6 || nf > text.size() / 6)
+    return false;
+  points.reserve(nv);
+  polygons.reserve(nf);
+  for (std::size_t i = 0; i < nv; ++i) {
+    double x, y, z;
+    skip_blank_lines();
+    if (!read_coordinate(x) || !read_coordinate(y) || !read_coordinate(z) || !end_of_line())
+      return give_up();
+    points.emplace_back(x, y, z);
+  }
+  for (std::size_t f = 0; f < nf; ++f) {
+    std::size_t n = 0;
+    skip_blank_lines();
+    if (!read_count(n) || n < 3 || n > max_polygon_corners)
+      return give_up();
+    Polygon polygon(n);
+    for (std::size_t k = 0; k < n; ++k)
+      if (!read_count(polygon[k]) || polygon[k] >= nv)
+        return give_up();
+    if (!end_of_line())
+      return give_up();
+    polygons.push_back(std::move(polygon));
+  }
+  skip_blank_lines();
+  skip_blanks();
+  if (p != end)
+    return give_up();
+  return true;
+}
+
 } // namespace internal
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief reads a mesh or polygon soup from an OFF, OBJ, PLY or STL file into `tm`, validates
 /// it, repairs what can be repaired and classifies the result.
 ///
-/// Reading goes through `CGAL::IO::read_polygon_soup()`. Bad input throws `Input_error` whose
+/// Reading goes through `CGAL::IO::read_polygon_soup()` (ASCII OFF files of the plainest layout
+/// through a faster reader that gives the same soup). Bad input throws `Input_error` whose
 /// message names the file, the problem and the offending element: missing or unreadable file,
 /// unknown format, counts or declarations that the file cannot back (a header announcing more
 /// elements than its size holds, a face of more than 65536 vertices, a malformed colour of a
@@ -133,7 +247,9 @@ using Polygon = std::vector<std::size_t, Capped_allocator<std::size_t>>;
 /// the same point twice as a fan), and faces with repeated or collinear corners and duplicated
 /// faces are dropped; the report counts each. The soup is then
 /// oriented (`CGAL::Polygon_mesh_processing::orient_polygon_soup()`, which splits non-manifold
-/// vertices) and built into `tm`; a closed connected manifold is oriented outward.
+/// vertices; skipped when the soup is a consistently oriented manifold already) and built into
+/// `tm`; a closed connected manifold is oriented outward. Time and memory are linear in the size
+/// of the file but for sorts of its edges.
 ///
 /// \tparam TriangleMesh a model of `MutableFaceGraph` and `FaceListGraph`.
 /// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters".
@@ -199,7 +315,8 @@ Input_report read_input(const std::string& filename, TriangleMesh& tm,
   std::vector<internal::Polygon> polygons;
   bool read_ok = false;
   try {
-    read_ok = CGAL::IO::read_polygon_soup(filename, points, polygons, CGAL::parameters::verbose(false));
+    read_ok = (ext == "off" && internal::read_plain_off(filename, points, polygons)) ||
+              CGAL::IO::read_polygon_soup(filename, points, polygons, CGAL::parameters::verbose(false));
   } catch (const std::length_error&) { // a polygon longer than max_polygon_corners
     fail(Input_problem::unreadable_file, "a face has more than " +
                                            std::to_string(internal::max_polygon_corners) + " vertices");
@@ -243,6 +360,9 @@ Input_report read_input(const std::string& filename, TriangleMesh& tm,
   for (const Point& p : points)
     report.input_points.push_back(
       {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+  if (points.size() >= (std::size_t(1) << 32))
+    fail(Input_problem::unreadable_file, "the file has " + std::to_string(points.size()) +
+                                           " points (at most 2^32 - 1 are supported)");
   lap("validate");
 
   std::vector<Point> clean_points;
@@ -250,12 +370,15 @@ Input_report read_input(const std::string& filename, TriangleMesh& tm,
   std::vector<std::size_t> point_map;
   const internal::Soup_repair_counts counts =
     internal::repair_soup(points, polygons, clean_points, triangles, point_map);
+  const std::size_t number_of_points = points.size();
+  std::vector<Point>().swap(points); // the file's soup is not needed any more: free it now
+  std::vector<internal::Polygon>().swap(polygons);
   report.number_of_merged_points = counts.merged_points;
   report.number_of_polygons_triangulated = counts.triangulated_polygons;
   report.number_of_degenerate_faces_removed = counts.degenerate_faces;
   report.number_of_duplicate_faces_removed = counts.duplicate_faces;
   if (triangles.empty())
-    fail(Input_problem::no_faces, "all " + std::to_string(polygons.size()) +
+    fail(Input_problem::no_faces, "all " + std::to_string(report.number_of_input_polygons) +
                                     " faces are degenerate (repeated or collinear vertices)");
   for (const auto& t : triangles)
     report.area += std::sqrt(CGAL::to_double(
@@ -267,9 +390,14 @@ Input_report read_input(const std::string& filename, TriangleMesh& tm,
   report.classification = classify_triangle_soup(clean_points.size(), triangles);
   lap("classify");
 
-  // Orient (splitting non-manifold vertices if needed) and build the mesh from used points.
+  // Orient (splitting non-manifold vertices if needed) and build the mesh from used points. A
+  // manifold soup whose faces are already consistently oriented is left as it is:
+  // `orient_polygon_soup()` would change nothing in it.
   const std::size_t before = clean_points.size();
-  report.consistently_orientable = PMP::orient_polygon_soup(clean_points, triangles);
+  const bool oriented_manifold =
+    report.classification.is_manifold() && internal::soup_is_consistently_oriented(triangles);
+  if (!oriented_manifold)
+    report.consistently_orientable = PMP::orient_polygon_soup(clean_points, triangles);
   report.number_of_points_duplicated = clean_points.size() - before;
   std::vector<std::size_t> compact(clean_points.size(), Input_report::no_vertex);
   for (const auto& t : triangles)
@@ -280,6 +408,15 @@ Input_report read_input(const std::string& filename, TriangleMesh& tm,
     CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
     get_property_map(CGAL::vertex_point, tm));
   std::vector<vertex_descriptor> vertex_of;
+  {
+    std::size_t used = 0;
+    for (std::size_t c : compact)
+      used += c == Input_report::no_vertex ? 0 : 1;
+    vertex_of.reserve(used);
+    reserve(tm, typename boost::graph_traits<TriangleMesh>::vertices_size_type(used),
+            typename boost::graph_traits<TriangleMesh>::edges_size_type(used + triangles.size() + 2),
+            typename boost::graph_traits<TriangleMesh>::faces_size_type(triangles.size()));
+  }
   for (std::size_t i = 0; i < clean_points.size(); ++i) {
     if (compact[i] == Input_report::no_vertex)
       continue;
@@ -296,19 +433,25 @@ Input_report read_input(const std::string& filename, TriangleMesh& tm,
            "cannot build a polygon mesh from the oriented soup (face of vertices " +
              std::to_string(t[0]) + ", " + std::to_string(t[1]) + ", " + std::to_string(t[2]) + ")");
   }
-  report.mesh_classification = classify_mesh(tm);
+  std::vector<std::array<std::size_t, 3>>().swap(triangles);
+  if (oriented_manifold) { // the mesh is the soup, without its isolated points
+    report.mesh_classification = report.classification;
+    report.mesh_classification.number_of_isolated_vertices = 0;
+  } else {
+    report.mesh_classification = classify_mesh(tm);
+  }
   const Mesh_classification& mc = report.mesh_classification;
   if (mc.is_closed() && mc.is_connected() && mc.is_manifold() && !PMP::is_outward_oriented(tm, np))
     PMP::reverse_face_orientations(tm);
 
-  report.input_vertex_to_mesh_vertex.resize(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i)
+  report.input_vertex_to_mesh_vertex.resize(number_of_points);
+  for (std::size_t i = 0; i < number_of_points; ++i)
     report.input_vertex_to_mesh_vertex[i] = compact[point_map[i]];
   // the file point of every cleaned point: the first merged into it; a copy that
   // orient_polygon_soup() appended when it split a non-manifold vertex (an exact copy of a
   // point before it) takes its original's
   std::vector<std::size_t> file_point(clean_points.size(), Input_report::no_vertex);
-  for (std::size_t i = points.size(); i-- > 0;)
+  for (std::size_t i = number_of_points; i-- > 0;)
     file_point[point_map[i]] = i;
   if (clean_points.size() > before) {
     std::map<std::array<double, 3>, std::size_t> original;

@@ -8,8 +8,6 @@
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
 #include <CGAL/extract_symmetry_axes.h>
 
-#include <CGAL/Polygon_mesh_processing/bbox.h>
-
 #include <cmath>
 #include <iterator>
 #include <vector>
@@ -20,15 +18,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Mesh mesh;
   SAC::Input_report report;
   if (!read(data, size, "off", mesh, &report) || num_vertices(mesh) > 300)
-    return 0;
-  // Known issue, skipped so that the target keeps looking for others: the isotropic remeshing
-  // of the work mesh splits a needle (a diagonal much longer than sqrt(area)) into a number of
-  // triangles quadratic in that ratio, gigabytes for one vertex far out
-  // (known_issues/needle_remeshing_blowup.off).
-  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
-  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                    CGAL::square(box.zmax() - box.zmin()));
-  if (!(diagonal <= 20 * std::sqrt(report.area)))
     return 0;
   try {
     const SAC::Work_mesh<Mesh> work(mesh, SAC::parameters::number_of_work_vertices(

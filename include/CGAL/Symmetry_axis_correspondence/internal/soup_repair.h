@@ -12,9 +12,12 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/utility.h>
 
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <set>
 #include <vector>
@@ -32,6 +35,7 @@ struct Soup_repair_counts
 };
 
 // `point_map[i]` receives the index in `points_out` of input point i.
+// \pre `points.size() < 2^32` (edges are keyed on 64 bits)
 template <class Point, class Polygon>
 Soup_repair_counts repair_soup(const std::vector<Point>& points, const std::vector<Polygon>& polygons,
                                std::vector<Point>& points_out,
@@ -44,8 +48,10 @@ Soup_repair_counts repair_soup(const std::vector<Point>& points, const std::vect
   // 1. triangulate on the file's own indices, dropping repeated consecutive vertices first
   const typename K::Collinear_3 collinear = K().collinear_3_object();
   std::vector<std::array<std::size_t, 3>> raw;
+  raw.reserve(polygons.size());
+  std::vector<std::size_t> p;
   for (const Polygon& poly : polygons) {
-    std::vector<std::size_t> p;
+    p.clear();
     for (auto id : poly) {
       const std::size_t m = std::size_t(id);
       if (p.empty() || points[p.back()] != points[m])
@@ -101,20 +107,26 @@ Soup_repair_counts repair_soup(const std::vector<Point>& points, const std::vect
   // 2. merge points of identical coordinates, as stitching does: only points on a boundary edge
   // of the unmerged soup (or used by no face). Coincident points inside a manifold surface are a
   // pinch the file means to keep; merging them would make a non-manifold vertex.
+  // (the undirected edges, sorted as 64-bit keys: a run of length one is a boundary edge)
   std::vector<char> mergeable(points.size(), 1);
   {
-    std::map<std::pair<std::size_t, std::size_t>, int> edge_count;
+    std::vector<std::uint64_t> edges;
+    edges.reserve(3 * raw.size());
     for (const auto& t : raw)
       for (int k = 0; k < 3; ++k) {
-        const std::size_t a = t[k], b = t[(k + 1) % 3];
-        ++edge_count[std::make_pair(std::min(a, b), std::max(a, b))];
+        const std::uint64_t a = t[k], b = t[(k + 1) % 3];
+        edges.push_back(a < b ? (a << 32 | b) : (b << 32 | a));
       }
+    tbb::parallel_sort(edges.begin(), edges.end());
     for (const auto& t : raw)
       for (std::size_t id : t)
         mergeable[id] = 0;
-    for (const auto& e : edge_count)
-      if (e.second == 1)
-        mergeable[e.first.first] = mergeable[e.first.second] = 1;
+    for (std::size_t i = 0, j = 0; i < edges.size(); i = j) {
+      while (j < edges.size() && edges[j] == edges[i])
+        ++j;
+      if (j - i == 1)
+        mergeable[std::size_t(edges[i] >> 32)] = mergeable[std::size_t(edges[i] & 0xffffffffu)] = 1;
+    }
   }
   std::map<Point, std::size_t> seen; // first mergeable occurrence of each position
   point_map.resize(points.size());
@@ -136,24 +148,51 @@ Soup_repair_counts repair_soup(const std::vector<Point>& points, const std::vect
     for (std::size_t& id : t)
       id = point_map[id];
 
-  // 3. drop degenerate triangles (repeated or collinear vertices) and duplicates
-  std::set<std::array<std::size_t, 3>> unique;
-  triangles.clear();
-  for (const auto& t : raw) {
+  // 3. drop degenerate triangles (repeated or collinear vertices) and duplicates: of the
+  // triangles on the same corners, the first in file order is kept (found by sorting the
+  // triangles by their sorted corners, then their order)
+  std::vector<char> keep(raw.size(), 1);
+  std::vector<std::array<std::size_t, 4>> keys; // sorted corners, then the index in `raw`
+  keys.reserve(raw.size());
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    const auto& t = raw[i];
     if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0] ||
         collinear(points_out[t[0]], points_out[t[1]], points_out[t[2]])) {
       ++counts.degenerate_faces;
+      keep[i] = 0;
       continue;
     }
-    std::array<std::size_t, 3> key = t;
-    std::sort(key.begin(), key.end());
-    if (!unique.insert(key).second) {
-      ++counts.duplicate_faces;
-      continue;
-    }
-    triangles.push_back(t);
+    std::array<std::size_t, 4> key = {t[0], t[1], t[2], i};
+    std::sort(key.begin(), key.begin() + 3);
+    keys.push_back(key);
   }
+  tbb::parallel_sort(keys.begin(), keys.end());
+  for (std::size_t k = 1; k < keys.size(); ++k)
+    if (std::equal(keys[k].begin(), keys[k].begin() + 3, keys[k - 1].begin())) {
+      keep[keys[k][3]] = 0;
+      ++counts.duplicate_faces;
+    }
+  std::vector<std::array<std::size_t, 4>>().swap(keys);
+  triangles.clear();
+  triangles.reserve(raw.size() - counts.duplicate_faces);
+  for (std::size_t i = 0; i < raw.size(); ++i)
+    if (keep[i])
+      triangles.push_back(raw[i]);
   return counts;
+}
+
+// Whether no two triangles of `triangles` use an edge in the same direction: on a manifold soup,
+// whether its faces are consistently oriented. (Directed edges sorted as 64-bit keys.)
+// \pre every index is below 2^32
+inline bool soup_is_consistently_oriented(const std::vector<std::array<std::size_t, 3>>& triangles)
+{
+  std::vector<std::uint64_t> directed;
+  directed.reserve(3 * triangles.size());
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k)
+      directed.push_back(std::uint64_t(t[k]) << 32 | std::uint64_t(t[(k + 1) % 3]));
+  tbb::parallel_sort(directed.begin(), directed.end());
+  return std::adjacent_find(directed.begin(), directed.end()) == directed.end();
 }
 
 } // namespace internal

@@ -44,6 +44,9 @@ void remesh_wrap(Mesh& m, std::size_t target, unsigned int iterations)
   // no projection onto the previous surface: across a thin part the closest point may be on the
   // other side; the closest-point flow puts the vertices back on the input afterwards
   search.project = false;
+  // the work budget of each pass, the work mesh's default: a pass that outgrows it leaves
+  // `trial` empty, which is no valid wrap
+  search.maximum_growth = default_maximum_remeshing_growth;
   for (double factor : {1.0, 0.7, 0.5}) {
     search.length_factor = factor;
     Mesh trial;
