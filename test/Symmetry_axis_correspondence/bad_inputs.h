@@ -65,11 +65,10 @@ inline std::string coords(const std::vector<double>& p)
   return num(p[0]) + " " + num(p[1]) + " " + num(p[2]);
 }
 
-inline std::string off(const Soup& s, const std::string& counts = "")
+// the vertex lines "x y z" and face lines "n i_1 ... i_n" of OFF and ASCII PLY
+inline std::string point_and_face_lines(const Soup& s)
 {
-  std::string t = "OFF\n" + (counts.empty() ? std::to_string(s.points.size()) + " " +
-                                                std::to_string(s.faces.size()) + " 0"
-                                            : counts) + "\n";
+  std::string t;
   for (const auto& p : s.points)
     t += coords(p) + "\n";
   for (const auto& f : s.faces) {
@@ -79,6 +78,13 @@ inline std::string off(const Soup& s, const std::string& counts = "")
     t += "\n";
   }
   return t;
+}
+
+inline std::string off(const Soup& s, const std::string& counts = "")
+{
+  return "OFF\n" + (counts.empty() ? std::to_string(s.points.size()) + " " + std::to_string(s.faces.size()) + " 0"
+                                   : counts) +
+         "\n" + point_and_face_lines(s);
 }
 
 inline std::string obj(const Soup& s)
@@ -110,15 +116,7 @@ inline std::string ascii_ply(const Soup& s, const std::string& nv = "", const st
                              nf.empty() ? std::to_string(s.faces.size()) : nf,
                              doubles ? "property double x\nproperty double y\nproperty double z\n"
                                      : "property float x\nproperty float y\nproperty float z\n");
-  for (const auto& p : s.points)
-    t += coords(p) + "\n";
-  for (const auto& f : s.faces) {
-    t += std::to_string(f.size());
-    for (long long i : f)
-      t += " " + std::to_string(i);
-    t += "\n";
-  }
-  return t;
+  return t + point_and_face_lines(s);
 }
 
 // binary little-endian PLY: float (or double) x y z, faces as uchar count + int indices

@@ -8,7 +8,8 @@ within the time limit; exit 4 (internal error), a signal or a timeout are failur
 
 usage: run_robustness.py SYMAXIS [--data DIR] [--corpus DIR] [--out DIR] [--timeout S]
                          [--commands info,axes,wrap,align,map] [--wraps auto] [--only SUBSTRING]
-The data folder is --data, else $SYMAXIS_DATA_DIR, else ../shared/data beside the repository.
+The data folder is --data, else $SYMAXIS_DATA_DIR, else ../shared/data beside the repository;
+messages name its files DATA/..., the corpus's corpus/... .
 --corpus names a folder of generated files (symaxis_write_bad_inputs DIR writes one).
 Results are appended to OUT/results.csv as they come (a rerun skips what is there).
 """
@@ -60,6 +61,7 @@ def run(cmd, timeout):
         outcome = "INTERNAL ERROR"
     else:
         outcome = OK_CODES.get(code, "exit %d" % code)
+    lines = [l for l in lines if not l.startswith("Command exited with non-zero status")]  # /usr/bin/time's
     message = next((l for l in lines if "error" in l), lines[-1] if lines else "")
     return outcome, code, seconds, mb, message.strip()[:160]
 
@@ -135,6 +137,11 @@ def main():
             if (m, name) in done:
                 continue
             outcome, code, seconds, mb, message = run([a.symaxis] + cmd, a.timeout)
+            # the table names files by their place in the data folder or the corpus, not by
+            # this machine's paths
+            for folder, name in ((work, "OUT"), (a.corpus, "corpus"), (data, "DATA")):
+                if folder:
+                    message = message.replace(folder.rstrip("/") + "/", name + "/")
             w.writerow([m, name, outcome, "" if code is None else code, "%.2f" % seconds,
                         "" if mb is None else "%.0f" % mb, message])
             out.flush()

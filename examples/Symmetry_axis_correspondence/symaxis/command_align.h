@@ -49,12 +49,16 @@ inline void load(Aligned_input& in, std::size_t target, double threshold,
   in.report = SAC::read_input(in.file, in.input);
   timings.emplace_back("read " + tag, timer.time());
   timer.reset();
-  in.work = std::make_unique<SAC::Work_mesh<Mesh>>(
-    in.input, SAC::parameters::number_of_work_vertices(target, SAC::parameters::allow_higher_genus(true, SAC::parameters::wrap_mode(wrap))));
-  timings.emplace_back("work mesh " + tag, timer.time());
-  timer.reset();
-  SAC::extract_symmetry_axes(*in.work, std::back_inserter(in.axes), SAC::parameters::symmetry_threshold(threshold));
-  timings.emplace_back("axes " + tag, timer.time());
+  // as `symaxis axes`: with no plane on a surface of higher genus, the search goes on on its
+  // genus-zero wrap
+  SAC::Surface_symmetry_axes<Mesh> found = naming_file(in.file, [&] {
+    return SAC::extract_surface_symmetry_axes(
+      in.input, SAC::parameters::number_of_work_vertices(target, SAC::parameters::wrap_mode(wrap,
+                  SAC::parameters::symmetry_threshold(threshold))));
+  });
+  in.work = std::move(found.work_mesh);
+  in.axes = std::move(found.axes);
+  timings.emplace_back("work mesh and axes " + tag, timer.time());
   in.file_id = in.report.mesh_vertex_to_input_vertex;
 }
 
