@@ -5,13 +5,13 @@ include(GoogleTest)
 file(GLOB SYMAXIS_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
 if(SYMAXIS_SANITIZE)
   # The sanitizer pass covers the unit suites on small generated meshes: readers and their
-  # errors, geodesics, evaluation, flattening and Moebius maps, assignment. An instrumented CGAL
-  # translation unit takes 3 to 10 minutes to build (the alignment suite, which instantiates the
-  # whole axis extraction, the longest) and the pipeline suites (wrap, intrinsic symmetry, whole
-  # method) run for minutes under ASan, so those, and the compile-time genericity check
-  # (Polyhedron_3), run in the Release pass only.
+  # errors, geodesics, evaluation, flattening and Moebius maps, assignment, and the whole method
+  # on one small pair (test_small_pipeline.cpp). An instrumented CGAL translation unit takes 3
+  # to 10 minutes to build (those that instantiate the whole pipeline the longest) and the
+  # pipeline suites (wrap, intrinsic symmetry, whole method) run for minutes under ASan, so
+  # those, and the compile-time genericity check (Polyhedron_3), run in the Release pass only.
   set(SYMAXIS_TEST_SOURCES)
-  foreach(suite input geodesics evaluation conformal axis_features)
+  foreach(suite input geodesics evaluation conformal axis_features small_pipeline)
     list(APPEND SYMAXIS_TEST_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.cpp")
   endforeach()
 endif()
