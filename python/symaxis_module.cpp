@@ -307,6 +307,7 @@ constexpr unsigned g_pair = g_alignment | g_dense | g_bim | g_extrapolation | g_
   X(fill_holes, g_work, work.fill_holes)                                                      \
   X(allow_higher_genus, g_work, work.allow_higher_genus)                                      \
   X(number_of_remeshing_iterations, g_work, work.number_of_remeshing_iterations)              \
+  X(maximum_remeshing_growth, g_work, work.maximum_remeshing_growth)                          \
   X(wrap_mode, g_work, work.wrap_mode)                                                        \
   X(wrap_method, g_work, work.wrap_method)                                                    \
   X(wrap_resolution, g_work, work.wrap_resolution)                                            \
