@@ -312,6 +312,24 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(blended_intrinsic_map_fallback
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(axis_landmarks)
 
+// Map quality (`evaluate_map_quality()`, `Map_quality_evaluator`)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Number K of farthest-point samples of the source whose distance fields, and those of their
+/// images, measure the geodesic distortion of a map (default 48).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_quality_samples)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Fraction of its fair share of the images (its share of the target's area) that a target
+/// vertex must receive to count as reached by a map in its coverage (default 0.25).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(coverage_share)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// The geodesic distortion, as a fraction of sqrt(area), at which the distortion factor of the
+/// quality score of a map, and of the quality of a vertex, is 1/e (default 0.1; provisional,
+/// until calibrated on benchmark pairs).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(quality_distortion_scale)
+
 } // namespace Symmetry_axis_correspondence
 } // namespace CGAL
 

@@ -61,6 +61,8 @@ set(layer_table
   "6  Symmetry_axis_correspondence/Blended_map.h"
   "6  Symmetry_axis_correspondence/internal/dense_map/*"
   "6  interpolate_correspondences.h"
+  "6  Symmetry_axis_correspondence/Map_quality.h"
+  "6  Symmetry_axis_correspondence/internal/map_quality/*"
   "7  extract_symmetry_axes.h"
   "7  Symmetry_axis_correspondence/Symmetry_axis.h"
   "7  Symmetry_axis_correspondence/internal/reflection_planes.h"

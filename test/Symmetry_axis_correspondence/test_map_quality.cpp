@@ -1,0 +1,420 @@
+// Quality of a map without ground truth (Map_quality.h): the measures on maps whose quality is
+// known by construction (the identity, a collapse, a reflection, a scaled target, a scrambled
+// region, a reverse map), their named parameters, precomputed solvers and samples, a map read
+// from a file, the independence from the thread count, and the cost on a 10k-vertex pair.
+#include "four_legged_shape.h"
+#include "test_support.h"
+
+#include <CGAL/Symmetry_axis_correspondence/Map_quality.h>
+
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Real_timer.h>
+
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <iostream>
+#include <limits>
+#include <random>
+#include <sstream>
+
+namespace SAC = CGAL::Symmetry_axis_correspondence;
+using symaxis_test::Mesh;
+using symaxis_test::Point;
+using Map = SAC::Surface_map<Mesh>;
+
+namespace {
+
+// the map that sends source vertex i to target vertex image[i]
+Map vertex_map(const Mesh& source, const Mesh& target, const std::vector<std::size_t>& image)
+{
+  Map map(source, target);
+  for (std::size_t i = 0; i < image.size(); ++i)
+    map.set_image(i, map.vertex_location(image[i]));
+  return map;
+}
+
+// `map` with every image moved a fifth of the way to the centroid of its face
+Map inside_faces(Map map)
+{
+  for (std::size_t i = 0; i < map.size(); ++i) {
+    Map::Face_location loc = map.image(i);
+    for (int k = 0; k < 3; ++k)
+      loc.second[k] = 0.8 * loc.second[k] + 0.2 / 3.0;
+    map.set_image(i, loc);
+  }
+  return map;
+}
+
+std::vector<std::size_t> identity_indices(const Mesh& m)
+{
+  std::vector<std::size_t> id(m.number_of_vertices());
+  for (std::size_t i = 0; i < id.size(); ++i)
+    id[i] = i;
+  return id;
+}
+
+std::size_t nearest_vertex(const Mesh& m, const Point& p)
+{
+  std::size_t best = 0;
+  double bd = std::numeric_limits<double>::infinity();
+  for (auto v : m.vertices()) {
+    const double d = CGAL::squared_distance(m.point(v), p);
+    if (d < bd) {
+      bd = d;
+      best = v.idx();
+    }
+  }
+  return best;
+}
+
+// for every vertex of `source`, the vertex of `target` nearest to `f(point)`
+template <class F>
+std::vector<std::size_t> nearest_images(const Mesh& source, const Mesh& target, F f)
+{
+  std::vector<std::size_t> out;
+  for (auto v : source.vertices())
+    out.push_back(nearest_vertex(target, f(source.point(v))));
+  return out;
+}
+
+Mesh scaled(const Mesh& m, double s)
+{
+  Mesh r = m;
+  for (auto v : r.vertices())
+    r.point(v) = CGAL::ORIGIN + s * (r.point(v) - CGAL::ORIGIN);
+  return r;
+}
+
+// the mirror image of `m` in the plane z = 0, with its faces reversed so that it is oriented
+// outwards as `m` is: vertex i of the copy is the reflection of vertex i of `m`
+Mesh reflected_outward(const Mesh& m)
+{
+  std::vector<Point> points;
+  for (auto v : m.vertices())
+    points.emplace_back(m.point(v).x(), m.point(v).y(), -m.point(v).z());
+  std::vector<symaxis_test::Triangle> triangles;
+  for (auto f : m.faces()) {
+    std::vector<std::size_t> c;
+    for (auto v : m.vertices_around_face(m.halfedge(f)))
+      c.push_back(v.idx());
+    triangles.push_back({c[0], c[2], c[1]});
+  }
+  return symaxis_test::mesh_from_soup(points, triangles);
+}
+
+// The four-legged shape's identity map with the vertices within 0.7 of the tip of leg 0 sent to
+// random vertices: the scrambled region, and the map's images.
+struct Scrambled
+{
+  std::vector<std::size_t> images;
+  std::vector<bool> in_region;
+};
+
+Scrambled scramble_leg(const symaxis_test::Four_legged_shape& s)
+{
+  Scrambled out;
+  out.images = identity_indices(s.mesh);
+  out.in_region.assign(out.images.size(), false);
+  std::mt19937 gen(7);
+  std::uniform_int_distribution<std::size_t> any(0, out.images.size() - 1);
+  for (auto v : s.mesh.vertices())
+    if (CGAL::squared_distance(s.mesh.point(v), s.leg_tips[0]) < 0.49) {
+      out.images[v.idx()] = any(gen);
+      out.in_region[v.idx()] = true;
+    }
+  return out;
+}
+
+double mean_of(const std::vector<double>& x, const std::vector<bool>& mask, bool value)
+{
+  double s = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (mask[i] == value) {
+      s += x[i];
+      ++n;
+    }
+  return n == 0 ? 0.0 : s / double(n);
+}
+
+void expect_same(const SAC::Map_quality& a, const SAC::Map_quality& b)
+{
+  EXPECT_EQ(a.distortion, b.distortion);
+  EXPECT_EQ(a.coverage, b.coverage);
+  EXPECT_EQ(a.maximum_area_ratio, b.maximum_area_ratio);
+  EXPECT_EQ(a.flipped_fraction, b.flipped_fraction);
+  EXPECT_EQ(a.reverse_distance, b.reverse_distance);
+  EXPECT_EQ(a.score, b.score);
+  EXPECT_EQ(a.vertex_distortion, b.vertex_distortion);
+  EXPECT_EQ(a.vertex_flipped_fraction, b.vertex_flipped_fraction);
+  EXPECT_EQ(a.vertex_quality, b.vertex_quality);
+}
+
+} // namespace
+
+TEST(MapQuality, IdentityIsPerfect)
+{
+  const Mesh m = symaxis_test::icosphere(4);
+  const Mesh copy = m;
+  for (const Mesh* target : {&m, &copy}) {
+    const Map map = vertex_map(m, *target, identity_indices(m));
+    const SAC::Map_quality q = SAC::evaluate_map_quality(map);
+    EXPECT_EQ(q.number_of_samples, 48u);
+    EXPECT_LT(q.distortion, 1e-12);
+    EXPECT_LT(*std::max_element(q.vertex_distortion.begin(), q.vertex_distortion.end()), 1e-12);
+    EXPECT_GT(q.coverage, 1.0 - 1e-9);
+    EXPECT_EQ(q.flipped_fraction, 0.0);
+    EXPECT_NEAR(q.maximum_area_ratio, 1.0, 1e-9);
+    EXPECT_FALSE(q.reverse_distance.has_value());
+    EXPECT_GT(q.score, 1.0 - 1e-9);
+    ASSERT_EQ(q.vertex_quality.size(), m.number_of_vertices());
+    EXPECT_GT(*std::min_element(q.vertex_quality.begin(), q.vertex_quality.end()), 1.0 - 1e-9);
+  }
+}
+
+TEST(MapQuality, CollapseOntoAPatchHasLowCoverageAndScore)
+{
+  const Mesh m = symaxis_test::icosphere(4);
+  // every point radially projected from the sphere moved by 3 along z: all images within 19.5
+  // degrees of the pole, a cap of 3% of the area
+  const Map map = vertex_map(m, m, nearest_images(m, m, [](const Point& p) {
+    const double x = p.x(), y = p.y(), z = p.z() + 3.0, n = std::sqrt(x * x + y * y + z * z);
+    return Point(x / n, y / n, z / n);
+  }));
+  const SAC::Map_quality q = SAC::evaluate_map_quality(map);
+  EXPECT_LT(q.coverage, 0.1);
+  EXPECT_GT(q.distortion, 0.1);
+  EXPECT_LT(q.maximum_area_ratio, 0.5);
+  EXPECT_LT(q.score, 0.05);
+}
+
+TEST(MapQuality, ReflectionsTurnTheMapOver)
+{
+  // the left/right swap of a mirror-symmetric sphere: an isometry onto the whole target that
+  // turns every triangle over
+  const Mesh m = symaxis_test::icosphere(4);
+  const Map mirror = vertex_map(m, m, nearest_images(m, m, [](const Point& p) { return Point(-p.x(), p.y(), p.z()); }));
+  const SAC::Map_quality q = SAC::evaluate_map_quality(mirror);
+  EXPECT_GT(q.flipped_fraction, 0.99);
+  EXPECT_GT(*std::min_element(q.vertex_flipped_fraction.begin(), q.vertex_flipped_fraction.end()), 0.99);
+  EXPECT_LT(q.distortion, 0.02);
+  EXPECT_GT(q.coverage, 0.99);
+  EXPECT_LT(q.score, 0.02);
+  EXPECT_LT(*std::max_element(q.vertex_quality.begin(), q.vertex_quality.end()), 0.02);
+
+  // a shape without that symmetry mapped vertex to vertex onto its mirror image
+  const symaxis_test::Four_legged_shape s = symaxis_test::four_legged_shape(4);
+  const Mesh mirrored = reflected_outward(s.mesh);
+  const SAC::Map_quality r = SAC::evaluate_map_quality(vertex_map(s.mesh, mirrored, identity_indices(s.mesh)));
+  EXPECT_GT(r.flipped_fraction, 0.99);
+  EXPECT_LT(r.distortion, 1e-3);
+  EXPECT_GT(r.coverage, 0.99);
+  EXPECT_LT(r.score, 0.02);
+}
+
+TEST(MapQuality, ScaleIsFactoredOut)
+{
+  const symaxis_test::Four_legged_shape s = symaxis_test::four_legged_shape(4);
+  const Mesh original = s.mesh, large = scaled(s.mesh, 2.5);
+  // a distorting map: each point to the target vertex nearest to it turned by 40 degrees about z
+  const double c = std::cos(0.7), sn = std::sin(0.7);
+  const std::vector<std::size_t> images = nearest_images(s.mesh, original, [&](const Point& p) {
+    return Point(c * p.x() - sn * p.y(), sn * p.x() + c * p.y(), p.z());
+  });
+  const SAC::Map_quality q = SAC::evaluate_map_quality(vertex_map(s.mesh, original, images));
+  const SAC::Map_quality ql = SAC::evaluate_map_quality(vertex_map(s.mesh, large, images));
+  EXPECT_GT(q.distortion, 0.02);
+  // the heat method scales with the mesh up to rounding and its regularisation
+  EXPECT_NEAR(ql.distortion, q.distortion, 1e-4 * q.distortion);
+  EXPECT_NEAR(ql.coverage, q.coverage, 1e-3);
+  EXPECT_NEAR(ql.flipped_fraction, q.flipped_fraction, 1e-6);
+  EXPECT_NEAR(ql.maximum_area_ratio, q.maximum_area_ratio, 1e-6 * q.maximum_area_ratio);
+  EXPECT_NEAR(ql.score, q.score, 1e-3);
+  for (std::size_t i = 0; i < q.vertex_distortion.size(); ++i)
+    ASSERT_NEAR(ql.vertex_distortion[i], q.vertex_distortion[i], 1e-4) << "vertex " << i;
+}
+
+TEST(MapQuality, ScrambledRegionHasLowVertexQuality)
+{
+  const symaxis_test::Four_legged_shape s = symaxis_test::four_legged_shape(4);
+  const Scrambled sc = scramble_leg(s);
+  const std::size_t region = std::size_t(std::count(sc.in_region.begin(), sc.in_region.end(), true));
+  ASSERT_GT(region, 20u);
+  ASSERT_LT(region, s.mesh.number_of_vertices() / 5);
+  const SAC::Map_quality id = SAC::evaluate_map_quality(vertex_map(s.mesh, s.mesh, identity_indices(s.mesh)));
+  const SAC::Map_quality q = SAC::evaluate_map_quality(vertex_map(s.mesh, s.mesh, sc.images));
+  const double inside = mean_of(q.vertex_quality, sc.in_region, true);
+  const double outside = mean_of(q.vertex_quality, sc.in_region, false);
+  EXPECT_LT(inside, 0.3);
+  EXPECT_GT(outside, 0.6);
+  EXPECT_GT(mean_of(q.vertex_distortion, sc.in_region, true), 3 * mean_of(q.vertex_distortion, sc.in_region, false));
+  // the images of neighbouring vertices far apart: a few cells spread over the target
+  EXPECT_GT(q.maximum_area_ratio, 3.0);
+  EXPECT_LT(q.score, id.score - 0.05);
+}
+
+TEST(MapQuality, ReverseMapConsistency)
+{
+  const Mesh m = symaxis_test::icosphere(4);
+  const Map identity = vertex_map(m, m, identity_indices(m));
+  const Map mirror = vertex_map(m, m, nearest_images(m, m, [](const Point& p) { return Point(-p.x(), p.y(), p.z()); }));
+  const SAC::Map_quality same = SAC::evaluate_map_quality(identity, identity);
+  ASSERT_TRUE(same.reverse_distance.has_value());
+  EXPECT_LT(*same.reverse_distance, 1e-12);
+  EXPECT_GT(same.score, 1.0 - 1e-9);
+  // g(f(p)) is the mirror image of p: on average far from p
+  const SAC::Map_quality swapped = SAC::evaluate_map_quality(identity, mirror);
+  ASSERT_TRUE(swapped.reverse_distance.has_value());
+  EXPECT_GT(*swapped.reverse_distance, 0.1);
+  EXPECT_LT(swapped.score, 0.5);
+  EXPECT_EQ(swapped.distortion, same.distortion);
+
+  const Mesh other = symaxis_test::icosphere(3);
+  EXPECT_THROW(SAC::evaluate_map_quality(identity, vertex_map(other, m, identity_indices(other))),
+               std::invalid_argument);
+}
+
+TEST(MapQuality, NamedParametersAreRead)
+{
+  const Mesh m = symaxis_test::icosphere(3);
+  const Map identity = vertex_map(m, m, identity_indices(m));
+  EXPECT_EQ(SAC::evaluate_map_quality(identity, SAC::parameters::number_of_quality_samples(16)).number_of_samples, 16u);
+  // a vertex receiving exactly its fair share is not reached when twice that is asked for
+  EXPECT_LT(SAC::evaluate_map_quality(identity, SAC::parameters::coverage_share(2.0)).coverage, 1e-9);
+  // a distorting map: the sphere radially projected from a point 0.8 off its centre
+  const Map squeezed = vertex_map(m, m, nearest_images(m, m, [](const Point& p) {
+    const double x = p.x(), y = p.y(), z = p.z() + 0.8, n = std::sqrt(x * x + y * y + z * z);
+    return Point(x / n, y / n, z / n);
+  }));
+  const double strict = SAC::evaluate_map_quality(squeezed, SAC::parameters::quality_distortion_scale(0.05)).score;
+  const double lenient = SAC::evaluate_map_quality(squeezed, SAC::parameters::quality_distortion_scale(0.2)).score;
+  EXPECT_LT(strict, lenient - 0.05);
+}
+
+TEST(MapQuality, GivenSolversAndSamplesGiveTheSameMeasures)
+{
+  const symaxis_test::Four_legged_shape s = symaxis_test::four_legged_shape(4);
+  const Mesh target = scaled(s.mesh, 1.5);
+  const Map map = vertex_map(s.mesh, target, scramble_leg(s).images);
+  const SAC::Map_quality_evaluator<Mesh> own(s.mesh, target);
+  const SAC::Geodesic_distance_solver<Mesh> a(s.mesh), b(target);
+  const SAC::Map_quality_evaluator<Mesh> given(a, b);
+  // the pipeline's 256 samples: the quality takes their first 48, the same farthest points
+  const SAC::Geodesic_samples samples =
+    SAC::compute_farthest_point_samples(a, SAC::parameters::number_of_samples(std::size_t(256)));
+  const SAC::Map_quality_evaluator<Mesh> prefix(a, samples, b);
+  EXPECT_EQ(own.samples(), given.samples());
+  EXPECT_EQ(own.samples(), prefix.samples());
+  const SAC::Map_quality q = own.evaluate(map);
+  expect_same(q, given.evaluate(map));
+  expect_same(q, prefix.evaluate(map));
+  expect_same(q, SAC::evaluate_map_quality(map));
+  EXPECT_THROW(own.evaluate(vertex_map(s.mesh, s.mesh, identity_indices(s.mesh))), std::invalid_argument);
+}
+
+TEST(MapQuality, MapReadFromAFile)
+{
+  const symaxis_test::Four_legged_shape s = symaxis_test::four_legged_shape(4);
+  const Mesh target = s.mesh;
+  // images inside faces: the weights survive the text format to its 9 digits
+  const Map map = inside_faces(vertex_map(s.mesh, target, identity_indices(s.mesh)));
+  std::stringstream text;
+  map.write(text);
+  const Map read = Map::read(text, s.mesh, target);
+  const SAC::Map_quality q = SAC::evaluate_map_quality(map), r = SAC::evaluate_map_quality(read);
+  EXPECT_GT(q.distortion, 0.0);
+  EXPECT_LT(q.distortion, 0.01);
+  EXPECT_NEAR(r.distortion, q.distortion, 1e-7);
+  EXPECT_NEAR(r.coverage, q.coverage, 1e-7);
+  EXPECT_NEAR(r.score, q.score, 1e-6);
+  EXPECT_EQ(r.flipped_fraction, q.flipped_fraction);
+}
+
+TEST(MapQuality, OneThreadAndAllThreadsGiveIdenticalResults)
+{
+  const symaxis_test::Four_legged_shape s = symaxis_test::four_legged_shape(4);
+  const Mesh target = scaled(s.mesh, 0.5);
+  const Map map = vertex_map(s.mesh, target, scramble_leg(s).images);
+  const Map back = vertex_map(target, s.mesh, identity_indices(target));
+  SAC::Map_quality one;
+  tbb::task_arena(1).execute([&] { one = SAC::evaluate_map_quality(map, back); });
+  const SAC::Map_quality all = SAC::evaluate_map_quality(map, back);
+  ASSERT_TRUE(one.reverse_distance.has_value());
+  EXPECT_GT(*one.reverse_distance, 0.0);
+  expect_same(one, all);
+}
+
+TEST(MapQuality, CostOnATenThousandVertexPair)
+{
+  // two four-legged shapes of 10,242 vertices with legs of different lengths, vertex i to a point
+  // inside a face next to vertex i (as the images of a map usually are: three corner fields for
+  // the image of each sample)
+  const symaxis_test::Four_legged_shape a = symaxis_test::four_legged_shape(5, 1.1);
+  const symaxis_test::Four_legged_shape b = symaxis_test::four_legged_shape(5, 1.25);
+  const Map map = inside_faces(vertex_map(a.mesh, b.mesh, identity_indices(a.mesh)));
+  CGAL::Real_timer timer;
+  timer.start();
+  const SAC::Geodesic_distance_solver<Mesh> sa(a.mesh), sb(b.mesh);
+  const double factorisations = timer.time();
+  timer.reset();
+  const SAC::Map_quality_evaluator<Mesh> evaluator(sa, sb);
+  const double samples = timer.time();
+  const SAC::Map_quality q = evaluator.evaluate(map);
+  std::cout << "map quality, " << a.mesh.number_of_vertices() << " -> " << b.mesh.number_of_vertices()
+            << " vertices: two factorisations " << factorisations << " s, " << q.number_of_samples
+            << " source samples " << samples << " s, evaluation " << q.evaluation_seconds << " s\n";
+  RecordProperty("factorisation_seconds", std::to_string(factorisations));
+  RecordProperty("samples_seconds", std::to_string(samples));
+  RecordProperty("evaluation_seconds", std::to_string(q.evaluation_seconds));
+  // longer legs: a near-isometric map onto all of the target, not turned over
+  EXPECT_GT(q.coverage, 0.95);
+  EXPECT_LT(q.flipped_fraction, 0.01);
+  EXPECT_GT(q.distortion, 0.0);
+  EXPECT_LT(q.distortion, 0.08);
+  EXPECT_GT(q.score, 0.4);
+}
+
+// --- real data -------------------------------------------------------------------------------
+
+// SCAPE mesh000 -> mesh001 (12,500 vertices, vertex i <-> vertex i): the true map measures better
+// than the map to the nearest point in space, which tears the limbs that moved; and the cost.
+TEST(MapQualityRealData, ScapeTrueMapAgainstNearestPointMap)
+{
+  SYMAXIS_REQUIRE_DATA(file_a, "klf11/SCAPE/Meshes/mesh000.off");
+  SYMAXIS_REQUIRE_DATA(file_b, "klf11/SCAPE/Meshes/mesh001.off");
+  Mesh a, b;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(file_a.string(), a));
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(file_b.string(), b));
+  ASSERT_EQ(a.number_of_vertices(), b.number_of_vertices());
+  const Map truth = inside_faces(vertex_map(a, b, identity_indices(a)));
+  std::vector<Point> points;
+  for (auto v : b.vertices())
+    points.push_back(b.point(v));
+  const SAC::internal::Nearest_point_index<symaxis_test::Kernel> index(points);
+  std::vector<std::size_t> near;
+  for (auto v : a.vertices())
+    near.push_back(index.nearest(a.point(v)));
+  const Map nearest = vertex_map(a, b, near);
+
+  CGAL::Real_timer timer;
+  timer.start();
+  const SAC::Geodesic_distance_solver<Mesh> sa(a), sb(b);
+  const double factorisations = timer.time();
+  const SAC::Map_quality_evaluator<Mesh> evaluator(sa, sb);
+  const SAC::Map_quality qt = evaluator.evaluate(truth), qn = evaluator.evaluate(nearest);
+  std::cout << "SCAPE mesh000 -> mesh001: two factorisations " << factorisations << " s, "
+            << qt.number_of_samples << " source samples " << qt.preparation_seconds << " s, evaluation "
+            << qt.evaluation_seconds << " s\n"
+            << "  true map:      distortion " << qt.distortion << ", coverage " << qt.coverage
+            << ", flipped " << qt.flipped_fraction << ", area ratio " << qt.maximum_area_ratio << ", score "
+            << qt.score << "\n"
+            << "  nearest point: distortion " << qn.distortion << ", coverage " << qn.coverage
+            << ", flipped " << qn.flipped_fraction << ", area ratio " << qn.maximum_area_ratio << ", score "
+            << qn.score << "\n";
+  RecordProperty("evaluation_seconds", std::to_string(qt.evaluation_seconds));
+  EXPECT_GT(qt.coverage, 0.95);
+  EXPECT_LT(qt.flipped_fraction, 0.02);
+  EXPECT_LT(qt.distortion, qn.distortion);
+  EXPECT_GT(qt.score, qn.score);
+}
