@@ -6,8 +6,8 @@
 #include "test_support.h"
 
 #include <CGAL/Symmetry_axis_correspondence/Map_quality.h>
+#include <CGAL/Symmetry_axis_correspondence/read_input.h>
 
-#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Real_timer.h>
 
 #include <tbb/task_arena.h>
@@ -138,6 +138,14 @@ double mean_of(const std::vector<double>& x, const std::vector<bool>& mask, bool
   return n == 0 ? 0.0 : s / double(n);
 }
 
+// one line of the measures, in the test log
+void report(const char* what, const SAC::Map_quality& q)
+{
+  std::cout << what << ": distortion " << q.distortion << ", coverage " << q.coverage << ", flipped "
+            << q.flipped_fraction << ", area ratio " << q.maximum_area_ratio << ", reverse "
+            << (q.reverse_distance ? *q.reverse_distance : -1.0) << ", score " << q.score << "\n";
+}
+
 void expect_same(const SAC::Map_quality& a, const SAC::Map_quality& b)
 {
   EXPECT_EQ(a.distortion, b.distortion);
@@ -160,6 +168,7 @@ TEST(MapQuality, IdentityIsPerfect)
   for (const Mesh* target : {&m, &copy}) {
     const Map map = vertex_map(m, *target, identity_indices(m));
     const SAC::Map_quality q = SAC::evaluate_map_quality(map);
+    report(target == &m ? "identity" : "identity onto a copy", q);
     EXPECT_EQ(q.number_of_samples, 48u);
     EXPECT_LT(q.distortion, 1e-12);
     EXPECT_LT(*std::max_element(q.vertex_distortion.begin(), q.vertex_distortion.end()), 1e-12);
@@ -183,6 +192,7 @@ TEST(MapQuality, CollapseOntoAPatchHasLowCoverageAndScore)
     return Point(x / n, y / n, z / n);
   }));
   const SAC::Map_quality q = SAC::evaluate_map_quality(map);
+  report("collapse", q);
   EXPECT_LT(q.coverage, 0.1);
   EXPECT_GT(q.distortion, 0.1);
   EXPECT_LT(q.maximum_area_ratio, 0.5);
@@ -196,6 +206,7 @@ TEST(MapQuality, ReflectionsTurnTheMapOver)
   const Mesh m = symaxis_test::icosphere(4);
   const Map mirror = vertex_map(m, m, nearest_images(m, m, [](const Point& p) { return Point(-p.x(), p.y(), p.z()); }));
   const SAC::Map_quality q = SAC::evaluate_map_quality(mirror);
+  report("mirror self-map", q);
   EXPECT_GT(q.flipped_fraction, 0.99);
   EXPECT_GT(*std::min_element(q.vertex_flipped_fraction.begin(), q.vertex_flipped_fraction.end()), 0.99);
   EXPECT_LT(q.distortion, 0.02);
@@ -207,6 +218,7 @@ TEST(MapQuality, ReflectionsTurnTheMapOver)
   const symaxis_test::Four_legged_shape s = symaxis_test::four_legged_shape(4);
   const Mesh mirrored = reflected_outward(s.mesh);
   const SAC::Map_quality r = SAC::evaluate_map_quality(vertex_map(s.mesh, mirrored, identity_indices(s.mesh)));
+  report("onto the mirror image", r);
   EXPECT_GT(r.flipped_fraction, 0.99);
   EXPECT_LT(r.distortion, 1e-3);
   EXPECT_GT(r.coverage, 0.99);
@@ -224,6 +236,8 @@ TEST(MapQuality, ScaleIsFactoredOut)
   });
   const SAC::Map_quality q = SAC::evaluate_map_quality(vertex_map(s.mesh, original, images));
   const SAC::Map_quality ql = SAC::evaluate_map_quality(vertex_map(s.mesh, large, images));
+  report("turned", q);
+  report("turned, onto a scaled copy", ql);
   EXPECT_GT(q.distortion, 0.02);
   // the heat method scales with the mesh up to rounding and its regularisation
   EXPECT_NEAR(ql.distortion, q.distortion, 1e-4 * q.distortion);
@@ -244,8 +258,10 @@ TEST(MapQuality, ScrambledRegionHasLowVertexQuality)
   ASSERT_LT(region, s.mesh.number_of_vertices() / 5);
   const SAC::Map_quality id = SAC::evaluate_map_quality(vertex_map(s.mesh, s.mesh, identity_indices(s.mesh)));
   const SAC::Map_quality q = SAC::evaluate_map_quality(vertex_map(s.mesh, s.mesh, sc.images));
+  report("scrambled leg", q);
   const double inside = mean_of(q.vertex_quality, sc.in_region, true);
   const double outside = mean_of(q.vertex_quality, sc.in_region, false);
+  std::cout << "vertex quality in the scrambled region " << inside << ", elsewhere " << outside << "\n";
   EXPECT_LT(inside, 0.3);
   EXPECT_GT(outside, 0.6);
   EXPECT_GT(mean_of(q.vertex_distortion, sc.in_region, true), 3 * mean_of(q.vertex_distortion, sc.in_region, false));
@@ -265,6 +281,7 @@ TEST(MapQuality, ReverseMapConsistency)
   EXPECT_GT(same.score, 1.0 - 1e-9);
   // g(f(p)) is the mirror image of p: on average far from p
   const SAC::Map_quality swapped = SAC::evaluate_map_quality(identity, mirror);
+  report("reverse: mirror", swapped);
   ASSERT_TRUE(swapped.reverse_distance.has_value());
   EXPECT_GT(*swapped.reverse_distance, 0.1);
   EXPECT_LT(swapped.score, 0.5);
@@ -289,6 +306,7 @@ TEST(MapQuality, NamedParametersAreRead)
   }));
   const double strict = SAC::evaluate_map_quality(squeezed, SAC::parameters::quality_distortion_scale(0.05)).score;
   const double lenient = SAC::evaluate_map_quality(squeezed, SAC::parameters::quality_distortion_scale(0.2)).score;
+  std::cout << "squeezed: score " << strict << " (scale 0.05), " << lenient << " (scale 0.2)\n";
   EXPECT_LT(strict, lenient - 0.05);
 }
 
@@ -323,6 +341,7 @@ TEST(MapQuality, MapReadFromAFile)
   map.write(text);
   const Map read = Map::read(text, s.mesh, target);
   const SAC::Map_quality q = SAC::evaluate_map_quality(map), r = SAC::evaluate_map_quality(read);
+  report("inside faces", q);
   EXPECT_GT(q.distortion, 0.0);
   EXPECT_LT(q.distortion, 0.01);
   EXPECT_NEAR(r.distortion, q.distortion, 1e-7);
@@ -367,6 +386,7 @@ TEST(MapQuality, CostOnATenThousandVertexPair)
   RecordProperty("factorisation_seconds", std::to_string(factorisations));
   RecordProperty("samples_seconds", std::to_string(samples));
   RecordProperty("evaluation_seconds", std::to_string(q.evaluation_seconds));
+  report("10k pair", q);
   // longer legs: a near-isometric map onto all of the target, not turned over
   EXPECT_GT(q.coverage, 0.95);
   EXPECT_LT(q.flipped_fraction, 0.01);
@@ -384,10 +404,14 @@ TEST(MapQualityRealData, ScapeTrueMapAgainstNearestPointMap)
   SYMAXIS_REQUIRE_DATA(file_a, "klf11/SCAPE/Meshes/mesh000.off");
   SYMAXIS_REQUIRE_DATA(file_b, "klf11/SCAPE/Meshes/mesh001.off");
   Mesh a, b;
-  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(file_a.string(), a));
-  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(file_b.string(), b));
-  ASSERT_EQ(a.number_of_vertices(), b.number_of_vertices());
-  const Map truth = inside_faces(vertex_map(a, b, identity_indices(a)));
+  const SAC::Input_report ra = SAC::read_input(file_a.string(), a);
+  const SAC::Input_report rb = SAC::read_input(file_b.string(), b);
+  ASSERT_EQ(ra.input_vertex_to_mesh_vertex.size(), rb.input_vertex_to_mesh_vertex.size());
+  std::vector<std::size_t> true_images(a.number_of_vertices(), 0);
+  for (std::size_t i = 0; i < ra.input_vertex_to_mesh_vertex.size(); ++i)
+    if (ra.input_vertex_to_mesh_vertex[i] < true_images.size() && rb.input_vertex_to_mesh_vertex[i] < b.number_of_vertices())
+      true_images[ra.input_vertex_to_mesh_vertex[i]] = rb.input_vertex_to_mesh_vertex[i];
+  const Map truth = inside_faces(vertex_map(a, b, true_images));
   std::vector<Point> points;
   for (auto v : b.vertices())
     points.push_back(b.point(v));
