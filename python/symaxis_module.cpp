@@ -15,6 +15,7 @@
 
 #include "symaxis/command_transfer.h"
 #include "symaxis/file_vertices.h"
+#include "symaxis/map_quality_output.h"
 #include "symaxis/map_summary.h"
 #include "symaxis/output.h"
 
@@ -706,6 +707,15 @@ struct Correspondence_data
   Analysis_ptr analysis_a, analysis_b; // the symmetry-axis method's; null for blended_intrinsic_map()
   std::unique_ptr<SAC::Surface_correspondence<Mesh>> symaxis;
   std::unique_ptr<SAC::Blended_map<Mesh>> bim;
+  // the work meshes and conformal analyses of blended_intrinsic_map() on meshes (the map's
+  // quality is measured on them); empty otherwise
+  struct Bim_surfaces
+  {
+    std::optional<SAC::Work_mesh<Mesh>> work_a, work_b;
+    std::optional<SAC::Conformal_surface<Mesh>> surface_a, surface_b;
+  };
+  std::unique_ptr<Bim_surfaces> bim_surfaces;
+  symaxis::Map_quality_report quality;
   Timings timings;
   std::size_t given_axis_pairs = 0, given_feature_pairs = 0;
   std::vector<Index> p2p, faces, feature_pairs, axis_pairs;
@@ -751,8 +761,17 @@ struct Correspondence_data
     const symaxis::Mapped_pair p{a->name, b->name, a->mesh, a->report, b->mesh, b->report};
     if (symaxis)
       return symaxis::symaxis_summary_json(p, *analysis_a->analysis, *analysis_b->analysis, *symaxis, given_axis_pairs,
-                                           given_feature_pairs, timings);
-    return symaxis::bim_summary_json(p, *bim, timings);
+                                           given_feature_pairs, symaxis::quality_json(quality), timings);
+    return symaxis::bim_summary_json(p, *bim, symaxis::quality_json(quality), timings);
+  }
+
+  // the quality per file vertex of A, as vertex_quality.txt holds it
+  std::vector<double> file_vertex_quality() const
+  {
+    std::vector<double> out(a->number_of_file_vertices());
+    for (std::size_t i = 0; i < out.size(); ++i)
+      out[i] = quality.vertex_quality[a->mesh_vertex(i)];
+    return out;
   }
 };
 using Correspondence_ptr = std::shared_ptr<Correspondence_data>;
@@ -854,6 +873,11 @@ Correspondence_ptr correspond(py::object A, py::object B, const py::kwargs& kw)
     with_named_parameters(p, [&](const auto& np) {
       out->symaxis = std::make_unique<SAC::Surface_correspondence<Mesh>>(
         SAC::find_surface_correspondence(*a->analysis, *b->analysis, np));
+      const SAC::Surface_analysis<Mesh>& sa = *a->analysis;
+      const SAC::Surface_analysis<Mesh>& sb = *b->analysis;
+      out->quality = symaxis::work_map_quality(sa.work_mesh(), sa.conformal_surface(), sb.work_mesh(),
+                                               sb.conformal_surface(), *out->symaxis->work_map, nullptr,
+                                               symaxis::paired_feature_fraction(*out->symaxis));
       return 0;
     });
   });
@@ -861,6 +885,7 @@ Correspondence_ptr correspond(py::object A, py::object B, const py::kwargs& kw)
     for (const auto& t : s->analysis->timings())
       out->timings.emplace_back((s == a.get() ? "A: " : "B: ") + t.first, t.second);
   out->timings.insert(out->timings.end(), out->symaxis->timings.begin(), out->symaxis->timings.end());
+  out->timings.emplace_back("quality", out->quality.quality.evaluation_seconds);
   out->fill();
   return out;
 }
@@ -875,17 +900,34 @@ Correspondence_ptr blend(py::object A, py::object B, const py::kwargs& kw)
   out->b = mesh_of(B, "B");
   compute(p.threads, [&] {
     with_named_parameters(p, [&](const auto& np) {
+      const SAC::Work_mesh<Mesh>* wa = nullptr;
+      const SAC::Work_mesh<Mesh>* wb = nullptr;
+      const SAC::Conformal_surface<Mesh>* sa = nullptr;
+      const SAC::Conformal_surface<Mesh>* sb = nullptr;
       if (given_a && given_b) {
-        const SAC::Surface_analysis<Mesh>& sa = *A.cast<const Analysis_data&>().analysis;
-        const SAC::Surface_analysis<Mesh>& sb = *B.cast<const Analysis_data&>().analysis;
-        out->bim = std::make_unique<SAC::Blended_map<Mesh>>(SAC::blended_intrinsic_map(
-          sa.work_mesh(), sa.conformal_surface(), sb.work_mesh(), sb.conformal_surface(), np));
-      } else
-        out->bim = std::make_unique<SAC::Blended_map<Mesh>>(SAC::blended_intrinsic_map(out->a->mesh, out->b->mesh, np));
+        const SAC::Surface_analysis<Mesh>& xa = *A.cast<const Analysis_data&>().analysis;
+        const SAC::Surface_analysis<Mesh>& xb = *B.cast<const Analysis_data&>().analysis;
+        wa = &xa.work_mesh(), wb = &xb.work_mesh(), sa = &xa.conformal_surface(), sb = &xb.conformal_surface();
+      } else { // as blended_intrinsic_map() on meshes, keeping the work meshes for the quality
+        out->bim_surfaces = std::make_unique<Correspondence_data::Bim_surfaces>();
+        Correspondence_data::Bim_surfaces& k = *out->bim_surfaces;
+        CGAL::Real_timer timer;
+        timer.start();
+        SAC::run_both([&] { k.work_a.emplace(out->a->mesh, np); }, [&] { k.work_b.emplace(out->b->mesh, np); });
+        out->timings.emplace_back("work meshes", timer.time());
+        timer.reset();
+        SAC::run_both([&] { k.surface_a.emplace(k.work_a->mesh(), np); },
+                      [&] { k.surface_b.emplace(k.work_b->mesh(), np); });
+        out->timings.emplace_back("geodesics and flattening", timer.time());
+        wa = &*k.work_a, wb = &*k.work_b, sa = &*k.surface_a, sb = &*k.surface_b;
+      }
+      out->bim = std::make_unique<SAC::Blended_map<Mesh>>(SAC::blended_intrinsic_map(*wa, *sa, *wb, *sb, np));
+      out->quality = symaxis::work_map_quality(*wa, *sa, *wb, *sb, *out->bim->work_map, nullptr, std::nullopt);
       return 0;
     });
   });
-  out->timings = out->bim->timings;
+  out->timings.insert(out->timings.end(), out->bim->timings.begin(), out->bim->timings.end());
+  out->timings.emplace_back("quality", out->quality.quality.evaluation_seconds);
   out->fill();
   return out;
 }
@@ -1376,7 +1418,23 @@ class NoSymmetryError(RuntimeError):
     "  axis_correspondences, feature_pairs  k x 2 file vertex ids (A, B); feature_pair_costs\n"
     "  timings      dict: seconds of each step ('A: ...' and 'B: ...' per surface)\n"
     "  summary()    the dict of symaxis map's summary.json\n"
-    "A quality score and a verdict on the map do not exist yet in C++, so neither is here.")
+    "  verdict      'good', 'doubtful' or 'failed': how far the map can be trusted; reasons, its reasons\n"
+    "  quality      the quality object of summary.json (score, measures, verdict, reasons)\n"
+    "  vertex_quality  float64 (n_A,): the reliability of each source vertex in [0, 1] (vertex_quality.txt)")
+    .def_property_readonly("verdict",
+                           [](const Correspondence_data& c) { return std::string(SAC::map_verdict_name(c.quality.quality.verdict)); })
+    .def_property_readonly("reasons", [](const Correspondence_data& c) { return c.quality.quality.reasons; })
+    .def_property_readonly("quality",
+                           [](const Correspondence_data& c) {
+                             return py::module_::import("json").attr("loads")(symaxis::quality_json(c.quality));
+                           })
+    .def_property_readonly("vertex_quality",
+                           [](const Correspondence_data& c) {
+                             const std::vector<double> q = c.file_vertex_quality();
+                             py::array_t<double> out(py::ssize_t(q.size()));
+                             std::copy(q.begin(), q.end(), out.mutable_data());
+                             return out;
+                           })
     .def_property_readonly("p2p", [](py::object self) { return view(self.cast<const Correspondence_data&>().p2p, 0, self); })
     .def_property_readonly("faces",
                            [](py::object self) { return view(self.cast<const Correspondence_data&>().faces, 0, self); })

@@ -18,6 +18,7 @@
 #include "symaxis/command_eval_symmetry.h"
 #include "symaxis/command_info.h"
 #include "symaxis/command_map.h"
+#include "symaxis/command_quality.h"
 #include "symaxis/command_render.h"
 #include "symaxis/command_transfer.h"
 #include "symaxis/command_wrap.h"
@@ -50,6 +51,7 @@ const Command commands[] = {
   {&symaxis::align_spec, &symaxis::run_align},
   {&symaxis::eval_spec, &symaxis::run_eval},
   {&symaxis::map_spec, &symaxis::run_map},
+  {&symaxis::quality_spec, &symaxis::run_quality},
   {&symaxis::transfer_spec, &symaxis::run_transfer},
   {&symaxis::wrap_spec, &symaxis::run_wrap},
   {&symaxis::render_spec, &symaxis::run_render},

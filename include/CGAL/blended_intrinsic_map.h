@@ -338,8 +338,9 @@ Blended_map<TriangleMesh> blended_intrinsic_map(const Work_mesh<TriangleMesh>& a
 ///   `blended_intrinsic_map()`
 /// \throws Input_error when a surface is not genus zero, connected and manifold, or has fewer
 ///   than 3 feature points
-/// \returns the dense map from `tm1` to `tm2`, on their input vertices; `timings` begins with
-///   the work meshes and the conformal analyses
+/// \returns the dense map from `tm1` to `tm2`, on their input vertices, without `work_map` (the
+///   work meshes end with the call); `timings` begins with the work meshes and the conformal
+///   analyses
 template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
 Blended_map<TriangleMesh> blended_intrinsic_map(const TriangleMesh& tm1, const TriangleMesh& tm2,
                                                 const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
@@ -359,6 +360,7 @@ Blended_map<TriangleMesh> blended_intrinsic_map(const TriangleMesh& tm1, const T
   const double t_conformal = timer.time();
   Blended_map<TriangleMesh> out = blended_intrinsic_map(a, sa, b, sb, np);
   out.timings.insert(out.timings.begin(), {{"work meshes", t_work}, {"geodesics and flattening", t_conformal}});
+  out.work_map.reset(); // its work meshes end with this call
   return out;
 }
 

@@ -158,6 +158,7 @@ find_surface_correspondence(const Surface_analysis<TriangleMesh>& a, const Surfa
   internal::refine_and_carry_to_input(points, a.work_mesh(), a.conformal_surface(), b.work_mesh(),
                                       b.conformal_surface(), dense_map, kept);
   out.map = std::move(kept.map);
+  out.work_map = std::move(kept.work_map);
   for (const auto& t : kept.timings)
     out.timings.emplace_back(prefix + t.first, t.second);
   return out;
@@ -179,7 +180,8 @@ find_surface_correspondence(const Surface_analysis<TriangleMesh>& a, const Surfa
 ///   (`blended_intrinsic_map_fallback` among them)
 /// \throws Input_error when a surface cannot have a genus-zero work mesh
 /// \throws No_symmetry_error when a surface has no symmetry axis
-/// \returns the map on the input vertices of `tm1`, with the alignment, the features and the timings
+/// \returns the map on the input vertices of `tm1`, with the alignment, the features and the
+///   timings, without `work_map` (the work meshes end with the call)
 template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
 Surface_correspondence<TriangleMesh> find_surface_correspondence(const TriangleMesh& tm1, const TriangleMesh& tm2,
                                                                  const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
@@ -195,6 +197,7 @@ Surface_correspondence<TriangleMesh> find_surface_correspondence(const TriangleM
   for (const auto& x : b.timings())
     t.emplace_back("B: " + x.first, x.second);
   out.timings.insert(out.timings.begin(), t.begin(), t.end());
+  out.work_map.reset(); // its work meshes end with this call
   return out;
 }
 

@@ -102,7 +102,7 @@ if(TARGET symaxis)
   add_test(NAME symaxis_json_schemas
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/validate_json_outputs.py
             ${CMAKE_SOURCE_DIR}/doc/Symmetry_axis_correspondence/schemas ${CMAKE_CURRENT_BINARY_DIR}/cli
-            --require summary,axes,alignment,eval)
+            --require summary,axes,alignment,eval,quality)
   set_tests_properties(symaxis_json_schemas PROPERTIES
     TIMEOUT 300 LABELS cli FIXTURES_REQUIRED symaxis_cli_outputs SKIP_REGULAR_EXPRESSION "skipped: ")
   set_tests_properties(symaxis_map_files symaxis_map_files_detects_corruption PROPERTIES

@@ -55,7 +55,9 @@ inline const Command_spec& eval_spec()
     "eval", "SOURCE TARGET MAP", "benchmark errors of a map against ground truth (geodesic / sqrt(area))",
     {{"gt-identity", "", "", "the ground truth is the identity on vertex ids (the default when the meshes\n"
                              "have the same vertex count)"},
-     {"gt-rows", "FILE", "", "rows of corresponding vertex ids, one file per mesh (1-based)", 0, 2},
+     {"gt-rows", "FILE", "", "rows of corresponding vertex ids, one file per mesh (0-based ids, the first\n"
+                             "number of each row)", 0, 2},
+     {"gt-rows-1based", "FILE", "", "the same with 1-based vertex ids (tosca_nonisometric/corres/*.vts)", 0, 2},
      {"gt-map", "FILE", "", "one target vertex per source vertex"},
      {"gt-pid", "FILE", "", "points given by face and barycentric coordinates, one file per mesh", 0, 2},
      {"sym-info", "FILE", "", "mirror pairs among the ground-truth rows: also the flip-tolerant errors"},
@@ -75,7 +77,7 @@ inline int run_eval(const std::vector<std::string>& argv)
   const Arguments args(argv, eval_spec());
   std::string gt_kind;
   std::vector<std::string> gt_files;
-  for (const char* k : {"gt-identity", "gt-rows", "gt-map", "gt-pid"})
+  for (const char* k : {"gt-identity", "gt-rows", "gt-rows-1based", "gt-map", "gt-pid"})
     if (args.has(k)) {
       if (!gt_kind.empty())
         throw Usage_error("give one ground truth option");
@@ -83,6 +85,8 @@ inline int run_eval(const std::vector<std::string>& argv)
       gt_files = args.get_all(k);
       if (gt_kind == "map")
         gt_kind = "vertex_map";
+      if (gt_kind == "rows-1based")
+        gt_kind = "rows_1based";
       if (gt_kind == "identity")
         gt_files.clear();
     }
@@ -111,7 +115,7 @@ inline int run_eval(const std::vector<std::string>& argv)
                         "--gt-rows F1 F2, --gt-map FILE or --gt-pid F1 F2");
     gt_kind = "identity";
   }
-  if (args.has("sym-info") && gt_kind != "rows" && gt_kind != "pid")
+  if (args.has("sym-info") && gt_kind != "rows" && gt_kind != "rows_1based" && gt_kind != "pid")
     throw Usage_error("--sym-info names rows of the --gt-rows or --gt-pid files; with a dense "
                       "ground truth give the target's symmetry with --sym-map");
 
@@ -124,7 +128,7 @@ inline int run_eval(const std::vector<std::string>& argv)
   } else if (gt_kind == "vertex_map")
     gt = SAC::read_vertex_map_ground_truth(gt_files[0], ns, nt);
   else
-    gt = SAC::read_row_ground_truth(gt_files[0], gt_files[1], ns, nt);
+    gt = SAC::read_row_ground_truth(gt_files[0], gt_files[1], ns, nt, gt_kind == "rows_1based" ? 1 : 0);
   if (args.has("sym-info"))
     SAC::read_symmetry_ground_truth(args.get("sym-info", ""), gt);
   if (args.has("sym-map"))

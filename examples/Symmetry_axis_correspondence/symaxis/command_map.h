@@ -3,6 +3,7 @@
 #define SYMAXIS_COMMAND_MAP_H
 
 #include "common.h"
+#include "map_quality_output.h"
 #include "map_summary.h"
 #include "file_vertices.h"
 #include "output.h"
@@ -10,6 +11,8 @@
 
 #include <CGAL/Symmetry_axis_correspondence/Blended_map.h>
 #include <CGAL/Symmetry_axis_correspondence/Ground_truth.h>
+#include <CGAL/Symmetry_axis_correspondence/Map_quality.h>
+#include <CGAL/Symmetry_axis_correspondence/Pair_plausibility.h>
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
 #include <CGAL/blended_intrinsic_map.h>
@@ -62,13 +65,15 @@ read_vertex_pairs(const std::string& file, const SAC::Input_report& report_a, co
   return pairs;
 }
 
-// map.txt, p2p.txt, the coloured meshes `coloured_a` and `coloured_b` (A.colored.ply and
-// B.colored.ply) and both side by side in map.ply (shared by both methods), in file vertex ids;
-// `caption` is the caption of map.ply's picture
+// map.txt, p2p.txt, the coloured meshes `coloured_a` and `coloured_b` (A.colored.ply, with the
+// quality per vertex of `quality`, and B.colored.ply), both side by side in map.ply, and the
+// quality files (shared by every method), in file vertex ids; `caption` is the caption of
+// map.ply's picture
 inline void write_map_files(const std::filesystem::path& out_dir, const SAC::Surface_map<Mesh>& map,
                             const SAC::Input_report& report_a, const Mesh& mesh_a, const SAC::Input_report& report_b,
                             const Mesh& mesh_b, const std::string& coloured_a, const std::string& coloured_b,
-                            Pictures& pictures, const std::string& caption)
+                            const Map_quality_report& quality, const std::string& source_name, Pictures& pictures,
+                            const std::string& caption)
 {
   create_output_directory(out_dir);
   const std::vector<std::size_t>& ids_b = file_ids(report_b, mesh_b);
@@ -102,13 +107,14 @@ inline void write_map_files(const std::filesystem::path& out_dir, const SAC::Sur
           out << ids_b[map.nearest_target_vertex(mesh_vertex_of_file_vertex(report_a, mesh_a, i))] << '\n';
       });
     },
-    [&] { write_coloured_ply((out_dir / coloured_a).string(), mesh_a, colours_a); },
+    [&] { write_coloured_ply((out_dir / coloured_a).string(), mesh_a, colours_a, &quality.vertex_quality); },
     [&] { write_coloured_ply((out_dir / coloured_b).string(), mesh_b, colours_b); },
     [&] {
       side_by_side =
         write_side_by_side_ply((out_dir / "map.ply").string(), mesh_a, mesh_b, colours_a, colours_b, pairs);
     });
   pictures.add(out_dir / "map.ply", side_by_side, caption);
+  write_quality_files(out_dir, quality, report_a, mesh_a, source_name, pictures);
 }
 
 // the caption of map.png: the two meshes (A on the left in the automatic view) and the map kept
@@ -206,15 +212,18 @@ inline void report_outputs(const std::filesystem::path& out_dir, const std::vect
 
 // the files of one direction of a Blended Intrinsic Maps run
 inline void write_bim_direction(const Mapped_pair& p, const SAC::Blended_map<Mesh>& result,
-                                const std::filesystem::path& out_dir, Timings timings, Pictures& pictures)
+                                const Map_quality_report& quality, const std::filesystem::path& out_dir,
+                                Timings timings, Pictures& pictures)
 {
   CGAL::Real_timer timer;
   timer.start();
-  write_map_files(out_dir, result.map, p.report_a, p.mesh_a, p.report_b, p.mesh_b, p.coloured_file_a(), p.coloured_file_b(), pictures,
+  write_map_files(out_dir, result.map, p.report_a, p.mesh_a, p.report_b, p.mesh_b, p.coloured_file_a(),
+                  p.coloured_file_b(), quality, std::filesystem::path(p.file_a).filename().string(), pictures,
                   map_caption(p, pictures, "Blended Intrinsic Maps", result.mean_confidence));
   timings.emplace_back("write", timer.time());
   write_output_file(out_dir / "summary.json",
-                    [&](std::ostream& js) { js << bim_summary_json(p, result, timings); });
+                    [&](std::ostream& js) { js << bim_summary_json(p, result, quality_json(quality), timings); });
+  print_verdict(quality.quality);
   console() << p.file_a << " -> " << p.file_b << ": Blended Intrinsic Maps, confidence "
             << std::setprecision(3) << result.mean_confidence << "\n"
             << "  work meshes " << result.number_of_work_vertices[0] << " / " << result.number_of_work_vertices[1]
@@ -224,8 +233,17 @@ inline void write_bim_direction(const Mapped_pair& p, const SAC::Blended_map<Mes
             << result.number_of_evaluated_maps << ", blended " << result.blended_triplets.size() << "\n";
   report_outputs(out_dir,
                  {"map.txt", "p2p.txt", "summary.json", p.coloured_file_a(), p.coloured_file_b(),
-                  "map.ply"},
+                  "map.ply", "vertex_quality.txt", "quality.ply"},
                  timings);
+}
+
+// exit_failed_verdict under --strict when a verdict is failed, else exit_ok
+inline int verdict_exit_code(const Arguments& args, std::initializer_list<const Map_quality_report*> reports)
+{
+  for (const Map_quality_report* r : reports)
+    if (r != nullptr && args.has("strict") && r->quality.verdict == SAC::Map_verdict::failed)
+      return exit_failed_verdict;
+  return exit_ok;
 }
 
 inline int run_map_bim(const Mapped_pair& p, const Arguments& args, const std::filesystem::path& out_dir,
@@ -236,33 +254,62 @@ inline int run_map_bim(const Mapped_pair& p, const Arguments& args, const std::f
               wrap_mode(args), SAC::parameters::maximum_number_of_candidate_maps(candidate_maps(args),
                                                                                   refinement_parameters(args))));
   progress("blended intrinsic maps: work meshes, geodesics, flattening, candidate maps, blend, refinement");
-  const SAC::Blended_map<Mesh> result =
-    naming_file(p.file_a + " -> " + p.file_b, [&] { return SAC::blended_intrinsic_map(p.mesh_a, p.mesh_b, np); });
+  // the analyses kept here, so that the maps' quality is measured on the work meshes
+  CGAL::Real_timer timer;
+  timer.start();
+  std::optional<SAC::Work_mesh<Mesh>> work_a, work_b;
+  naming_file(p.file_a + " -> " + p.file_b, [&] {
+    SAC::run_both([&] { work_a.emplace(p.mesh_a, np); }, [&] { work_b.emplace(p.mesh_b, np); });
+    return 0;
+  });
+  const double t_work = timer.time();
+  timer.reset();
+  std::optional<SAC::Conformal_surface<Mesh>> surface_a, surface_b;
+  SAC::run_both([&] { surface_a.emplace(work_a->mesh(), np); }, [&] { surface_b.emplace(work_b->mesh(), np); });
   Timings all = timings;
+  all.emplace_back("work meshes", t_work);
+  all.emplace_back("geodesics and flattening", timer.time());
+  Timings reverse_timings = all;
+  const SAC::Blended_map<Mesh> result = naming_file(
+    p.file_a + " -> " + p.file_b, [&] { return SAC::blended_intrinsic_map(*work_a, *surface_a, *work_b, *surface_b, np); });
   all.insert(all.end(), result.timings.begin(), result.timings.end());
-  progress("writing");
-  write_bim_direction(p, result, out_dir, all, pictures);
+  std::optional<SAC::Blended_map<Mesh>> reverse;
   if (args.has("reverse")) {
     progress("the reverse map: blended intrinsic maps from " + p.file_b + " to " + p.file_a);
-    const SAC::Blended_map<Mesh> reverse =
-      naming_file(p.file_b + " -> " + p.file_a, [&] { return SAC::blended_intrinsic_map(p.mesh_b, p.mesh_a, np); });
-    write_bim_direction(p.reversed(), reverse, out_dir / "reverse", reverse.timings, pictures);
+    reverse.emplace(naming_file(p.file_b + " -> " + p.file_a, [&] {
+      return SAC::blended_intrinsic_map(*work_b, *surface_b, *work_a, *surface_a, np);
+    }));
+    reverse_timings.insert(reverse_timings.end(), reverse->timings.begin(), reverse->timings.end());
+  }
+  progress("measuring the quality of the map");
+  const Map_quality_report quality = work_map_quality(*work_a, *surface_a, *work_b, *surface_b, *result.work_map,
+                                                      reverse ? &*reverse->work_map : nullptr, std::nullopt);
+  all.emplace_back("quality", quality.quality.evaluation_seconds);
+  progress("writing");
+  write_bim_direction(p, result, quality, out_dir, all, pictures);
+  std::optional<Map_quality_report> reverse_quality;
+  if (reverse) {
+    reverse_quality = work_map_quality(*work_b, *surface_b, *work_a, *surface_a, *reverse->work_map,
+                                       &*result.work_map, std::nullopt);
+    reverse_timings.emplace_back("quality", reverse_quality->quality.evaluation_seconds);
+    write_bim_direction(p.reversed(), *reverse, *reverse_quality, out_dir / "reverse", reverse_timings, pictures);
   }
   pictures.draw();
-  return exit_ok;
+  return verdict_exit_code(args, {&quality, reverse_quality ? &*reverse_quality : nullptr});
 }
 
 // the files of one direction of a symmetry-axis run
 inline void write_symaxis_direction(const Mapped_pair& p, const SAC::Surface_analysis<Mesh>& a,
                                     const SAC::Surface_analysis<Mesh>& b,
                                     const SAC::Surface_correspondence<Mesh>& result, std::size_t given_axis_pairs,
-                                    std::size_t given_feature_pairs, const std::filesystem::path& out_dir,
-                                    Timings timings, Pictures& pictures)
+                                    std::size_t given_feature_pairs, const Map_quality_report& quality,
+                                    const std::filesystem::path& out_dir, Timings timings, Pictures& pictures)
 {
   CGAL::Real_timer timer;
   timer.start();
   const bool from_bim = result.method == SAC::Correspondence_method::blended_intrinsic_maps;
-  write_map_files(out_dir, result.map, p.report_a, p.mesh_a, p.report_b, p.mesh_b, p.coloured_file_a(), p.coloured_file_b(), pictures,
+  write_map_files(out_dir, result.map, p.report_a, p.mesh_a, p.report_b, p.mesh_b, p.coloured_file_a(),
+                  p.coloured_file_b(), quality, std::filesystem::path(p.file_a).filename().string(), pictures,
                   map_caption(p, pictures,
                               from_bim ? "Blended Intrinsic Maps (kept over the symmetry-axis map)"
                                        : "symmetry-axis map",
@@ -319,8 +366,9 @@ inline void write_symaxis_direction(const Mapped_pair& p, const SAC::Surface_ana
   timings.emplace_back("write", timer.time());
 
   write_output_file(out_dir / "summary.json", [&](std::ostream& js) {
-    js << symaxis_summary_json(p, a, b, result, given_axis_pairs, given_feature_pairs, timings);
+    js << symaxis_summary_json(p, a, b, result, given_axis_pairs, given_feature_pairs, quality_json(quality), timings);
   });
+  print_verdict(quality.quality);
 
   console() << p.file_a << " -> " << p.file_b << ": "
             << (from_bim ? "the Blended Intrinsic Maps map is kept" : "the symmetry-axis map is kept")
@@ -338,7 +386,7 @@ inline void write_symaxis_direction(const Mapped_pair& p, const SAC::Surface_ana
             << "\n";
   report_outputs(out_dir,
                  {"map.txt", "p2p.txt", "summary.json", p.coloured_file_a(), p.coloured_file_b(),
-                  "map.ply", "axes.ply"},
+                  "map.ply", "axes.ply", "vertex_quality.txt", "quality.ply"},
                  timings);
 }
 
@@ -388,8 +436,7 @@ inline int run_map_symaxis(const Mapped_pair& p, const Arguments& args, const st
                               : "aligning the axes through the given pairs and extrapolating");
   const SAC::Surface_correspondence<Mesh> result = correspondence(a, b, axis_pairs, feature_pairs);
   timings.insert(timings.end(), result.timings.begin(), result.timings.end());
-  progress("writing");
-  write_symaxis_direction(p, a, b, result, axis_pairs.size(), feature_pairs.size(), out_dir, timings, pictures);
+  std::optional<SAC::Surface_correspondence<Mesh>> reverse;
   if (args.has("reverse")) {
     progress("the reverse map, from " + p.file_b + " to " + p.file_a);
     auto swapped = [](std::vector<std::pair<std::size_t, std::size_t>> pairs) {
@@ -397,13 +444,29 @@ inline int run_map_symaxis(const Mapped_pair& p, const Arguments& args, const st
         std::swap(q.first, q.second);
       return pairs;
     };
-    const SAC::Surface_correspondence<Mesh> reverse = correspondence(b, a, swapped(axis_pairs), swapped(feature_pairs));
-    reverse_timings.insert(reverse_timings.end(), reverse.timings.begin(), reverse.timings.end());
-    write_symaxis_direction(p.reversed(), b, a, reverse, axis_pairs.size(), feature_pairs.size(), out_dir / "reverse",
-                            reverse_timings, pictures);
+    reverse.emplace(correspondence(b, a, swapped(axis_pairs), swapped(feature_pairs)));
+    reverse_timings.insert(reverse_timings.end(), reverse->timings.begin(), reverse->timings.end());
+  }
+  progress("measuring the quality of the map");
+  auto quality_of = [&](const SAC::Surface_analysis<Mesh>& from, const SAC::Surface_analysis<Mesh>& to,
+                        const SAC::Surface_correspondence<Mesh>& map, const SAC::Surface_correspondence<Mesh>* back) {
+    return work_map_quality(from.work_mesh(), from.conformal_surface(), to.work_mesh(), to.conformal_surface(),
+                            *map.work_map, back ? &*back->work_map : nullptr, paired_feature_fraction(map));
+  };
+  const Map_quality_report quality = quality_of(a, b, result, reverse ? &*reverse : nullptr);
+  timings.emplace_back("quality", quality.quality.evaluation_seconds);
+  progress("writing");
+  write_symaxis_direction(p, a, b, result, axis_pairs.size(), feature_pairs.size(), quality, out_dir, timings,
+                          pictures);
+  std::optional<Map_quality_report> reverse_quality;
+  if (reverse) {
+    reverse_quality = quality_of(b, a, *reverse, &result);
+    reverse_timings.emplace_back("quality", reverse_quality->quality.evaluation_seconds);
+    write_symaxis_direction(p.reversed(), b, a, *reverse, axis_pairs.size(), feature_pairs.size(), *reverse_quality,
+                            out_dir / "reverse", reverse_timings, pictures);
   }
   pictures.draw();
-  return exit_ok;
+  return verdict_exit_code(args, {&quality, reverse_quality ? &*reverse_quality : nullptr});
 }
 
 } // namespace map_detail
@@ -420,7 +483,7 @@ inline const Command_spec& map_spec()
        {"method", "symaxis|bim", "symaxis", "symaxis: the symmetry-axis method (Blended Intrinsic Maps kept instead\n"
                                             "when its confidence is higher); bim: Blended Intrinsic Maps alone"},
        {"reverse", "", "", "also write the map from B to A, in the subfolder reverse/"},
-       vertices_option(), wrap_option(), binary_option(),
+       vertices_option(), wrap_option(), binary_option(), strict_option(),
        {"candidates", "N", default_text(SAC::Blended_intrinsic_map_settings().maximum_number_of_candidate_maps),
         "candidate triplet maps evaluated (--method bim)"},
        {"no-fallback", "", "", "keep the symmetry-axis map, never the Blended Intrinsic Maps one (--method symaxis)"},
@@ -440,9 +503,10 @@ inline const Command_spec& map_spec()
         "refinement (0: none)"}},
       2, 2,
       "writes in the output folder: map.txt (per file vertex of A: target vertex, face, three barycentric\n"
-      "weights), p2p.txt (the target vertex alone), summary.json, A.colored.ply, B.colored.ply (A.source.colored.ply\n"
-      "and A.target.colored.ply when both files are named A), map.ply and,\n"
-      "for the symmetry-axis method, axes.ply; progress goes to stderr"};
+      "weights), p2p.txt (the target vertex alone), summary.json (with the map's quality and verdict),\n"
+      "A.colored.ply (with the quality per vertex), B.colored.ply (A.source.colored.ply and A.target.colored.ply\n"
+      "when both files are named A), map.ply, vertex_quality.txt (per file vertex of A, 1 reliable, 0 not),\n"
+      "quality.ply and, for the symmetry-axis method, axes.ply; progress goes to stderr"};
     for (const Option& o : picture_options(true))
       s.options.push_back(o);
     return s;

@@ -47,16 +47,19 @@ inline void write_summary_head(std::ostream& js, const Mapped_pair& p, const std
      << ", " << work_b << "]";
 }
 
-// the last fields of summary.json: the deprecated map_method, the timings
-inline void write_summary_tail(std::ostream& js, const std::string& kept, const Timings& timings)
+// the last fields of summary.json: the quality object (`quality_json()`), the deprecated
+// map_method, the timings
+inline void write_summary_tail(std::ostream& js, const std::string& kept, const std::string& quality,
+                               const Timings& timings)
 {
-  js << ",\n  \"map_method\": " << json_string(kept) << ",\n";
+  js << ",\n  \"quality\": " << quality << ",\n  \"map_method\": " << json_string(kept) << ",\n";
   write_timings_json(js, timings);
   js << "\n}\n";
 }
 
 /// The summary.json of a Blended Intrinsic Maps run.
-inline std::string bim_summary_json(const Mapped_pair& p, const SAC::Blended_map<Mesh>& result, const Timings& timings)
+inline std::string bim_summary_json(const Mapped_pair& p, const SAC::Blended_map<Mesh>& result,
+                                    const std::string& quality, const Timings& timings)
 {
   std::ostringstream js;
   const std::vector<std::size_t>& ids_a = file_ids(p.report_a, p.mesh_a);
@@ -80,7 +83,7 @@ inline std::string bim_summary_json(const Mapped_pair& p, const SAC::Blended_map
        << ", \"target\": " << triplet_ids(result.blended_triplets[k].target, ids_b)
        << ", \"confidence\": " << json_number(result.blended_confidences[k]) << "}";
   js << "\n  ]";
-  write_summary_tail(js, "bim", timings);
+  write_summary_tail(js, "bim", quality, timings);
   return js.str();
 }
 
@@ -88,7 +91,8 @@ inline std::string bim_summary_json(const Mapped_pair& p, const SAC::Blended_map
 inline std::string symaxis_summary_json(const Mapped_pair& p, const SAC::Surface_analysis<Mesh>& a,
                                         const SAC::Surface_analysis<Mesh>& b,
                                         const SAC::Surface_correspondence<Mesh>& result, std::size_t given_axis_pairs,
-                                        std::size_t given_feature_pairs, const Timings& timings)
+                                        std::size_t given_feature_pairs, const std::string& quality,
+                                        const Timings& timings)
 {
   std::ostringstream js;
   const std::vector<std::size_t>& ids_a = file_ids(p.report_a, p.mesh_a);
@@ -123,7 +127,7 @@ inline std::string symaxis_summary_json(const Mapped_pair& p, const SAC::Surface
      << ",\n  \"bim_confidence\": "
      << (result.blended_intrinsic_map_confidence < 0 ? std::string("null")
                                                      : json_number(result.blended_intrinsic_map_confidence));
-  write_summary_tail(js, kept, timings);
+  write_summary_tail(js, kept, quality, timings);
   return js.str();
 }
 

@@ -372,10 +372,12 @@ inline void append_little_endian(std::string& buffer, T x)
   buffer.append(bytes, sizeof(T));
 }
 
-/// Writes `mesh` as a PLY with one colour per vertex (vertex index order): ASCII, or binary
-/// little-endian when `binary_ply()` says so, with the same header otherwise.
+/// Writes `mesh` as a PLY with one colour per vertex (vertex index order) and, when given, the
+/// map's quality per vertex (`property float quality`): ASCII, or binary little-endian when
+/// `binary_ply()` says so, with the same header otherwise.
 inline void write_coloured_ply(const std::string& file, const Mesh& mesh,
-                               const std::vector<std::array<int, 3>>& colours)
+                               const std::vector<std::array<int, 3>>& colours,
+                               const std::vector<double>* quality = nullptr)
 {
   Output_file output(file);
   std::ofstream& out = output.stream();
@@ -383,8 +385,8 @@ inline void write_coloured_ply(const std::string& file, const Mesh& mesh,
   out << "ply\nformat " << (binary ? "binary_little_endian" : "ascii") << " 1.0\nelement vertex "
       << mesh.number_of_vertices()
       << "\nproperty double x\nproperty double y\nproperty double z\n"
-         "property uchar red\nproperty uchar green\nproperty uchar blue\nelement face "
-      << mesh.number_of_faces() << "\nproperty list uchar int vertex_indices\nend_header\n";
+         "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+      << (quality ? "property float quality\n" : "") << "element face " << mesh.number_of_faces() << "\nproperty list uchar int vertex_indices\nend_header\n";
   if (binary) {
     std::string buffer; // written in blocks of about 1 MB
     auto flush = [&](bool last) {
@@ -400,6 +402,8 @@ inline void write_coloured_ply(const std::string& file, const Mesh& mesh,
         append_little_endian(buffer, x);
       for (int k = 0; k < 3; ++k)
         append_little_endian(buffer, static_cast<unsigned char>(c[k]));
+      if (quality)
+        append_little_endian(buffer, static_cast<float>((*quality)[v.idx()]));
       flush(false);
     }
     for (auto f : mesh.faces()) {
@@ -416,8 +420,10 @@ inline void write_coloured_ply(const std::string& file, const Mesh& mesh,
   for (auto v : mesh.vertices()) {
     const Point& p = mesh.point(v);
     const auto& c = colours[v.idx()];
-    out << p.x() << " " << p.y() << " " << p.z() << " " << c[0] << " " << c[1] << " " << c[2]
-        << "\n";
+    out << p.x() << " " << p.y() << " " << p.z() << " " << c[0] << " " << c[1] << " " << c[2];
+    if (quality)
+      out << " " << static_cast<float>((*quality)[v.idx()]);
+    out << "\n";
   }
   for (auto f : mesh.faces()) {
     out << mesh.degree(f);

@@ -15,6 +15,7 @@
 #include <array>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -105,6 +106,10 @@ struct Blended_map
 {
   /// the dense map: every vertex of the first input mesh to a point of the second
   Surface_map<TriangleMesh> map;
+  /// the same map between the work meshes, before its carrying to the input: every vertex of the
+  /// first work mesh to a point of the second (what `Map_quality_evaluator` measures); set with
+  /// `map`
+  std::optional<Surface_map<TriangleMesh>> work_map;
   /// the triplets of the blended maps, in input vertex indices (`Work_mesh::input_vertex()` of
   /// `blended_work_triplets`)
   std::vector<Triplet_correspondence> blended_triplets;

@@ -133,13 +133,19 @@ inline std::vector<Numbered_row> read_number_rows(const std::string& file)
   return rows;
 }
 
-// First column of every row: .pid (`id 0 0 0`), .vts (`id x y z`) files.
+// First column of every row: .pid (`id 0 0 0`), .vts (`id x y z`) files, whose vertex ids
+// start at `first_index` (0 or 1).
 inline std::vector<std::pair<std::size_t, std::size_t>> read_first_column(const std::string& file,
-                                                                          std::size_t bound)
+                                                                          std::size_t bound,
+                                                                          std::size_t first_index = 0)
 {
   std::vector<std::pair<std::size_t, std::size_t>> ids; // (vertex, line)
-  for (const Numbered_row& r : read_number_rows(file))
-    ids.emplace_back(ground_truth_index(r.values[0], bound, file, r.line, "vertex"), r.line);
+  for (const Numbered_row& r : read_number_rows(file)) {
+    if (first_index == 1 && r.values[0] == 0.0)
+      ground_truth_fail(file, Input_problem::index_out_of_range, r.line,
+                        "vertex 0 in a file of 1-based vertex ids");
+    ids.emplace_back(ground_truth_index(r.values[0] - double(first_index), bound, file, r.line, "vertex"), r.line);
+  }
   return ids;
 }
 
@@ -164,22 +170,27 @@ inline Ground_truth identity_ground_truth(std::size_t number_of_vertices)
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief reads a row ground truth: row `k` of `source_file` corresponds to row `k` of
-/// `target_file`, the first number of each row being a 0-based vertex index and the rest
-/// ignored. This reads SHREC'07 `.vts` landmark files (`vertex_id x y z`) and the benchmark's
+/// `target_file`, the first number of each row being a vertex index (0-based unless
+/// `first_index` says 1) and the rest ignored. This reads SHREC'07 `.vts` landmark files (`vertex_id x y z`) and the benchmark's
 /// `.pid` feature files (`vertex_id 0 0 0`) alike; blank lines are skipped.
 /// \param source_file the rows of source vertices
 /// \param target_file the rows of target vertices
 /// \param number_of_source_vertices the bound of source indices
 /// \param number_of_target_vertices the bound of target indices
+/// \param first_index the id of the first vertex in the files: 0, or 1 for files of 1-based ids
+///        (the `.vts` files of the BCICP dataset, `tosca_nonisometric/corres/`)
 /// \throws Input_error naming the file and line of a malformed row or an index out of range,
 /// or when the two files have different numbers of rows
+/// \throws std::invalid_argument when `first_index` is neither 0 nor 1
 /// \returns the pairs, without mirror
 inline Ground_truth read_row_ground_truth(const std::string& source_file, const std::string& target_file,
                                           std::size_t number_of_source_vertices,
-                                          std::size_t number_of_target_vertices)
+                                          std::size_t number_of_target_vertices, std::size_t first_index = 0)
 {
-  const auto s = internal::read_first_column(source_file, number_of_source_vertices);
-  const auto t = internal::read_first_column(target_file, number_of_target_vertices);
+  if (first_index > 1)
+    throw std::invalid_argument("read_row_ground_truth: the first vertex id is 0 or 1");
+  const auto s = internal::read_first_column(source_file, number_of_source_vertices, first_index);
+  const auto t = internal::read_first_column(target_file, number_of_target_vertices, first_index);
   if (s.size() != t.size())
     throw Input_error(target_file, Input_problem::unreadable_file,
                       "has " + std::to_string(t.size()) + " rows but " + source_file + " has " +
@@ -187,7 +198,7 @@ inline Ground_truth read_row_ground_truth(const std::string& source_file, const 
   if (s.empty())
     throw Input_error(source_file, Input_problem::unreadable_file, "has no rows");
   Ground_truth gt;
-  gt.description = "rows " + source_file + " " + target_file;
+  gt.description = (first_index == 1 ? "rows_1based " : "rows ") + source_file + " " + target_file;
   gt.pairs.resize(s.size());
   for (std::size_t k = 0; k < s.size(); ++k) {
     gt.pairs[k].source = s[k].first;

@@ -11,6 +11,7 @@
 #include <CGAL/Symmetry_axis_correspondence/internal/map_quality/geodesic_distortion.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/map_quality/indexed_surface.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/map_quality/orientation.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/map_quality/verdict.h>
 #include <CGAL/Symmetry_axis_correspondence/parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -25,6 +26,7 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 /// \file Map_quality.h
@@ -49,6 +51,32 @@ struct Map_quality_settings
   /// the distortion, over sqrt(area), at which the distortion factor of the scores is 1/e
   /// (provisional, until calibrated)
   double quality_distortion_scale = 0.1;
+  ///@{
+  /// the thresholds of the verdict (`Map_quality::verdict`): below `good_score` a map is
+  /// doubtful, below `failed_score` failed
+  double good_score = 0.5;
+  double failed_score = 0.2;
+  ///@}
+  ///@{
+  /// a `coverage` below the first makes the map doubtful, below the second failed
+  double doubtful_coverage = 0.7;
+  double failed_coverage = 0.5;
+  ///@}
+  ///@{
+  /// a `flipped_fraction` above the first makes the map doubtful, above the second failed
+  double doubtful_flipped_fraction = 0.25;
+  double failed_flipped_fraction = 0.5;
+  ///@}
+  ///@{
+  /// a `distortion` above the first makes the map doubtful, above the second failed
+  double doubtful_distortion = 0.08;
+  double failed_distortion = 0.15;
+  ///@}
+  ///@{
+  /// a `reverse_distance` above the first makes the map doubtful, above the second failed
+  double doubtful_reverse_distance = 0.1;
+  double failed_reverse_distance = 0.25;
+  ///@}
 
   /// \brief reads the named parameters of the quality measures, each absent one taking the
   /// member's initial value.
@@ -70,6 +98,23 @@ struct Map_quality_settings
     return s;
   }
 };
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief How far a map can be trusted (`Map_quality::verdict`), from best to worst.
+enum class Map_verdict {
+  good,     ///< every measure within its bounds
+  doubtful, ///< a measure beyond its doubtful bound: look at the map before using it
+  failed    ///< a measure beyond its failed bound, or surfaces unlikely to be of one class
+};
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// The name of `v` as the `symaxis` program writes it: "good", "doubtful" or "failed".
+/// \param v the verdict
+/// \returns the name, a string literal
+inline const char* map_verdict_name(Map_verdict v)
+{
+  return v == Map_verdict::good ? "good" : v == Map_verdict::doubtful ? "doubtful" : "failed";
+}
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 ///
@@ -121,6 +166,12 @@ struct Map_quality
   /// `distortion` D, `coverage` C, `flipped_fraction` F and `reverse_distance` R
   /// (`maximum_area_ratio` is reported, not scored)
   double score = 0;
+  /// the verdict: the worst level that `score` and each measure reach against the thresholds
+  /// of `Map_quality_settings`, or that `report()` set
+  Map_verdict verdict = Map_verdict::good;
+  /// why the verdict is not `good`, in words (for example "42% of the target is not reached"),
+  /// the worst first
+  std::vector<std::string> reasons;
   /// the number K of source samples
   std::size_t number_of_samples = 0;
   /// the time, in seconds, of the heat factorisations and source samples of the evaluator (0
@@ -128,6 +179,25 @@ struct Map_quality
   double preparation_seconds = 0;
   /// the time, in seconds, of the evaluation of this map
   double evaluation_seconds = 0;
+
+  /// \brief records a reason for a verdict at least as bad as `level` (a check the measures do
+  /// not make, such as `judge_pair_plausibility()`); the reasons stay ordered worst first.
+  /// \param level the verdict the reason calls for
+  /// \param reason the reason, in words
+  void report(Map_verdict level, const std::string& reason)
+  {
+    if (level == Map_verdict::good)
+      return;
+    auto at = reasons.end();
+    if (level == Map_verdict::failed) // after the other failed reasons, before the doubtful ones
+      at = reasons.begin() + std::ptrdiff_t(number_of_failed_reasons++);
+    reasons.insert(at, reason);
+    if (level > verdict)
+      verdict = level;
+  }
+
+private:
+  std::size_t number_of_failed_reasons = 0;
 };
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
@@ -324,6 +394,7 @@ private:
     q.vertex_quality.resize(images.size());
     for (std::size_t v = 0; v < images.size(); ++v)
       q.vertex_quality[v] = std::exp(-q.vertex_distortion[v] / tau) * (1.0 - q.vertex_flipped_fraction[v]);
+    internal::judge_map_quality(m_settings, q);
     q.preparation_seconds = m_preparation_seconds;
     q.evaluation_seconds = timer.time();
     return q;

@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <optional>
 #include <vector>
 
 namespace CGAL {
@@ -144,6 +145,10 @@ struct Surface_correspondence
 {
   /// the dense map: every vertex of the first input mesh to a point of the second
   Surface_map<TriangleMesh> map;
+  /// the same map between the work meshes, before its carrying to the input: every vertex of the
+  /// first work mesh to a point of the second (what `Map_quality_evaluator` measures); set with
+  /// `map`
+  std::optional<Surface_map<TriangleMesh>> work_map;
   /// the alignment of the chosen pair of axes; its `work_vertex_pairs` are the axis
   /// correspondences cC, its `vertex_pairs` the same on the input vertices
   Axis_alignment alignment;

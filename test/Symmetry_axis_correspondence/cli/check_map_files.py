@@ -123,7 +123,7 @@ def read_ply(path):
                 elements[-1][2].append((w[4], PLY_TYPES[w[2]], PLY_TYPES[w[3]]))
             else:
                 elements[-1][2].append((w[2], None, PLY_TYPES[w[1]]))
-    points, faces, colours = [], [], []
+    points, faces, colours, scalars = [], [], [], []
     if fmt not in ("ascii", "binary_little_endian", "binary_big_endian"):
         raise Check_error(path + ": unknown PLY format %r" % fmt)
     if fmt == "ascii":
@@ -155,13 +155,15 @@ def read_ply(path):
                 points.append((float(record["x"]), float(record["y"]), float(record["z"])))
                 if "red" in record:
                     colours.append((record["red"], record["green"], record["blue"]))
+                if "quality" in record:
+                    scalars.append(record["quality"])
             elif name == "face":
                 faces.append(record.get("vertex_indices", record.get("vertex_index")))
     if fmt == "ascii" and pos != len(tokens):
         raise Check_error(path + ": %d values after the last element" % (len(tokens) - pos))
     if fmt != "ascii" and pos != len(body):
         raise Check_error(path + ": %d bytes after the last element" % (len(body) - pos))
-    read_ply.last = {"format": fmt, "colours": colours}
+    read_ply.last = {"format": fmt, "colours": colours, "quality": scalars}
     return points, faces
 
 
@@ -371,9 +373,22 @@ def check_coloured_meshes(directory, source, target, problems, binary):
     same = stem(source) == stem(target)
     exact = all(not t.pinched and len(t.file_point) == len(t.points) for t in (source, target))
     n_source, n_target = len(source.points), len(target.points)
-    expected = {stem(source) + (".source" if same else "") + ".colored.ply": n_source,
+    coloured_source = stem(source) + (".source" if same else "") + ".colored.ply"
+    expected = {coloured_source: n_source,
                 stem(target) + (".target" if same else "") + ".colored.ply": n_target,
-                "map.ply": n_source + n_target}
+                "map.ply": n_source + n_target, "quality.ply": n_source}
+    quality_files = (coloured_source, "quality.ply")
+    # vertex_quality.txt: one reliability in [0, 1] per file vertex of the source
+    vertex_quality = None
+    try:
+        vertex_quality = numpy.loadtxt(os.path.join(directory, "vertex_quality.txt"), dtype=float, ndmin=1)
+    except (OSError, ValueError) as e:
+        problems.append("%s: cannot read vertex_quality.txt (%s)" % (directory, e))
+    if vertex_quality is not None and (vertex_quality.shape != (n_source,) or
+                                       not numpy.all((vertex_quality >= 0) & (vertex_quality <= 1))):
+        problems.append("%s: vertex_quality.txt is not one value in [0, 1] per file vertex of the source (%d)"
+                        % (directory, n_source))
+        vertex_quality = None
     if os.path.exists(os.path.join(directory, "axes.ply")):
         expected["axes.ply"] = n_source + n_target
     for name, n in sorted(expected.items()):
@@ -396,6 +411,13 @@ def check_coloured_meshes(directory, source, target, problems, binary):
         bad = [f for f in faces if len(f) != 3 or min(f) < 0 or max(f) >= len(points)]
         if bad or not faces:
             problems.append("%s: %d faces are not triangles of its vertices (of %d)" % (path, len(bad), len(faces)))
+        if name in quality_files:
+            q = numpy.array(info["quality"], dtype=float)
+            if q.shape[0] != len(points) or not numpy.all((q >= 0) & (q <= 1)):
+                problems.append("%s: not one quality in [0, 1] per vertex" % path)
+            elif exact and vertex_quality is not None and q.shape == vertex_quality.shape and \
+                    numpy.abs(q - vertex_quality).max() > 1e-5:
+                problems.append("%s: the quality per vertex differs from vertex_quality.txt" % path)
 
 
 def check_summary(path, n_source, n_target, problems):
@@ -434,6 +456,23 @@ def check_summary(path, n_source, n_target, problems):
             fail("%s is %r, not in [0, 1]" % (field, js[field]))
     if "confidence" not in js:
         fail("no confidence")
+    q = js.get("quality")
+    if not isinstance(q, dict):
+        fail("no quality object")
+        return
+    if q.get("verdict") not in ("good", "doubtful", "failed"):
+        fail("quality.verdict is %r" % q.get("verdict"))
+    reasons = q.get("reasons")
+    if not isinstance(reasons, list) or not all(isinstance(r, str) and r for r in reasons):
+        fail("quality.reasons is not a list of sentences")
+    elif (q.get("verdict") == "good") != (not reasons):
+        fail("quality.verdict %r with %d reasons" % (q.get("verdict"), len(reasons)))
+    for field in ("score", "coverage", "flipped_fraction"):
+        if not is_fraction(q.get(field)):
+            fail("quality.%s is %r, not in [0, 1]" % (field, q.get(field)))
+    for field in ("distortion", "maximum_area_ratio"):
+        if not (isinstance(q.get(field), (int, float)) and q[field] >= 0):
+            fail("quality.%s is %r, not a number >= 0" % (field, q.get(field)))
 
 
 # --- driver ----------------------------------------------------------------------------------

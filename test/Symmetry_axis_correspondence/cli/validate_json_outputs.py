@@ -1,14 +1,16 @@
 #!/usr/bin/env python3
 """Validates every JSON file that the symaxis program wrote under DIR against its schema in
-doc/Symmetry_axis_correspondence/schemas/ (summary.json, axes.json, alignment.json, eval.json),
+doc/Symmetry_axis_correspondence/schemas/ (summary.json, axes.json, alignment.json, eval.json,
+quality.json),
 and the facts a schema cannot say: counts agree with their lists, the kept method has one name.
 Fails when a kind of file given with --require is not found at all, and when a schema accepts
 a copy of a file without its format_version or with an unknown field.
 
-usage: validate_json_outputs.py SCHEMA_DIR DIR [--require summary,axes,alignment,eval]
+usage: validate_json_outputs.py SCHEMA_DIR DIR [--require summary,axes,alignment,eval,quality]
 """
 import json
 import os
+import pathlib
 import sys
 
 try:
@@ -23,12 +25,14 @@ def main():
     required = []
     if "--require" in sys.argv:
         required = sys.argv[sys.argv.index("--require") + 1].split(",")
-    kinds = ("summary", "axes", "alignment", "eval")
+    kinds = ("summary", "axes", "alignment", "eval", "quality")
     validators = {}
     for k in kinds:
         schema = json.load(open(os.path.join(schema_dir, k + ".schema.json")))
         jsonschema.Draft7Validator.check_schema(schema)
-        validators[k] = jsonschema.Draft7Validator(schema)
+        # references to another schema of the folder ("summary.schema.json#/definitions/...")
+        resolver = jsonschema.RefResolver(pathlib.Path(os.path.abspath(schema_dir)).as_uri() + "/", schema)
+        validators[k] = jsonschema.Draft7Validator(schema, resolver=resolver)
     problems, seen = [], {k: 0 for k in kinds}
     for folder, _, files in os.walk(root):
         for name in files:

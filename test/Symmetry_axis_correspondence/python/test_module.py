@@ -264,9 +264,11 @@ def test_every_named_parameter_is_a_keyword_argument():
     root = pathlib.Path(__file__).resolve().parents[3]
     text = (root / "include/CGAL/Symmetry_axis_correspondence/parameters.h").read_text()
     names = set(re.findall(r"^CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER\((\w+)\)", text, re.M))
-    # not exposed: a work-mesh vertex (the user knows only the input's), and C++ output iterators
-    # (the results carry the timings)
-    not_exposed = {"first_sample", "plane_candidates_output", "timings_output"}
+    # not exposed: a work-mesh vertex (the user knows only the input's), C++ output iterators
+    # (the results carry the timings), and the settings of the quality measures (the results carry
+    # the quality with its defaults, as symaxis map writes it)
+    not_exposed = {"first_sample", "plane_candidates_output", "timings_output", "number_of_quality_samples",
+                   "coverage_share", "quality_distortion_scale"}
     assert names - not_exposed == set(symaxis.parameters())
 
 
