@@ -877,7 +877,8 @@ Correspondence_ptr correspond(py::object A, py::object B, const py::kwargs& kw)
       const SAC::Surface_analysis<Mesh>& sb = *b->analysis;
       out->quality = symaxis::work_map_quality(sa.work_mesh(), sa.conformal_surface(), sb.work_mesh(),
                                                sb.conformal_surface(), *out->symaxis->work_map, nullptr,
-                                               symaxis::paired_feature_fraction(*out->symaxis));
+                                               symaxis::paired_feature_fraction(*out->symaxis),
+                                               out->symaxis->alignment.work_vertex_pairs);
       return 0;
     });
   });

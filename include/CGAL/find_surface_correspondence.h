@@ -105,7 +105,9 @@ struct Correspondence_settings
 ///   (its `vertex_pairs` on the input vertices), the features, cF, the blended triplets, the
 ///   confidences, the method kept and the time of each pairwise step. The output does not
 ///   depend on the number of threads.
-/// \throws No_symmetry_error when a surface has no symmetry axis
+/// \throws No_symmetry_error when a surface has no symmetry axis, or when the axes align in fewer
+///   than 3 points without the Blended Intrinsic Maps to replace the map (with them, the map is
+///   theirs and `symmetry_axis_confidence` is 0)
 template <class TriangleMesh, class CGAL_NP_TEMPLATE_PARAMETERS>
 Surface_correspondence<TriangleMesh>
 find_surface_correspondence(const Surface_analysis<TriangleMesh>& a, const Surface_analysis<TriangleMesh>& b,
@@ -130,13 +132,22 @@ find_surface_correspondence(const Surface_analysis<TriangleMesh>& a, const Surfa
   const double t_align = timer.time();
   Surface_correspondence<TriangleMesh> out(a.input_mesh(), b.input_mesh());
   Blended_map<TriangleMesh> kept(a.input_mesh(), b.input_mesh());
-  std::vector<internal::Point3> points = internal::extrapolate_on_work_meshes(a, b, alignment, extrapolation, dense_map, out, kept);
+  const bool fallback_possible = settings.blended_intrinsic_map_fallback &&
+                                 a.conformal_surface().feature_points().size() >= 3 &&
+                                 b.conformal_surface().feature_points().size() >= 3;
+  std::vector<internal::Point3> points;
+  if (alignment.work_vertex_pairs.size() >= 3)
+    points = internal::extrapolate_on_work_meshes(a, b, alignment, extrapolation, dense_map, out, kept);
+  else if (fallback_possible) // no symmetry-axis map: the Blended Intrinsic Maps are kept below
+    out.alignment = alignment;
+  else
+    throw No_symmetry_error(0, "find_surface_correspondence: the symmetry axes of the two surfaces align in " +
+                                 std::to_string(alignment.work_vertex_pairs.size()) + " points, 3 are needed");
   out.timings.insert(out.timings.begin(), {"axis alignment", t_align});
   out.timings.insert(out.timings.end(), kept.timings.begin(), kept.timings.end());
   kept.timings.clear();
   std::string prefix;
-  if (settings.blended_intrinsic_map_fallback && a.conformal_surface().feature_points().size() >= 3 &&
-      b.conformal_surface().feature_points().size() >= 3) {
+  if (fallback_possible) {
     // the two blends are compared before refinement (which does not change their confidence),
     // and only the one kept is refined and carried to the input
     Blended_map<TriangleMesh> bim(a.input_mesh(), b.input_mesh());
@@ -147,7 +158,7 @@ find_surface_correspondence(const Surface_analysis<TriangleMesh>& a, const Surfa
       out.timings.emplace_back("fallback: " + t.first, t.second);
     bim.timings.clear();
     out.blended_intrinsic_map_confidence = bim.mean_confidence;
-    if (bim.mean_confidence > out.confidence) {
+    if (bim.mean_confidence > out.confidence || points.empty()) {
       out.confidence = bim.mean_confidence;
       out.method = Correspondence_method::blended_intrinsic_maps;
       kept = std::move(bim);

@@ -149,6 +149,20 @@ TEST(EvaluationGroundTruth, ReadersAndTheirErrors)
   msg = input_error_of([&] { SAC::read_row_ground_truth("no/such/file.vts", b, 10, 10); }, &problem);
   EXPECT_EQ(problem, SAC::Input_problem::missing_file) << msg;
 
+  // 1-based ids (the BCICP dataset's .vts): the same pairs as the 0-based files, and id 0 refused
+  const std::string a1 = write_file("a1.vts", "4\n8\n2\n"), b1 = write_file("b1.vts", "6\n3\n10\n");
+  const SAC::Ground_truth one_based = SAC::read_row_ground_truth(a1, b1, 10, 10, 1);
+  ASSERT_EQ(one_based.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(one_based.pairs[k].source, gt.pairs[k].source);
+    EXPECT_EQ(one_based.pairs[k].target, gt.pairs[k].target);
+  }
+  msg = input_error_of([&] { SAC::read_row_ground_truth(write_file("zero.vts", "4\n0\n2\n"), b1, 10, 10, 1); }, &problem);
+  EXPECT_NE(msg.find("zero.vts: line 2: vertex 0 in a file of 1-based vertex ids"), std::string::npos) << msg;
+  EXPECT_EQ(problem, SAC::Input_problem::index_out_of_range);
+  msg = input_error_of([&] { SAC::read_row_ground_truth(a1, b1, 10, 9, 1); });
+  EXPECT_NE(msg.find("b1.vts: line 3: vertex 9 is outside [0, 9)"), std::string::npos) << msg;
+
   // symmetry: rows 0 and 2 are mirrors, row 1 is on the axis
   SAC::read_symmetry_ground_truth(write_file("s.sym.info", "0 2\n\n1\n"), gt);
   EXPECT_TRUE(gt.has_symmetry());

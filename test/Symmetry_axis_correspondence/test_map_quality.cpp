@@ -6,6 +6,7 @@
 #include "test_support.h"
 
 #include <CGAL/Symmetry_axis_correspondence/Map_quality.h>
+#include <CGAL/Symmetry_axis_correspondence/Pair_plausibility.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
 
 #include <CGAL/Real_timer.h>
@@ -179,7 +180,15 @@ TEST(MapQuality, IdentityIsPerfect)
     EXPECT_GT(q.score, 1.0 - 1e-9);
     ASSERT_EQ(q.vertex_quality.size(), m.number_of_vertices());
     EXPECT_GT(*std::min_element(q.vertex_quality.begin(), q.vertex_quality.end()), 1.0 - 1e-9);
+    EXPECT_EQ(q.verdict, SAC::Map_verdict::good);
+    EXPECT_TRUE(q.reasons.empty());
   }
+}
+
+// true when one of `reasons` contains `text`
+bool has_reason(const std::vector<std::string>& reasons, const std::string& text)
+{
+  return std::any_of(reasons.begin(), reasons.end(), [&](const std::string& r) { return r.find(text) != std::string::npos; });
 }
 
 TEST(MapQuality, CollapseOntoAPatchHasLowCoverageAndScore)
@@ -197,6 +206,8 @@ TEST(MapQuality, CollapseOntoAPatchHasLowCoverageAndScore)
   EXPECT_GT(q.distortion, 0.1);
   EXPECT_LT(q.maximum_area_ratio, 0.5);
   EXPECT_LT(q.score, 0.05);
+  EXPECT_EQ(q.verdict, SAC::Map_verdict::failed);
+  EXPECT_TRUE(has_reason(q.reasons, "of the target is not reached")) << q.reasons.front();
 }
 
 TEST(MapQuality, ReflectionsTurnTheMapOver)
@@ -213,6 +224,9 @@ TEST(MapQuality, ReflectionsTurnTheMapOver)
   EXPECT_GT(q.coverage, 0.99);
   EXPECT_LT(q.score, 0.02);
   EXPECT_LT(*std::max_element(q.vertex_quality.begin(), q.vertex_quality.end()), 0.02);
+  EXPECT_EQ(q.verdict, SAC::Map_verdict::failed);
+  EXPECT_TRUE(has_reason(q.reasons, "turned over"));
+  EXPECT_FALSE(has_reason(q.reasons, "not reached"));
 
   // a shape without that symmetry mapped vertex to vertex onto its mirror image
   const symaxis_test::Four_legged_shape s = symaxis_test::four_legged_shape(4);
@@ -441,4 +455,77 @@ TEST(MapQualityRealData, ScapeTrueMapAgainstNearestPointMap)
   EXPECT_LT(qt.flipped_fraction, 0.02);
   EXPECT_LT(qt.distortion, qn.distortion);
   EXPECT_GT(qt.score, qn.score);
+}
+
+TEST(MapQuality, ReportKeepsTheWorstReasonsFirst)
+{
+  SAC::Map_quality q;
+  q.report(SAC::Map_verdict::good, "not a reason");
+  EXPECT_EQ(q.verdict, SAC::Map_verdict::good);
+  EXPECT_TRUE(q.reasons.empty());
+  q.report(SAC::Map_verdict::doubtful, "d1");
+  EXPECT_EQ(q.verdict, SAC::Map_verdict::doubtful);
+  q.report(SAC::Map_verdict::failed, "f1");
+  q.report(SAC::Map_verdict::doubtful, "d2");
+  q.report(SAC::Map_verdict::failed, "f2");
+  EXPECT_EQ(q.verdict, SAC::Map_verdict::failed);
+  EXPECT_EQ(q.reasons, (std::vector<std::string>{"f1", "f2", "d1", "d2"}));
+  EXPECT_STREQ(SAC::map_verdict_name(q.verdict), "failed");
+}
+
+TEST(MapQuality, VerdictFollowsTheThresholds)
+{
+  // one map, judged under settings that put each measure just below or above its bound
+  const Mesh m = symaxis_test::icosphere(3);
+  const Map mirror = vertex_map(m, m, nearest_images(m, m, [](const Point& p) { return Point(-p.x(), p.y(), p.z()); }));
+  SAC::Map_quality_settings lenient;
+  lenient.failed_flipped_fraction = lenient.doubtful_flipped_fraction = 1.0;
+  lenient.good_score = lenient.failed_score = 0.0;
+  const SAC::Map_quality a = SAC::Map_quality_evaluator<Mesh>(m, m, lenient).evaluate(mirror);
+  EXPECT_EQ(a.verdict, SAC::Map_verdict::good) << (a.reasons.empty() ? "" : a.reasons.front());
+  SAC::Map_quality_settings doubtful = lenient;
+  doubtful.doubtful_flipped_fraction = 0.5;
+  const SAC::Map_quality b = SAC::Map_quality_evaluator<Mesh>(m, m, doubtful).evaluate(mirror);
+  EXPECT_EQ(b.verdict, SAC::Map_verdict::doubtful);
+  ASSERT_EQ(b.reasons.size(), 1u);
+  EXPECT_NE(b.reasons[0].find("% of the source is turned over"), std::string::npos);
+}
+
+// The pair's checks: a sphere and a scaled copy have one distribution of normalised geodesic
+// distances, a sphere and a four-legged shape do not; the judge turns a distance beyond its
+// bound into a failed verdict with the reason.
+TEST(PairPlausibility, ShapeDistanceTellsShapesApart)
+{
+  const Mesh sphere = symaxis_test::icosphere(4);
+  Mesh large = sphere;
+  for (auto v : large.vertices())
+    large.point(v) = Point(3 * large.point(v).x(), 3 * large.point(v).y(), 3 * large.point(v).z());
+  const Mesh legs = symaxis_test::four_legged_shape(4).mesh;
+  const auto np = SAC::parameters::number_of_work_vertices(std::size_t(2500));
+  const SAC::Work_mesh<Mesh> w_sphere(sphere, np), w_large(large, np), w_legs(legs, np);
+  const SAC::Conformal_surface<Mesh> c_sphere(w_sphere.mesh()), c_large(w_large.mesh()), c_legs(w_legs.mesh());
+  const SAC::Pair_plausibility same = SAC::measure_pair_plausibility(w_sphere, c_sphere, w_large, c_large);
+  const SAC::Pair_plausibility other = SAC::measure_pair_plausibility(w_sphere, c_sphere, w_legs, c_legs);
+  std::cout << "  shape distance: sphere / scaled sphere " << same.shape_distance << ", sphere / four legs "
+            << other.shape_distance << "\n";
+  EXPECT_LT(same.shape_distance, 0.01);
+  EXPECT_GT(other.shape_distance, 5 * same.shape_distance);
+  EXPECT_LT(same.work_mesh_deviation[0], 0.01);
+  EXPECT_FALSE(same.paired_feature_fraction.has_value());
+
+  SAC::Map_quality q;
+  SAC::judge_pair_plausibility(same, q);
+  EXPECT_EQ(q.verdict, SAC::Map_verdict::good);
+  SAC::Pair_plausibility_settings strict;
+  strict.doubtful_shape_distance = strict.failed_shape_distance = 0.5 * other.shape_distance;
+  SAC::judge_pair_plausibility(other, q, strict);
+  EXPECT_EQ(q.verdict, SAC::Map_verdict::failed);
+  ASSERT_EQ(q.reasons.size(), 1u);
+  EXPECT_NE(q.reasons[0].find("unlikely to be of one class"), std::string::npos) << q.reasons[0];
+  SAC::Pair_plausibility unpaired = same;
+  unpaired.paired_feature_fraction = 0.0;
+  SAC::Map_quality r;
+  SAC::judge_pair_plausibility(unpaired, r);
+  EXPECT_EQ(r.verdict, SAC::Map_verdict::failed);
+  EXPECT_NE(r.reasons.at(0).find("0% of their features pair"), std::string::npos) << r.reasons.at(0);
 }

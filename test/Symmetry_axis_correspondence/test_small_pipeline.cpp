@@ -1,9 +1,11 @@
 // The whole method on a small generated pair (a few hundred vertices): the one pipeline suite
 // that also runs in the sanitizer pass, so that AddressSanitizer and UBSan see every stage, from
-// the work mesh to the dense map and the Blended Intrinsic Maps fallback.
+// the work mesh to the dense map, the Blended Intrinsic Maps fallback and the map's quality.
 #include "four_legged_shape.h"
 #include "test_support.h"
 
+#include <CGAL/Symmetry_axis_correspondence/Map_quality.h>
+#include <CGAL/Symmetry_axis_correspondence/Pair_plausibility.h>
 #include <CGAL/find_surface_correspondence.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -23,7 +25,8 @@ Point bent(const Point& p) { return Point(p.x(), p.y(), p.z() + 0.12 * p.x() * p
 } // namespace
 
 // Work mesh, axes, alignment, features, blended conformal maps, the fallback and the map carried
-// to the input: the map sends each vertex near its true image.
+// to the input: the map sends each vertex near its true image, and its quality, measured on the
+// work meshes, says that it is good.
 TEST(SmallPipeline, WorkMeshToDenseMap)
 {
   Mesh a = four_legged_shape(3).mesh;
@@ -35,9 +38,29 @@ TEST(SmallPipeline, WorkMeshToDenseMap)
   for (auto v : b.vertices())
     b.point(v) = bent(b.point(v));
   ASSERT_LT(a.number_of_vertices(), 1000u);
-  const SAC::Surface_correspondence<Mesh> r =
-    SAC::find_surface_correspondence(a, b, SAC::parameters::number_of_work_vertices(std::size_t(400)));
+  const auto np = SAC::parameters::number_of_work_vertices(std::size_t(400));
+  const SAC::Surface_analysis<Mesh> sa(a, np), sb(b, np);
+  const SAC::Surface_correspondence<Mesh> r = SAC::find_surface_correspondence(sa, sb, np);
   ASSERT_EQ(r.map.size(), a.number_of_vertices());
+  // the same map between the work meshes
+  ASSERT_TRUE(r.work_map.has_value());
+  EXPECT_EQ(&r.work_map->source_mesh(), &sa.work_mesh().mesh());
+  EXPECT_EQ(&r.work_map->target_mesh(), &sb.work_mesh().mesh());
+  ASSERT_EQ(r.work_map->size(), sa.work_mesh().mesh().number_of_vertices());
+  const SAC::Map_quality_evaluator<Mesh> evaluator(sa.conformal_surface().solver(),
+                                                   sa.conformal_surface().features().samples,
+                                                   sb.conformal_surface().solver());
+  SAC::Map_quality q = evaluator.evaluate(*r.work_map);
+  const SAC::Pair_plausibility pair = SAC::measure_pair_plausibility(sa.work_mesh(), sa.conformal_surface(),
+                                                                     sb.work_mesh(), sb.conformal_surface());
+  SAC::judge_pair_plausibility(pair, q);
+  std::cout << "  quality: score " << q.score << ", distortion " << q.distortion << ", coverage " << q.coverage
+            << ", flipped " << q.flipped_fraction << ", shape distance " << pair.shape_distance << ", "
+            << SAC::map_verdict_name(q.verdict) << (q.reasons.empty() ? "" : ": " + q.reasons.front()) << "\n";
+  EXPECT_EQ(q.verdict, SAC::Map_verdict::good);
+  EXPECT_LT(pair.shape_distance, 0.03); // a bent copy: nearly isometric
+  // the overload on the input meshes keeps no map to work meshes that end with the call
+  EXPECT_FALSE(SAC::find_surface_correspondence(a, b, np).work_map.has_value());
   EXPECT_GE(r.alignment.work_vertex_pairs.size(), 3u);
   EXPECT_GT(r.confidence, 0.0);
   EXPECT_LE(r.confidence, 1.0);

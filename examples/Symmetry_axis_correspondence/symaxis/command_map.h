@@ -434,7 +434,14 @@ inline int run_map_symaxis(const Mapped_pair& p, const Arguments& args, const st
   };
   progress(axis_pairs.empty() ? "aligning the axes and extrapolating"
                               : "aligning the axes through the given pairs and extrapolating");
-  const SAC::Surface_correspondence<Mesh> result = correspondence(a, b, axis_pairs, feature_pairs);
+  std::optional<SAC::Surface_correspondence<Mesh>> forward;
+  try {
+    forward.emplace(correspondence(a, b, axis_pairs, feature_pairs));
+  } catch (const SAC::No_symmetry_error& e) { // axes that align in fewer than 3 points
+    console() << p.file_a << " -> " << p.file_b << ": " << e.what() << " (try --method bim)\n";
+    return exit_no_symmetry;
+  }
+  const SAC::Surface_correspondence<Mesh>& result = *forward;
   timings.insert(timings.end(), result.timings.begin(), result.timings.end());
   std::optional<SAC::Surface_correspondence<Mesh>> reverse;
   if (args.has("reverse")) {
@@ -444,14 +451,20 @@ inline int run_map_symaxis(const Mapped_pair& p, const Arguments& args, const st
         std::swap(q.first, q.second);
       return pairs;
     };
-    reverse.emplace(correspondence(b, a, swapped(axis_pairs), swapped(feature_pairs)));
+    try {
+      reverse.emplace(correspondence(b, a, swapped(axis_pairs), swapped(feature_pairs)));
+    } catch (const SAC::No_symmetry_error& e) {
+      console() << p.file_b << " -> " << p.file_a << ": " << e.what() << " (try --method bim)\n";
+      return exit_no_symmetry;
+    }
     reverse_timings.insert(reverse_timings.end(), reverse->timings.begin(), reverse->timings.end());
   }
   progress("measuring the quality of the map");
   auto quality_of = [&](const SAC::Surface_analysis<Mesh>& from, const SAC::Surface_analysis<Mesh>& to,
                         const SAC::Surface_correspondence<Mesh>& map, const SAC::Surface_correspondence<Mesh>* back) {
     return work_map_quality(from.work_mesh(), from.conformal_surface(), to.work_mesh(), to.conformal_surface(),
-                            *map.work_map, back ? &*back->work_map : nullptr, paired_feature_fraction(map));
+                            *map.work_map, back ? &*back->work_map : nullptr, paired_feature_fraction(map),
+                            map.alignment.work_vertex_pairs);
   };
   const Map_quality_report quality = quality_of(a, b, result, reverse ? &*reverse : nullptr);
   timings.emplace_back("quality", quality.quality.evaluation_seconds);

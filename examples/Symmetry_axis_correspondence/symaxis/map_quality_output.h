@@ -57,7 +57,9 @@ inline std::string quality_json(const Map_quality_report& r, const std::string& 
      << in << "\"coverage\": " << json_number(q.coverage) << ",\n"
      << in << "\"maximum_area_ratio\": " << json_number(q.maximum_area_ratio) << ",\n"
      << in << "\"flipped_fraction\": " << json_number(q.flipped_fraction) << ",\n"
-     << in << "\"reverse_distance\": " << (q.reverse_distance ? json_number(*q.reverse_distance) : "null") << ",\n";
+     << in << "\"reverse_distance\": " << (q.reverse_distance ? json_number(*q.reverse_distance) : "null") << ",\n"
+     << in << "\"axis_alignment_distance\": "
+     << (q.landmark_distance ? json_number(*q.landmark_distance) : "null") << ",\n";
   if (r.plausibility) {
     const SAC::Pair_plausibility& p = *r.plausibility;
     js << in << "\"shape_distance\": " << json_number(p.shape_distance) << ",\n"
@@ -123,18 +125,26 @@ std::vector<double> quality_on_input(const Work& work, const std::vector<double>
 }
 
 // The quality of `work_map`, between the work meshes `wa` (analysed by `sa`) and `wb`
-// (analysed by `sb`), with its consistency with `reverse` when given, and the checks of the pair.
+// (analysed by `sb`), with its consistency with `reverse` when given, its agreement with the axis
+// correspondences `axis_pairs` (work vertices of A and B) of the symmetry-axis method when given,
+// and the checks of the pair.
 inline Map_quality_report work_map_quality(const SAC::Work_mesh<Mesh>& wa, const SAC::Conformal_surface<Mesh>& sa,
                                            const SAC::Work_mesh<Mesh>& wb, const SAC::Conformal_surface<Mesh>& sb,
                                            const SAC::Surface_map<Mesh>& work_map,
                                            const SAC::Surface_map<Mesh>* reverse,
-                                           std::optional<double> paired_feature_fraction)
+                                           std::optional<double> paired_feature_fraction,
+                                           const std::vector<std::pair<std::size_t, std::size_t>>& axis_pairs = {})
 {
   CGAL::Real_timer timer;
   timer.start();
   const SAC::Map_quality_evaluator<Mesh> evaluator(sa.solver(), sa.features().samples, sb.solver());
   Map_quality_report r;
-  r.quality = reverse ? evaluator.evaluate(work_map, *reverse) : evaluator.evaluate(work_map);
+  r.quality = evaluator.evaluate(work_map, reverse, axis_pairs);
+  // the landmarks here are the aligned axes: the reason says so
+  for (std::string& reason : r.quality.reasons)
+    if (reason.rfind("the map sends the landmarks", 0) == 0)
+      reason = format("the map sends the symmetry axis %.3f sqrt(area) away from where the axis alignment puts it",
+                      *r.quality.landmark_distance);
   r.plausibility = SAC::measure_pair_plausibility(wa, sa, wb, sb);
   r.plausibility->paired_feature_fraction = paired_feature_fraction;
   SAC::judge_pair_plausibility(*r.plausibility, r.quality);

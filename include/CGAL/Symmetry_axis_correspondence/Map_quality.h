@@ -27,6 +27,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 /// \file Map_quality.h
@@ -49,13 +50,15 @@ struct Map_quality_settings
   /// the fraction of its fair share of the images a target vertex must receive to be reached
   double coverage_share = 0.25;
   /// the distortion, over sqrt(area), at which the distortion factor of the scores is 1/e
-  /// (provisional, until calibrated)
   double quality_distortion_scale = 0.1;
+  /// the landmark distance, over sqrt(area), at which the landmark factor of the score is 1/e
+  double landmark_distance_scale = 0.3;
   ///@{
   /// the thresholds of the verdict (`Map_quality::verdict`): below `good_score` a map is
-  /// doubtful, below `failed_score` failed
-  double good_score = 0.5;
-  double failed_score = 0.2;
+  /// doubtful, below `failed_score` failed. The bounds of the verdict were chosen on the maps of
+  /// the Quality benchmark (see the user manual, section "Quality of a map without ground truth")
+  double good_score = 0.35;
+  double failed_score = 0.1;
   ///@}
   ///@{
   /// a `coverage` below the first makes the map doubtful, below the second failed
@@ -77,6 +80,13 @@ struct Map_quality_settings
   double doubtful_reverse_distance = 0.1;
   double failed_reverse_distance = 0.25;
   ///@}
+  ///@{
+  /// a `landmark_distance` above the first makes the map doubtful, above the second failed
+  double doubtful_landmark_distance = 0.2;
+  double failed_landmark_distance = 0.4;
+  ///@}
+  /// the largest number of landmark pairs measured (evenly chosen among those given)
+  std::size_t maximum_number_of_landmarks = 16;
 
   /// \brief reads the named parameters of the quality measures, each absent one taking the
   /// member's initial value.
@@ -161,10 +171,15 @@ struct Map_quality
   /// \f$ d_A(p_k, g(f(p_k)))/s_A \f$, \f$ g \f$ applied at the target vertex nearest to
   /// \f$ f(p_k) \f$; empty without a reverse map
   std::optional<double> reverse_distance;
+  /// with landmark pairs \f$ (a_j, b_j) \f$ (points of \f$ A \f$ and \f$ B \f$ believed to
+  /// correspond, such as the axis correspondences of the symmetry-axis method), the mean over
+  /// them of \f$ d_B(f(a_j), b_j)/s_B \f$; empty without landmarks
+  std::optional<double> landmark_distance;
   /// the combined score, in [0, 1], 1 best:
-  /// \f$ e^{-D/\tau} \cdot C \cdot (1 - F) \f$ times \f$ e^{-R/\tau} \f$ with a reverse map, for
-  /// `distortion` D, `coverage` C, `flipped_fraction` F and `reverse_distance` R
-  /// (`maximum_area_ratio` is reported, not scored)
+  /// \f$ e^{-D/\tau} \cdot C \cdot (1 - F) \f$ times \f$ e^{-R/\tau} \f$ with a reverse map and
+  /// \f$ e^{-L/\lambda} \f$ with landmarks, for `distortion` D, `coverage` C, `flipped_fraction`
+  /// F, `reverse_distance` R, `landmark_distance` L and \f$ \lambda \f$ the
+  /// `landmark_distance_scale` of the settings (`maximum_area_ratio` is reported, not scored)
   double score = 0;
   /// the verdict: the worst level that `score` and each measure reach against the thresholds
   /// of `Map_quality_settings`, or that `report()` set
@@ -308,6 +323,21 @@ public:
   /// \returns the measures, with `reverse_distance`
   Map_quality evaluate(const Map& map, const Map& reverse) const { return evaluate_impl(map, &reverse); }
 
+  /// \brief measures the quality of `map`, with its consistency with the reverse map `reverse`
+  /// when it is not null, and its agreement with the landmark pairs `landmarks`.
+  /// \param map a map from the evaluator's source mesh to its target mesh (the same objects)
+  /// \param reverse a map from the target mesh to the source mesh, or null
+  /// \param landmarks pairs (source vertex, target vertex) of `Surface_map` indices believed to
+  ///        correspond; at most `maximum_number_of_landmarks` of them, evenly chosen, are measured
+  /// \throws std::invalid_argument as the other overloads, or when a landmark is not a vertex
+  /// \returns the measures, with `reverse_distance` when `reverse` is given and
+  ///          `landmark_distance` when `landmarks` is not empty
+  Map_quality evaluate(const Map& map, const Map* reverse,
+                       const std::vector<std::pair<std::size_t, std::size_t>>& landmarks) const
+  {
+    return evaluate_impl(map, reverse, &landmarks);
+  }
+
 private:
   void initialize(const Geodesic_samples* given)
   {
@@ -351,7 +381,8 @@ private:
           m_cell[i] = k;
   }
 
-  Map_quality evaluate_impl(const Map& map, const Map* reverse) const
+  Map_quality evaluate_impl(const Map& map, const Map* reverse,
+                            const std::vector<std::pair<std::size_t, std::size_t>>* landmarks = nullptr) const
   {
     if (&map.source_mesh() != &m_source_solver->triangle_mesh() ||
         &map.target_mesh() != &m_target_solver->triangle_mesh())
@@ -390,6 +421,11 @@ private:
         returned.push_back(internal::quality_image(*reverse, map.nearest_target_vertex(s), a));
       q.reverse_distance = internal::reverse_distance(m_source_fields, returned, sa);
       q.score *= std::exp(-*q.reverse_distance / tau);
+    }
+    if (landmarks != nullptr && !landmarks->empty()) {
+      q.landmark_distance = internal::landmark_distance(*m_target_solver, images, *landmarks,
+                                                        m_settings.maximum_number_of_landmarks) / sb;
+      q.score *= std::exp(-*q.landmark_distance / m_settings.landmark_distance_scale);
     }
     q.vertex_quality.resize(images.size());
     for (std::size_t v = 0; v < images.size(); ++v)

@@ -32,8 +32,8 @@ struct Pair_plausibility_settings
 {
   ///@{
   /// bounds of `Pair_plausibility::shape_distance`
-  double doubtful_shape_distance = 0.08;
-  double failed_shape_distance = 0.15;
+  double doubtful_shape_distance = 0.12;
+  double failed_shape_distance = 0.2;
   ///@}
   ///@{
   /// bounds of the larger of `Pair_plausibility::work_mesh_deviation`

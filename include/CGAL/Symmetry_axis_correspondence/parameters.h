@@ -325,8 +325,8 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(number_of_quality_samples)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(coverage_share)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// The geodesic distortion, as a fraction of sqrt(area), at which the distortion factor of the
-/// quality score of a map, and of the quality of a vertex, is 1/e (default 0.1; provisional,
-/// until calibrated on benchmark pairs).
+/// quality score of a map, and of the quality of a vertex, is 1/e (default 0.1, the best of 0.05,
+/// 0.1 and 0.2 on the Quality benchmark's maps).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(quality_distortion_scale)
 

@@ -290,10 +290,11 @@ if(EXISTS "${CGAL_DATA}")
     # camel onto itself, which must come out as the identity
     if(have_renderer)
       set(png --png --size 600x300)
-      set(pictures map.png axes.png)
+      set(pictures map.png axes.png quality.png)
     endif()
     expect(0 "camel.off -> .*cow.off: the (symmetry-axis|Blended Intrinsic Maps) map is kept.*axis correspondences [0-9]+, features" map "${camel}" "${WORK_DIR}/data/meshes/cow.off" --out "${WORK_DIR}/camel_cow" ${png})
-    foreach(f map.txt p2p.txt summary.json camel.colored.ply cow.colored.ply map.ply axes.ply ${pictures})
+    foreach(f map.txt p2p.txt summary.json camel.colored.ply cow.colored.ply map.ply axes.ply vertex_quality.txt
+              quality.ply ${pictures})
       if(NOT EXISTS "${WORK_DIR}/camel_cow/${f}")
         message(FATAL_ERROR "symaxis map did not write ${f}")
       endif()
@@ -302,7 +303,7 @@ if(EXISTS "${CGAL_DATA}")
     foreach(field format_version method requested_method source target axes axis_kinds direction alignment_cost
             number_of_axis_correspondences axis_correspondences number_of_features number_of_feature_correspondences
             feature_correspondences number_of_triplets confidence map_method symmetry_axis_confidence bim_confidence
-            timings timings_s)
+            quality verdict reasons timings timings_s)
       if(NOT js MATCHES "\"${field}\"")
         message(FATAL_ERROR "summary.json of the symaxis method lacks ${field}")
       endif()
@@ -335,6 +336,36 @@ if(EXISTS "${CGAL_DATA}")
       endif()
     endforeach()
     expect_camel_self_map("camel_self" "camel_self_eval" "camel mapped to itself by the symmetry-axis method")
+    # the identity is a good map, consistent with its reverse, and so symaxis quality finds it
+    foreach(dir camel_self camel_self/reverse)
+      file(READ "${WORK_DIR}/${dir}/summary.json" js)
+      string(JSON verdict GET "${js}" quality verdict)
+      string(JSON back GET "${js}" quality reverse_distance)
+      if(NOT verdict STREQUAL "good" OR NOT back LESS 0.02)
+        message(FATAL_ERROR "${dir}: the camel's map to itself is ${verdict}, reverse distance ${back}:\n${js}")
+      endif()
+    endforeach()
+    expect(0 "^verdict: good" quality "${camel}" "${camel}" "${WORK_DIR}/camel_self/map.txt"
+           --reverse-map "${WORK_DIR}/camel_self/reverse/p2p.txt" --out "${WORK_DIR}/camel_self_quality" --strict)
+    foreach(f quality.json vertex_quality.txt quality.ply)
+      if(NOT EXISTS "${WORK_DIR}/camel_self_quality/${f}")
+        message(FATAL_ERROR "symaxis quality did not write ${f}")
+      endif()
+    endforeach()
+    # a map that scatters the camel's vertices over itself: failed, exit 7 under --strict only
+    set(scattered "")
+    foreach(i RANGE 9769)
+      math(EXPR j "(${i} * 7919 + 13) % 9770")
+      string(APPEND scattered "${j}\n")
+    endforeach()
+    file(WRITE "${WORK_DIR}/camel_scattered.map" "${scattered}")
+    expect(7 "^verdict: failed" quality "${camel}" "${camel}" "${WORK_DIR}/camel_scattered.map" --strict
+           --out "${WORK_DIR}/camel_scattered_quality")
+    expect(0 "^verdict: failed" quality "${camel}" "${camel}" "${WORK_DIR}/camel_scattered.map"
+           --out "${WORK_DIR}/camel_scattered_quality")
+    file(WRITE "${WORK_DIR}/camel_short.map" "0\n")
+    expect(2 "camel_short.map: the map has 1 lines for 9770 source vertices" quality "${camel}" "${camel}"
+           "${WORK_DIR}/camel_short.map" --out "${WORK_DIR}/camel_short_quality")
     # the stages started from the truth: the camel onto itself through identity pairs on its
     # axis and at its features (those the self-map found) must again be the identity
     file(READ "${WORK_DIR}/camel_self/summary.json" js)

@@ -47,6 +47,13 @@ def assert_same_map(c, out):
     np.testing.assert_array_equal(c.p2p, np.loadtxt(out / "p2p.txt", dtype=np.int64))
     assert support.map_txt_lines(c) == (out / "map.txt").read_text().splitlines()
     assert support.without_timings(c.summary()) == support.without_timings(support.read_json(out / "summary.json"))
+    # the quality: the object of summary.json, and vertex_quality.txt to the digits written
+    assert c.quality == c.summary()["quality"] and c.verdict == c.quality["verdict"]
+    assert c.reasons == c.quality["reasons"] and (c.verdict == "good") == (not c.reasons)
+    q = np.loadtxt(out / "vertex_quality.txt")
+    assert c.vertex_quality.shape == q.shape == c.p2p.shape
+    np.testing.assert_allclose(c.vertex_quality, q, rtol=1e-5, atol=1e-6)
+    assert c.vertex_quality.min() >= 0 and c.vertex_quality.max() <= 1
 
 
 def test_read_mesh_indexes_the_file(pair, meshes):

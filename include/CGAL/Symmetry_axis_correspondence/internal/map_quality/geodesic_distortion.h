@@ -20,6 +20,8 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -118,6 +120,28 @@ inline double reverse_distance(const std::vector<std::vector<double>>& source_fi
   for (std::size_t k = 0; k < source_fields.size(); ++k)
     sum += (std::max)(0.0, quality_interpolate(source_fields[k], returned[k]));
   return sum / double(source_fields.size()) / source_sqrt_area;
+}
+
+// The mean of d_B(f(a_j), b_j) over at most `maximum` landmark pairs (a_j, b_j), evenly chosen:
+// the fields of the b_j solved in one batch, read at the images of the a_j.
+template <class Solver>
+double landmark_distance(const Solver& target_solver, const std::vector<Quality_image>& images,
+                         const std::vector<std::pair<std::size_t, std::size_t>>& landmarks, std::size_t maximum)
+{
+  const std::size_t n = landmarks.size(), m = (std::min)(n, (std::max)(std::size_t(1), maximum));
+  std::vector<std::size_t> chosen, targets;
+  for (std::size_t j = 0; j < m; ++j) {
+    const std::size_t k = m == 1 ? 0 : std::size_t(std::llround(double(j) * double(n - 1) / double(m - 1)));
+    if (landmarks[k].first >= images.size() || landmarks[k].second >= target_solver.number_of_vertices())
+      throw std::invalid_argument("map quality: a landmark is not a vertex of its mesh");
+    chosen.push_back(k);
+    targets.push_back(landmarks[k].second);
+  }
+  const std::vector<std::vector<double>> fields = target_solver.distances_from_many_indices(targets);
+  double sum = 0.0;
+  for (std::size_t j = 0; j < m; ++j)
+    sum += (std::max)(0.0, quality_interpolate(fields[j], images[landmarks[chosen[j]].first]));
+  return sum / double(m);
 }
 
 } // namespace internal

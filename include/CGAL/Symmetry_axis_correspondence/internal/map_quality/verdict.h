@@ -52,6 +52,10 @@ void judge_map_quality(const Settings& s, Quality& q)
     judge_measure(q, *q.reverse_distance, s.doubtful_reverse_distance, s.failed_reverse_distance, true,
                   quality_format("the reverse map sends points back %.3f sqrt(area) away from where they started",
                                  *q.reverse_distance));
+  if (q.landmark_distance)
+    judge_measure(q, *q.landmark_distance, s.doubtful_landmark_distance, s.failed_landmark_distance, true,
+                  quality_format("the map sends the landmarks %.3f sqrt(area) away from their partners",
+                                 *q.landmark_distance));
   judge_measure(q, q.score, s.good_score, s.failed_score, false,
                 quality_format("the combined quality score is %.2f", q.score));
 }
