@@ -545,20 +545,6 @@ double map_parameter(const SAC::Axis_alignment& al, double t1)
   return double(a.second) + (ti / di) * dj;
 }
 
-std::size_t nearest_vertex(const Mesh& m, const Point& q)
-{
-  std::size_t best = 0;
-  double bd = 1e300;
-  for (auto v : m.vertices()) {
-    const double d = CGAL::squared_distance(m.point(v), q);
-    if (d < bd) {
-      bd = d;
-      best = v.idx();
-    }
-  }
-  return best;
-}
-
 struct Real_pair
 {
   std::string a, b;      // mesh files under the data folder

@@ -34,20 +34,6 @@ Mesh ellipsoid(int levels, double a, double b, double c)
   return m;
 }
 
-std::size_t nearest_vertex(const Mesh& m, const Point& q)
-{
-  std::size_t best = 0;
-  double bd = 1e300;
-  for (auto v : m.vertices()) {
-    const double d = CGAL::to_double(CGAL::squared_distance(m.point(v), q));
-    if (d < bd) {
-      bd = d;
-      best = v.idx();
-    }
-  }
-  return best;
-}
-
 TEST(Conformal, MobiusThreePairsExactAndRoundTrips)
 {
   std::mt19937 rng(7);

@@ -17,6 +17,7 @@
 namespace SAC = CGAL::Symmetry_axis_correspondence;
 using symaxis_test::Mesh;
 using symaxis_test::Point;
+using symaxis_test::nearest_vertex;
 using Map = SAC::Surface_map<Mesh>;
 
 namespace {
@@ -40,20 +41,6 @@ std::string input_error_of(F f, SAC::Input_problem* problem = nullptr)
     return e.what();
   }
   return "";
-}
-
-std::size_t nearest_vertex(const Mesh& m, const Point& p)
-{
-  std::size_t best = 0;
-  double bd = std::numeric_limits<double>::infinity();
-  for (auto v : m.vertices()) {
-    const double d = CGAL::squared_distance(m.point(v), p);
-    if (d < bd) {
-      bd = d;
-      best = v.idx();
-    }
-  }
-  return best;
 }
 
 // the map that sends source vertex i to target vertex image[i]

@@ -22,6 +22,7 @@
 namespace SAC = CGAL::Symmetry_axis_correspondence;
 using symaxis_test::Mesh;
 using symaxis_test::Point;
+using symaxis_test::nearest_vertex;
 using Map = SAC::Surface_map<Mesh>;
 
 namespace {
@@ -53,20 +54,6 @@ std::vector<std::size_t> identity_indices(const Mesh& m)
   for (std::size_t i = 0; i < id.size(); ++i)
     id[i] = i;
   return id;
-}
-
-std::size_t nearest_vertex(const Mesh& m, const Point& p)
-{
-  std::size_t best = 0;
-  double bd = std::numeric_limits<double>::infinity();
-  for (auto v : m.vertices()) {
-    const double d = CGAL::squared_distance(m.point(v), p);
-    if (d < bd) {
-      bd = d;
-      best = v.idx();
-    }
-  }
-  return best;
 }
 
 // for every vertex of `source`, the vertex of `target` nearest to `f(point)`

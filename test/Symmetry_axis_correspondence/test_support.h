@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -112,6 +113,21 @@ inline Mesh mesh_from_soup(const std::vector<Point>& points, const std::vector<T
   for (const Triangle& t : triangles)
     m.add_face(v[t[0]], v[t[1]], v[t[2]]);
   return m;
+}
+
+/// The vertex of `m` nearest to `p` (the smallest index on ties).
+inline std::size_t nearest_vertex(const Mesh& m, const Point& p)
+{
+  std::size_t best = 0;
+  double bd = std::numeric_limits<double>::infinity();
+  for (auto v : m.vertices()) {
+    const double d = CGAL::squared_distance(m.point(v), p);
+    if (d < bd) {
+      bd = d;
+      best = v.idx();
+    }
+  }
+  return best;
 }
 
 /// A geodesic sphere of 10·4^levels + 2 vertices.

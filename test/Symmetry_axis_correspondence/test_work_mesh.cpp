@@ -247,6 +247,32 @@ TEST(WorkMesh, NeedleSurfaceEndsWithinTheBudget)
   EXPECT_LE(double(num_vertices(w.mesh())), s.maximum_remeshing_growth * 200.0);
 }
 
+// An octahedron with two opposite vertices at one point: its faces fold flat onto each other in
+// pairs, which the isotropic remeshing cannot take (it crashed on it). The surface is wrapped, or
+// refused with --wrap never, saying where the fold is.
+TEST(WorkMesh, FoldedSurfaceIsWrappedOrRefused)
+{
+  // the octahedron of the CLI test, its vertex 1 (-1, 0, 0) moved onto vertex 0 (1, 0, 0)
+  const Mesh folded = mesh_from_soup({Point(1, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0, -1, 0), Point(0, 0, 1),
+                                      Point(0, 0, -1)},
+                                     {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}});
+  ASSERT_TRUE(SAC::classify_mesh(folded).is_closed_genus_zero_manifold());
+  const SAC::Work_mesh<Mesh> w(folded, SAC::parameters::number_of_work_vertices(std::size_t(200)));
+  EXPECT_TRUE(w.is_wrapped());
+  EXPECT_TRUE(SAC::classify_mesh(w.mesh()).is_closed_genus_zero_manifold());
+  std::string msg;
+  try {
+    SAC::Work_mesh<Mesh>(folded, SAC::parameters::number_of_work_vertices(
+                                   std::size_t(200), SAC::parameters::wrap_mode(SAC::Wrap_mode::never)));
+  } catch (const SAC::Input_error& e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find("folded flat onto each other"), std::string::npos) << msg;
+  // untouched (no remeshing), the surface is used as it is
+  const SAC::Work_mesh<Mesh> as_is(folded, SAC::parameters::number_of_work_vertices(std::size_t(6)));
+  EXPECT_FALSE(as_is.is_wrapped());
+}
+
 // A surface far above the target is coarsened by edge collapses before its remeshing: the work
 // mesh has the target's size and topology and hugs the input, every input vertex located on it.
 TEST(WorkMesh, LargeSurfaceCoarsenedBeforeRemeshing)

@@ -65,11 +65,13 @@ inline std::string quality_json(const Map_quality_report& r, const std::string& 
     js << in << "\"shape_distance\": " << json_number(p.shape_distance) << ",\n"
        << in << "\"work_mesh_deviation\": [" << json_number(p.work_mesh_deviation[0]) << ", "
        << json_number(p.work_mesh_deviation[1]) << "],\n"
+       << in << "\"feature_counts\": [" << p.feature_counts[0] << ", " << p.feature_counts[1] << "],\n"
        << in << "\"paired_feature_fraction\": "
        << (p.paired_feature_fraction ? json_number(*p.paired_feature_fraction) : "null") << ",\n";
   } else
     js << in << "\"shape_distance\": null,\n"
        << in << "\"work_mesh_deviation\": null,\n"
+       << in << "\"feature_counts\": null,\n"
        << in << "\"paired_feature_fraction\": null,\n";
   js << in << "\"measured_on\": " << json_string(r.measured_on) << ",\n"
      << in << "\"number_of_samples\": " << q.number_of_samples << "\n"

@@ -41,6 +41,11 @@ struct Pair_plausibility_settings
   double failed_work_mesh_deviation = 0.1;
   ///@}
   ///@{
+  /// bounds of `Pair_plausibility::feature_count_ratio` (below them)
+  double doubtful_feature_count_ratio = 0.5;
+  double failed_feature_count_ratio = 0.25;
+  ///@}
+  ///@{
   /// bounds of `Pair_plausibility::paired_feature_fraction` (below them)
   double doubtful_paired_feature_fraction = 0.5;
   double failed_paired_feature_fraction = 0.25;
@@ -60,6 +65,12 @@ struct Pair_plausibility
   /// the square root of the input's area, for each surface: large when the wrap of a soup changed
   /// its shape
   std::array<double, 2> work_mesh_deviation{{0, 0}};
+  /// the numbers of feature points (extremities: `Conformal_surface::feature_points()`) of the
+  /// two surfaces
+  std::array<std::size_t, 2> feature_counts{{0, 0}};
+  /// the smaller of `feature_counts` over the larger (1 when neither has any): a four-legged
+  /// animal and a legless one, or a chair, have different numbers of extremities
+  double feature_count_ratio = 1;
   /// the number of feature pairs of the map over the smaller of the two numbers of features
   /// (the symmetry-axis method's feature pairs cF); empty when not given
   std::optional<double> paired_feature_fraction;
@@ -116,6 +127,9 @@ Pair_plausibility measure_pair_plausibility(const Work_mesh<TriangleMesh>& work_
   const std::vector<double> qb = internal::distance_quantiles(surface_b.features().samples, levels);
   for (std::size_t l = 0; l < levels; ++l)
     p.shape_distance += std::abs(qa[l] - qb[l]) / double(levels);
+  p.feature_counts = {{surface_a.feature_points().size(), surface_b.feature_points().size()}};
+  const std::size_t more = (std::max)(p.feature_counts[0], p.feature_counts[1]);
+  p.feature_count_ratio = more == 0 ? 1.0 : double((std::min)(p.feature_counts[0], p.feature_counts[1])) / double(more);
   const Work_mesh<TriangleMesh>* w[2] = {&work_a, &work_b};
   for (int i = 0; i < 2; ++i)
     p.work_mesh_deviation[i] = w[i]->input_area() > 0 ? w[i]->deviation() / std::sqrt(w[i]->input_area()) : 0.0;
@@ -141,6 +155,10 @@ inline void judge_pair_plausibility(const Pair_plausibility& p, Map_quality& qua
                           std::string(worse == 0 ? "the source's" : "the target's") +
                             internal::quality_format(" work mesh departs from its input by %.3f sqrt(area)",
                                                      p.work_mesh_deviation[worse]));
+  internal::judge_measure(quality, p.feature_count_ratio, settings.doubtful_feature_count_ratio,
+                          settings.failed_feature_count_ratio, false,
+                          unlikely + "the source has " + std::to_string(p.feature_counts[0]) + " extremities and the target " +
+                            std::to_string(p.feature_counts[1]));
   if (p.paired_feature_fraction)
     internal::judge_measure(quality, *p.paired_feature_fraction, settings.doubtful_paired_feature_fraction,
                             settings.failed_paired_feature_fraction, false,

@@ -32,6 +32,8 @@
 #include <cstddef>
 #include <iterator>
 #include <memory>
+#include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -270,6 +272,23 @@ public:
     const bool remesh = std::abs(ratio - 1.0) > m_settings.work_mesh_tolerance &&
                         m_settings.number_of_work_vertices >= 4;
     std::vector<std::pair<vertex_descriptor, vertex_descriptor>> closed_to_work;
+    if (remesh) {
+      // a triangle folded onto itself (coincident vertices) breaks the isotropic remeshing:
+      // such a surface is wrapped, or refused
+      const std::optional<Point> fold = internal::folded_edge_point(closed.mesh);
+      if (fold) {
+        input_tree_task.wait();
+        if (m_settings.wrap_mode == Wrap_mode::never) {
+          std::ostringstream at;
+          at << fold->x() << " " << fold->y() << " " << fold->z();
+          throw Input_error("", Input_problem::unsupported_surface,
+                            "two faces are folded flat onto each other at the edge through (" + at.str() +
+                              "): the surface cannot be remeshed; it needs the genus-zero shrink-wrap");
+        }
+        build_wrap();
+        return;
+      }
+    }
     if (remesh && closed_size > coarsening_threshold()) {
       m_timings.emplace_back("copy", timer.time());
       timer.reset();

@@ -14,6 +14,7 @@ endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(SYMAXIS_FUZZ_SECONDS 60 CACHE STRING "seconds each fuzz test runs its target")
+set(SYMAXIS_FUZZ_SEED 1 CACHE STRING "seed of libFuzzer's mutations (0: a new one each run)")
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE) # the flags are set below
 
 find_program(SYMAXIS_CCACHE ccache)
@@ -67,7 +68,7 @@ foreach(entry IN LISTS SYMAXIS_FUZZ_TARGETS)
     COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:${target}>
       -DSEEDS=${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz/${target}
-      "-DARGS=-max_total_time=${SYMAXIS_FUZZ_SECONDS};-max_len=${max_len};-timeout=${timeout};-rss_limit_mb=2048;-malloc_limit_mb=1024;-print_final_stats=1"
+      "-DARGS=-max_total_time=${SYMAXIS_FUZZ_SECONDS};-seed=${SYMAXIS_FUZZ_SEED};-max_len=${max_len};-timeout=${timeout};-rss_limit_mb=2048;-malloc_limit_mb=1024;-print_final_stats=1"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
   math(EXPR test_timeout "${SYMAXIS_FUZZ_SECONDS} * 2 + 120")
   set_tests_properties(${target} PROPERTIES LABELS fuzz TIMEOUT ${test_timeout})

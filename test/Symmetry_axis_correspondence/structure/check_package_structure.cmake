@@ -63,6 +63,7 @@ set(layer_table
   "6  interpolate_correspondences.h"
   "6  Symmetry_axis_correspondence/Map_quality.h"
   "6  Symmetry_axis_correspondence/internal/map_quality/*"
+  "6  Symmetry_axis_correspondence/Pair_plausibility.h"
   "7  extract_symmetry_axes.h"
   "7  Symmetry_axis_correspondence/Symmetry_axis.h"
   "7  Symmetry_axis_correspondence/internal/reflection_planes.h"

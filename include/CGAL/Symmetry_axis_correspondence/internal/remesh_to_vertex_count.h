@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstddef>
 #include <iterator>
+#include <optional>
 #include <vector>
 #ifdef CGAL_SYMMETRY_AXIS_CORRESPONDENCE_VERBOSE
 #include <iostream>
@@ -259,6 +260,26 @@ void coarsen_by_edge_collapse(TriangleMesh& tm, std::size_t number_of_vertices, 
     if (collapsed == 0)
       length *= 1.25; // every short edge was refused: allow longer ones
   }
+}
+
+// The midpoint of an edge whose two faces are one triangle folded onto itself (the vertices
+// opposite the edge at one point: coincident vertices that fold the surface), or nothing. The
+// isotropic remeshing cannot take such a surface. Folds of real meshes, sharp but not exact,
+// are left to it.
+template <class TriangleMesh>
+std::optional<typename boost::property_traits<
+  typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type>
+folded_edge_point(const TriangleMesh& tm)
+{
+  const auto vpm = get(CGAL::vertex_point, tm);
+  for (auto e : edges(tm)) {
+    const auto h = halfedge(e, tm), o = opposite(h, tm);
+    if (is_border(h, tm) || is_border(o, tm))
+      continue;
+    if (get(vpm, target(next(h, tm), tm)) == get(vpm, target(next(o, tm), tm)))
+      return CGAL::midpoint(get(vpm, source(h, tm)), get(vpm, target(h, tm)));
+  }
+  return std::nullopt;
 }
 
 } // namespace internal
