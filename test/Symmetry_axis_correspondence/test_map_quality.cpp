@@ -516,3 +516,27 @@ TEST(PairPlausibility, ShapeDistanceTellsShapesApart)
   EXPECT_EQ(r.verdict, SAC::Map_verdict::failed);
   EXPECT_NE(r.reasons.at(0).find("0% of their features pair"), std::string::npos) << r.reasons.at(0);
 }
+
+// A map between two inputs carried to their work meshes (`work_mesh_map()`, how `symaxis quality`
+// measures another program's map): the identity of a sphere onto a copy stays the identity on
+// two different work meshes, good; the same with the map scattered, failed.
+TEST(MapQuality, MapBetweenInputsMeasuredOnTheWorkMeshes)
+{
+  const Mesh a = symaxis_test::icosphere(3), b = symaxis_test::icosphere(3);
+  const SAC::Work_mesh<Mesh> wa(a, SAC::parameters::number_of_work_vertices(std::size_t(1500)));
+  const SAC::Work_mesh<Mesh> wb(b, SAC::parameters::number_of_work_vertices(std::size_t(1000)));
+  ASSERT_TRUE(wa.is_remeshed() && wb.is_remeshed());
+  const Map identity = vertex_map(a, b, identity_indices(a));
+  const Map on_work = SAC::work_mesh_map(identity, wa, wb);
+  EXPECT_EQ(&on_work.source_mesh(), &wa.mesh());
+  EXPECT_EQ(&on_work.target_mesh(), &wb.mesh());
+  const SAC::Map_quality q = SAC::evaluate_map_quality(on_work);
+  EXPECT_LT(q.distortion, 0.02);
+  EXPECT_EQ(q.verdict, SAC::Map_verdict::good);
+  std::vector<std::size_t> scattered = identity_indices(a);
+  for (std::size_t i = 0; i < scattered.size(); ++i)
+    scattered[i] = (i * 7919 + 13) % scattered.size();
+  const SAC::Map_quality r = SAC::evaluate_map_quality(SAC::work_mesh_map(vertex_map(a, b, scattered), wa, wb));
+  EXPECT_EQ(r.verdict, SAC::Map_verdict::failed);
+  EXPECT_THROW(SAC::work_mesh_map(identity, wb, wa), std::invalid_argument);
+}

@@ -11,7 +11,7 @@
 
 #include <CGAL/Symmetry_axis_correspondence/Conformal_surface.h>
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
-#include <CGAL/Symmetry_axis_correspondence/internal/dense_map/carry_to_input.h>
+#include <CGAL/Symmetry_axis_correspondence/Map_quality.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
 #include <CGAL/Symmetry_axis_correspondence/run_both.h>
 
@@ -22,32 +22,6 @@
 
 namespace symaxis {
 
-namespace quality_detail {
-
-// A map between the inputs of `wa` and `wb` as a map between the work meshes: each work vertex
-// of A at its location on A's input, where the images of that face's corners are interpolated,
-// then located on B's work mesh (as the pipeline locates its own blend).
-inline SAC::Surface_map<Mesh> work_map_of(const SAC::Surface_map<Mesh>& map, const SAC::Work_mesh<Mesh>& wa,
-                                          const SAC::Work_mesh<Mesh>& wb)
-{
-  const Mesh& input_a = wa.input_mesh();
-  std::vector<SAC::internal::Point3> points(num_vertices(wa.mesh()));
-  for (std::size_t w = 0; w < points.size(); ++w) {
-    const auto& loc = wa.work_vertex_location(w);
-    auto h = input_a.halfedge(loc.first);
-    SAC::internal::Point3 x{{0.0, 0.0, 0.0}};
-    for (int k = 0; k < 3; ++k) { // the corners in the order of the barycentric coordinates
-      const Point p = wb.point_on_input_mesh(map.image(std::size_t(input_a.source(h).idx())));
-      for (int d = 0; d < 3; ++d)
-        x[d] += loc.second[k] * CGAL::to_double(p[d]);
-      h = input_a.next(h);
-    }
-    points[w] = x;
-  }
-  return SAC::internal::locate_on_work_mesh(points, wa.mesh(), wb.mesh());
-}
-
-} // namespace quality_detail
 
 /// The command line of `symaxis quality`.
 inline const Command_spec& quality_spec()
@@ -72,7 +46,6 @@ inline const Command_spec& quality_spec()
 
 inline int run_quality(const std::vector<std::string>& argv)
 {
-  using namespace quality_detail;
   const Arguments args(argv, quality_spec());
   Pictures pictures(args);
   const std::string file_a = args.positional()[0], file_b = args.positional()[1], map_file = args.positional()[2];
@@ -102,10 +75,10 @@ inline int run_quality(const std::vector<std::string>& argv)
   SAC::run_both([&] { surface_a.emplace(work_a->mesh(), np); }, [&] { surface_b.emplace(work_b->mesh(), np); });
   timings.emplace_back("geodesics and flattening", timer.time());
   timer.reset();
-  const SAC::Surface_map<Mesh> work_map = work_map_of(map, *work_a, *work_b);
+  const SAC::Surface_map<Mesh> work_map = SAC::work_mesh_map(map, *work_a, *work_b);
   std::optional<SAC::Surface_map<Mesh>> work_reverse;
   if (reverse)
-    work_reverse.emplace(work_map_of(*reverse, *work_b, *work_a));
+    work_reverse.emplace(SAC::work_mesh_map(*reverse, *work_b, *work_a));
   const Map_quality_report quality = work_map_quality(*work_a, *surface_a, *work_b, *surface_b, work_map,
                                                       work_reverse ? &*work_reverse : nullptr, std::nullopt);
   timings.emplace_back("quality", timer.time());

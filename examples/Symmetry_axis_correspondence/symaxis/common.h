@@ -47,7 +47,7 @@ enum Exit_code {
   exit_internal_error = 4, ///< a failure of the program itself (please report it)
   exit_no_picture = 5,     ///< a picture could not be drawn (f3d or xvfb missing); other outputs are written
   exit_output_error = 6,   ///< an output file or folder could not be written
-  exit_failed_verdict = 7, ///< reserved: a `failed` map verdict under --strict
+  exit_failed_verdict = 7, ///< a `failed` map verdict under --strict (map, quality)
   exit_failed_pairs = 8    ///< reserved: a batch in which some pairs failed
 };
 
@@ -56,8 +56,8 @@ inline const char* exit_code_help()
 {
   return "exit codes: 0 success, 1 bad command line, 2 bad input, 3 no reflective symmetry,\n"
          "            4 internal error (a bug: please report it), 5 a picture could not be drawn,\n"
-         "            6 an output could not be written; 7 (a failed verdict under --strict) and\n"
-         "            8 (a batch with failed pairs) are reserved for the commands that give them\n";
+         "            6 an output could not be written, 7 a failed map verdict under --strict (map,\n"
+         "            quality); 8 (a batch with failed pairs) is reserved for the commands that give it\n";
 }
 
 struct Usage_error : std::runtime_error

@@ -6,7 +6,9 @@
 
 #include <CGAL/Symmetry_axis_correspondence/Geodesic_distance_solver.h>
 #include <CGAL/Symmetry_axis_correspondence/Surface_map.h>
+#include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/geodesic_features.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/dense_map/locate_on_work_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/map_quality/coverage.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/map_quality/geodesic_distortion.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/map_quality/indexed_surface.h>
@@ -21,6 +23,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <memory>
@@ -508,6 +511,46 @@ Map_quality evaluate_map_quality(const Surface_map<TriangleMesh>& map, const Sur
   const Map_quality_evaluator<TriangleMesh> evaluator(map.source_mesh(), map.target_mesh(),
                                                       Map_quality_settings::from_named_parameters(np));
   return evaluator.evaluate(map, reverse);
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+///
+/// \brief the map between the work meshes of `source_work` and `target_work` that follows `map`, a map
+/// between their input meshes (one read from a file, made by another program): so that it is
+/// measured as the pipeline's own maps are, on the work meshes.
+///
+/// Each work vertex of the source, at its location on the source's input
+/// (`Work_mesh::work_vertex_location()`), takes the barycentric interpolation of the images of
+/// that input face's corners, a point near the target's input, located at its closest point on
+/// the target's work mesh.
+/// \tparam TriangleMesh the mesh type of the map and of the work meshes
+/// \param map a map from `source_work.input_mesh()` to `target_work.input_mesh()`
+/// \param source_work the work mesh of the map's source
+/// \param target_work the work mesh of the map's target
+/// \throws std::invalid_argument when `map` is not between the two work meshes' inputs
+/// \returns the map from `source_work.mesh()` to `target_work.mesh()`
+template <class TriangleMesh>
+Surface_map<TriangleMesh> work_mesh_map(const Surface_map<TriangleMesh>& map, const Work_mesh<TriangleMesh>& source_work,
+                                        const Work_mesh<TriangleMesh>& target_work)
+{
+  if (&map.source_mesh() != &source_work.input_mesh() || &map.target_mesh() != &target_work.input_mesh())
+    throw std::invalid_argument("work_mesh_map: the map is not between the inputs of the work meshes");
+  const TriangleMesh& input = source_work.input_mesh();
+  const auto vim = CGAL::get_initialized_vertex_index_map(input);
+  std::vector<std::array<double, 3>> points(num_vertices(source_work.mesh()));
+  for (std::size_t w = 0; w < points.size(); ++w) {
+    const auto& loc = source_work.work_vertex_location(w);
+    auto h = halfedge(loc.first, input);
+    std::array<double, 3> x{{0.0, 0.0, 0.0}};
+    for (int k = 0; k < 3; ++k) { // the corners in the order of the barycentric coordinates
+      const auto p = target_work.point_on_input_mesh(map.image(std::size_t(get(vim, source(h, input)))));
+      for (int d = 0; d < 3; ++d)
+        x[d] += loc.second[k] * CGAL::to_double(p[d]);
+      h = next(h, input);
+    }
+    points[w] = x;
+  }
+  return internal::locate_on_work_mesh(points, source_work.mesh(), target_work.mesh());
 }
 
 } // namespace Symmetry_axis_correspondence

@@ -13,12 +13,9 @@
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/dense_map/blend.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/dense_map/extremity_refit.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/dense_map/locate_on_work_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/dense_map/refine.h>
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/Real_timer.h>
 
 #include <tbb/parallel_for.h>
@@ -46,27 +43,6 @@ std::vector<Triplet_correspondence> input_triplets(const Work_mesh<TriangleMesh>
     out.push_back(x);
   }
   return out;
-}
-
-// The map between the work meshes: each point of `points` (one per vertex of `source`, near
-// `target`) located at its closest point on `target`.
-template <class TriangleMesh>
-Surface_map<TriangleMesh> locate_on_work_mesh(const std::vector<Point3>& points, const TriangleMesh& source,
-                                              const TriangleMesh& target)
-{
-  using VPM = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type;
-  using Point = typename boost::property_traits<VPM>::value_type;
-  using GT = typename CGAL::Kernel_traits<Point>::Kernel;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<GT, CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VPM>>>;
-  Tree tree;
-  CGAL::Polygon_mesh_processing::build_AABB_tree(target, tree);
-  tree.accelerate_distance_queries(); // built now: the parallel queries are then read-only
-  std::vector<typename Surface_map<TriangleMesh>::Face_location> images(points.size());
-  tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t i) {
-    images[i] = CGAL::Polygon_mesh_processing::locate_with_AABB_tree(
-      Point(points[i][0], points[i][1], points[i][2]), tree, target);
-  });
-  return Surface_map<TriangleMesh>(source, target, std::move(images));
 }
 
 // Refines a blend of `blend_on_work_meshes()` (`refine_blended_points()`) and carries it to the
