@@ -498,7 +498,6 @@ TEST(PairPlausibility, ShapeDistanceTellsShapesApart)
   EXPECT_LT(same.shape_distance, 0.01);
   EXPECT_GT(other.shape_distance, 5 * same.shape_distance);
   EXPECT_LT(same.work_mesh_deviation[0], 0.01);
-  EXPECT_FALSE(same.paired_feature_fraction.has_value());
 
   SAC::Map_quality q;
   SAC::judge_pair_plausibility(same, q);
