@@ -390,25 +390,16 @@ inline void write_symaxis_direction(const Mapped_pair& p, const SAC::Surface_ana
                  timings);
 }
 
-inline int run_map_symaxis(const Mapped_pair& p, const Arguments& args, const std::filesystem::path& out_dir,
-                           std::size_t target, const Timings& read_timings, Progress& progress, Pictures& pictures)
+// The symmetry-axis map of `p` from the analyses of its two meshes (`run_map_symaxis()`, `symaxis
+// batch`), written to `out_dir`: the reverse map too under --reverse, the quality of each, the exit
+// code of the pair (0, 3 or 7)
+inline int map_analysed_pair(const Mapped_pair& p, const SAC::Surface_analysis<Mesh>& a,
+                             const SAC::Surface_analysis<Mesh>& b, const Arguments& args,
+                             const std::filesystem::path& out_dir, const Timings& read_timings,
+                             const std::vector<std::pair<std::size_t, std::size_t>>& axis_pairs,
+                             const std::vector<std::pair<std::size_t, std::size_t>>& feature_pairs,
+                             Progress& progress, Pictures& pictures)
 {
-  // given correspondences in place of stages (landmarks, or the benchmark's stage ablation)
-  std::vector<std::pair<std::size_t, std::size_t>> axis_pairs, feature_pairs;
-  if (args.has("axis-pairs")) {
-    axis_pairs = read_vertex_pairs(args.get("axis-pairs", ""), p.report_a, p.mesh_a, p.report_b, p.mesh_b);
-    if (axis_pairs.size() < 3)
-      throw SAC::Input_error(args.get("axis-pairs", ""), SAC::Input_problem::unreadable_file,
-                             "has " + std::to_string(axis_pairs.size()) + " pairs; the axes need at least 3");
-  }
-  if (args.has("feature-pairs"))
-    feature_pairs = read_vertex_pairs(args.get("feature-pairs", ""), p.report_a, p.mesh_a, p.report_b, p.mesh_b);
-  const auto np = SAC::parameters::number_of_work_vertices(target, SAC::parameters::wrap_mode(wrap_mode(args)));
-  progress("analysing " + p.file_a + " and " + p.file_b + ": work meshes, geodesics, flattening, symmetry axes");
-  std::optional<SAC::Surface_analysis<Mesh>> analysis_a, analysis_b;
-  SAC::run_both([&] { analysis_a.emplace(p.mesh_a, np); }, [&] { analysis_b.emplace(p.mesh_b, np); });
-  const SAC::Surface_analysis<Mesh>& a = *analysis_a;
-  const SAC::Surface_analysis<Mesh>& b = *analysis_b;
   Timings timings = read_timings, reverse_timings;
   for (const auto* s : {&a, &b})
     for (const auto& t : s->timings()) {
@@ -480,6 +471,27 @@ inline int run_map_symaxis(const Mapped_pair& p, const Arguments& args, const st
   }
   pictures.draw();
   return verdict_exit_code(args, {&quality, reverse_quality ? &*reverse_quality : nullptr});
+}
+
+inline int run_map_symaxis(const Mapped_pair& p, const Arguments& args, const std::filesystem::path& out_dir,
+                           std::size_t target, const Timings& read_timings, Progress& progress, Pictures& pictures)
+{
+  // given correspondences in place of stages (landmarks, or the benchmark's stage ablation)
+  std::vector<std::pair<std::size_t, std::size_t>> axis_pairs, feature_pairs;
+  if (args.has("axis-pairs")) {
+    axis_pairs = read_vertex_pairs(args.get("axis-pairs", ""), p.report_a, p.mesh_a, p.report_b, p.mesh_b);
+    if (axis_pairs.size() < 3)
+      throw SAC::Input_error(args.get("axis-pairs", ""), SAC::Input_problem::unreadable_file,
+                             "has " + std::to_string(axis_pairs.size()) + " pairs; the axes need at least 3");
+  }
+  if (args.has("feature-pairs"))
+    feature_pairs = read_vertex_pairs(args.get("feature-pairs", ""), p.report_a, p.mesh_a, p.report_b, p.mesh_b);
+  const auto np = SAC::parameters::number_of_work_vertices(target, SAC::parameters::wrap_mode(wrap_mode(args)));
+  progress("analysing " + p.file_a + " and " + p.file_b + ": work meshes, geodesics, flattening, symmetry axes");
+  std::optional<SAC::Surface_analysis<Mesh>> analysis_a, analysis_b;
+  SAC::run_both([&] { analysis_a.emplace(p.mesh_a, np); }, [&] { analysis_b.emplace(p.mesh_b, np); });
+  return map_analysed_pair(p, *analysis_a, *analysis_b, args, out_dir, read_timings, axis_pairs, feature_pairs,
+                           progress, pictures);
 }
 
 } // namespace map_detail

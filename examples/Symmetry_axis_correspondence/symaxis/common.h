@@ -48,7 +48,7 @@ enum Exit_code {
   exit_no_picture = 5,     ///< a picture could not be drawn (f3d or xvfb missing); other outputs are written
   exit_output_error = 6,   ///< an output file or folder could not be written
   exit_failed_verdict = 7, ///< a `failed` map verdict under --strict (map, quality)
-  exit_failed_pairs = 8    ///< reserved: a batch in which some pairs failed
+  exit_failed_pairs = 8    ///< a batch in which some pairs failed (the others are written)
 };
 
 /// The text of the exit codes, as `symaxis --help` prints it.
@@ -57,7 +57,7 @@ inline const char* exit_code_help()
   return "exit codes: 0 success, 1 bad command line, 2 bad input, 3 no reflective symmetry,\n"
          "            4 internal error (a bug: please report it), 5 a picture could not be drawn,\n"
          "            6 an output could not be written, 7 a failed map verdict under --strict (map,\n"
-         "            quality); 8 (a batch with failed pairs) is reserved for the commands that give it\n";
+         "            quality), 8 a batch in which some pairs failed (batch)\n";
 }
 
 struct Usage_error : std::runtime_error
@@ -268,6 +268,8 @@ public:
     }
   }
   const std::vector<std::string>& positional() const { return m_positional; }
+  /// Lifts the limit of --threads, for a command that reads it otherwise (`symaxis batch`: per job).
+  void release_thread_limit() { m_thread_limit.reset(); }
   bool has(const std::string& name) const { return m_values.count(name) != 0; }
   /// The value of --NAME, `fallback` when it is not given.
   std::string get(const std::string& name, const std::string& fallback) const
