@@ -21,6 +21,7 @@
 
 #include <CGAL/Symmetry_axis_correspondence/Ground_truth.h>
 #include <CGAL/Symmetry_axis_correspondence/Surface_analysis.h>
+#include <CGAL/Symmetry_axis_correspondence/Surface_analysis_io.h>
 #include <CGAL/Symmetry_axis_correspondence/evaluate_correspondence.h>
 #include <CGAL/Symmetry_axis_correspondence/read_input.h>
 #include <CGAL/align_symmetry_axes.h>
@@ -41,6 +42,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -811,6 +813,54 @@ Analysis_ptr analyze_mesh(const Mesh_ptr& mesh, const Params& p)
   return out;
 }
 
+// the source hash of an analysis made from arrays: the bytes of its vertices and faces as given
+std::uint64_t arrays_hash(const Mesh_data& m)
+{
+  std::vector<char> bytes(m.report.input_points.size() * sizeof(m.report.input_points[0]) +
+                          m.faces.size() * sizeof(Index));
+  if (!m.report.input_points.empty())
+    std::memcpy(bytes.data(), m.report.input_points.data(), m.report.input_points.size() * sizeof(m.report.input_points[0]));
+  if (!m.faces.empty())
+    std::memcpy(bytes.data() + m.report.input_points.size() * sizeof(m.report.input_points[0]), m.faces.data(),
+                m.faces.size() * sizeof(Index));
+  return SAC::analysis_source_hash(bytes.data(), bytes.size());
+}
+
+// Analysis.save(path): written under a temporary name, renamed when whole
+void save_analysis(const Analysis_data& a, const std::string& path)
+{
+  const std::string partial = path + ".partial";
+  {
+    std::ofstream out(partial, std::ios::binary);
+    if (!out)
+      throw std::runtime_error("cannot write " + path);
+    SAC::write_surface_analysis(out, *a.analysis, arrays_hash(*a.mesh));
+    out.close();
+    if (!out)
+      throw std::runtime_error("cannot write " + path + " (disk full or file system error)");
+  }
+  std::filesystem::rename(partial, path);
+}
+
+Analysis_ptr load_analysis(const std::string& path, const Mesh_ptr& mesh, const Params& p)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw py::value_error(path + ": cannot be opened");
+  auto out = std::make_shared<Analysis_data>();
+  out->mesh = mesh;
+  out->params = p;
+  try {
+    with_named_parameters(p, [&](const auto& np) {
+      out->analysis = SAC::read_surface_analysis(in, mesh->mesh, np, arrays_hash(*mesh));
+      return 0;
+    });
+  } catch (const SAC::Analysis_file_error& e) {
+    throw py::value_error(path + ": " + e.what() + " (" + SAC::to_string(e.problem()) + ")");
+  }
+  return out;
+}
+
 // both analyses of a pair: the given ones, or both computed at once (as the CLI does)
 std::pair<Analysis_ptr, Analysis_ptr> analyses_of(py::handle A, py::handle B, const Params& p)
 {
@@ -1327,8 +1377,10 @@ class NoSymmetryError(RuntimeError):
     m, "Analysis",
     "The per-surface part of the method (C++ Surface_analysis): work mesh, geodesics, features, flattening,\n"
     "symmetry axes and their descriptors, computed once by analyze() and reused for every pair the surface\n"
-    "is in. Saving and loading an analysis does not exist yet in C++ (Surface_analysis has no\n"
-    "serialisation), so an Analysis lives as long as the Python object and cannot be pickled.")
+    "is in. save(path) writes it to a file that load_analysis() reads back, for this surface and these\n"
+    "parameters only (the file records a hash of the arrays and every per-surface parameter).")
+    .def("save", &save_analysis, py::arg("path"),
+         "save(path): writes the analysis (the package's binary format of saved analyses, as symaxis analyze)")
     .def_property_readonly("mesh", [](const Analysis_data& a) { return mesh_arrays(a.mesh); },
                            "the (V, F) arrays of the surface")
     .def_property_readonly("name", [](const Analysis_data& a) { return a.mesh->name; })
@@ -1531,7 +1583,22 @@ class NoSymmetryError(RuntimeError):
     with_parameters("analyze(V, F, **params) -> Analysis   (or analyze((V, F), **params))\n\n"
                     "The per-surface part of the method (C++ Surface_analysis), reusable across pairs: give the\n"
                     "Analysis to find_surface_correspondence(), align_symmetry_axes() or blended_intrinsic_map().\n"
-                    "Saving and loading an analysis does not exist yet in C++.\n",
+                    "Analysis.save(path) and load_analysis(path, V, F) keep it in a file.\n",
+                    g_analysis)
+      .c_str());
+
+  m.def(
+    "load_analysis",
+    [](const std::string& path, py::object V, py::object F, py::kwargs kw) {
+      const Params p = parse_parameters(kw, g_analysis, "load_analysis");
+      return load_analysis(path, mesh_argument(V, F, "V"), p);
+    },
+    py::arg("path"), py::arg("V"), py::arg("F") = py::none(),
+    with_parameters("load_analysis(path, V, F, **params) -> Analysis   (or load_analysis(path, (V, F), **params))\n\n"
+                    "The Analysis that Analysis.save(path) wrote, for the same arrays and parameters: the maps\n"
+                    "found from it are those of the analysis saved, bit for bit. Raises ValueError when the file\n"
+                    "is not an analysis, of another version, truncated, corrupted, made with other parameters\n"
+                    "or from other arrays.\n",
                     g_analysis)
       .c_str());
 

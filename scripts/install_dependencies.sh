@@ -10,7 +10,9 @@ packages=(cmake g++ make libcgal-dev libcgal-demo libeigen3-dev libtbb-dev libbo
           python3-jsonschema     # the test that validates the CLI's JSON files against their schemas
           pybind11-dev python3-pybind11 python3-pytest  # the Python module symaxis and its tests
           python3-matplotlib     # the Python example map_and_plot.py
-          clang-14 libfuzzer-14-dev)  # the fuzz targets (scripts/run_fuzz.sh)
+          clang-14 libfuzzer-14-dev  # the fuzz targets (scripts/run_fuzz.sh)
+          parallel   # GNU parallel: the test that runs the jobs of symaxis batch --emit-jobs
+          slurmctld slurmd slurm-client munge)  # a one-node Slurm: the test of scripts/slurm
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -6,6 +6,7 @@
 //   symaxis eval-symmetry MESH SYM_INFO PID_OR_VTS [--map FILE]   a self-map against mirror pairs
 //   symaxis align A B [--out DIR]        optimal alignment of the symmetry axes of A and B
 //   symaxis map A B [--method symaxis|bim]  dense map from A to B
+//   symaxis analyze MESH [--cache DIR]  the analysis of a mesh saved for later pairs
 //   symaxis batch LIST [--pairs all|template:NAME|file:PAIRS] [--jobs N]  many pairs, each mesh analysed once
 //   symaxis wrap IN OUT                  genus-zero wrap of a soup or any surface
 //   symaxis render IN OUT.png            a mesh file (coloured PLY included) drawn to PNG
@@ -14,6 +15,7 @@
 // on the program describes each command, its outputs and the exit codes.
 
 #include "symaxis/command_align.h"
+#include "symaxis/command_analyze.h"
 #include "symaxis/command_axes.h"
 #include "symaxis/command_batch.h"
 #include "symaxis/command_eval.h"
@@ -54,6 +56,7 @@ const Command commands[] = {
   {&symaxis::eval_spec, &symaxis::run_eval},
   {&symaxis::map_spec, &symaxis::run_map},
   {&symaxis::batch_spec, &symaxis::run_batch},
+  {&symaxis::analyze_spec, &symaxis::run_analyze},
   {&symaxis::quality_spec, &symaxis::run_quality},
   {&symaxis::transfer_spec, &symaxis::run_transfer},
   {&symaxis::wrap_spec, &symaxis::run_wrap},

@@ -83,6 +83,19 @@ if(TARGET symaxis)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_interrupted_outputs.py $<TARGET_FILE:symaxis>
             /usr/share/doc/libcgal-dev/data.tar.gz ${CMAKE_CURRENT_BINARY_DIR}/cli_interrupted)
   set_tests_properties(symaxis_interrupted_outputs PROPERTIES TIMEOUT 600 LABELS cli SKIP_REGULAR_EXPRESSION "skipped: ")
+  # symaxis batch: batch.csv read field by field, the maps against symaxis map's and across job
+  # counts, failed pairs, a second run, a run killed with SIGKILL and started again
+  add_test(NAME symaxis_batch
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_batch.py $<TARGET_FILE:symaxis>
+            /usr/share/doc/libcgal-dev/data.tar.gz ${CMAKE_CURRENT_BINARY_DIR}/cli_batch)
+  set_tests_properties(symaxis_batch PROPERTIES TIMEOUT 600 LABELS cli SKIP_REGULAR_EXPRESSION "skipped: ")
+  # the Slurm recipe (scripts/slurm) on a one-node Slurm that the test starts and stops (as root)
+  add_test(NAME symaxis_slurm
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_slurm.py $<TARGET_FILE:symaxis>
+            /usr/share/doc/libcgal-dev/data.tar.gz ${CMAKE_SOURCE_DIR}/scripts/slurm/submit_batch.sh
+            ${CMAKE_CURRENT_BINARY_DIR}/cli_slurm)
+  set_tests_properties(symaxis_slurm PROPERTIES TIMEOUT 600 LABELS "cli;slurm" SKIP_REGULAR_EXPRESSION "skipped: "
+    RUN_SERIAL TRUE)
 endif()
 
 # The map.txt and summary.json files that symaxis_cli writes, read as a user would (python3 and

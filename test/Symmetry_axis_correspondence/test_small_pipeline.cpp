@@ -6,11 +6,18 @@
 
 #include <CGAL/Symmetry_axis_correspondence/Map_quality.h>
 #include <CGAL/Symmetry_axis_correspondence/Pair_plausibility.h>
+#include <CGAL/Symmetry_axis_correspondence/Surface_analysis_io.h>
 #include <CGAL/find_surface_correspondence.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include <cmath>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <utility>
 
 namespace {
 
@@ -71,4 +78,95 @@ TEST(SmallPipeline, WorkMeshToDenseMap)
   std::cout << "  " << a.number_of_vertices() << " vertices, method " << SAC::to_string(r.method)
             << ", confidence " << r.confidence << ", mean error " << mean << " sqrt(area)\n";
   EXPECT_LT(mean, 0.05);
+}
+
+namespace {
+
+// a and b of the pipeline test: the bent four-legged shape and a copy bent further
+std::pair<Mesh, Mesh> bent_pair()
+{
+  Mesh a = four_legged_shape(3).mesh;
+  for (auto v : a.vertices()) {
+    const Point& p = a.point(v);
+    a.point(v) = Point(p.x() + 0.12 * p.x() * p.x(), p.y(), p.z());
+  }
+  Mesh b = a;
+  for (auto v : b.vertices())
+    b.point(v) = bent(b.point(v));
+  return {a, b};
+}
+
+std::string saved(const SAC::Surface_analysis<Mesh>& s, std::uint64_t source = 0)
+{
+  std::ostringstream out(std::ios::binary);
+  SAC::write_surface_analysis(out, s, source);
+  return out.str();
+}
+
+template <class NP>
+std::unique_ptr<SAC::Surface_analysis<Mesh>> loaded(const std::string& bytes, const Mesh& input, const NP& np,
+                                                    std::optional<std::uint64_t> source = std::nullopt)
+{
+  std::istringstream in(bytes, std::ios::binary);
+  return SAC::read_surface_analysis(in, input, np, source);
+}
+
+} // namespace
+
+// An analysis saved and loaded gives the map of the analysis it was saved from, bit for bit, and
+// saves to the same bytes again.
+TEST(SmallPipeline, SavedAnalysisGivesTheSameMap)
+{
+  const auto [a, b] = bent_pair();
+  const auto np = SAC::parameters::number_of_work_vertices(std::size_t(400));
+  const SAC::Surface_analysis<Mesh> sa(a, np), sb(b, np);
+  const std::string bytes_a = saved(sa, 7), bytes_b = saved(sb);
+  const auto la = loaded(bytes_a, a, np, std::uint64_t(7)), lb = loaded(bytes_b, b, np);
+  EXPECT_EQ(saved(*la, 7), bytes_a);
+  EXPECT_EQ(la->axes().size(), sa.axes().size());
+  EXPECT_EQ(la->conformal_surface().feature_points(), sa.conformal_surface().feature_points());
+  const SAC::Surface_correspondence<Mesh> r = SAC::find_surface_correspondence(sa, sb, np);
+  const SAC::Surface_correspondence<Mesh> s = SAC::find_surface_correspondence(*la, *lb, np);
+  ASSERT_EQ(r.map.size(), s.map.size());
+  EXPECT_EQ(r.method, s.method);
+  EXPECT_EQ(r.confidence, s.confidence);
+  std::size_t different = 0;
+  for (std::size_t i = 0; i < r.map.size(); ++i)
+    different += r.map.image(i).first != s.map.image(i).first || r.map.image(i).second != s.map.image(i).second;
+  EXPECT_EQ(different, 0u) << "images differ between the analysis and its saved copy";
+}
+
+// A saved analysis that is not one, of another version, cut short, with a changed byte, made
+// with other settings or from another input is refused with the problem named.
+TEST(SmallPipeline, DamagedSavedAnalysisIsRefused)
+{
+  const auto [a, b] = bent_pair();
+  const auto np = SAC::parameters::number_of_work_vertices(std::size_t(400));
+  const SAC::Surface_analysis<Mesh> sa(a, np);
+  const std::string bytes = saved(sa, 7);
+  auto problem = [&](const std::string& file, const Mesh& input, auto np_asked,
+                     std::optional<std::uint64_t> source = std::nullopt) {
+    try {
+      loaded(file, input, np_asked, source);
+    } catch (const SAC::Analysis_file_error& e) {
+      return std::string(SAC::to_string(e.problem()));
+    }
+    return std::string("loaded");
+  };
+  EXPECT_EQ(problem(bytes, a, np), "loaded");
+  EXPECT_EQ(problem("OFF\n3 1 0\n", a, np), "not_an_analysis");
+  std::string version = bytes;
+  version[16] = char(9);
+  EXPECT_EQ(problem(version, a, np), "other_version");
+  EXPECT_EQ(problem(bytes.substr(0, bytes.size() - 10), a, np), "truncated");
+  EXPECT_EQ(problem(bytes.substr(0, 20), a, np), "not_an_analysis");
+  for (std::size_t at : {std::size_t(60), bytes.size() / 2, bytes.size() - 1}) {
+    std::string flipped = bytes;
+    flipped[at] = char(flipped[at] ^ 0x10);
+    EXPECT_EQ(problem(flipped, a, np), "corrupted") << "byte " << at;
+  }
+  EXPECT_EQ(problem(bytes + "x", a, np), "corrupted");
+  EXPECT_EQ(problem(bytes, a, SAC::parameters::number_of_work_vertices(std::size_t(300))), "other_parameters");
+  EXPECT_EQ(problem(bytes, b, np), "other_input");
+  EXPECT_EQ(problem(bytes, a, np, std::uint64_t(8)), "other_input");
 }

@@ -4,6 +4,7 @@
 #ifndef SYMAXIS_COMMAND_BATCH_H
 #define SYMAXIS_COMMAND_BATCH_H
 
+#include "analysis_cache.h"
 #include "command_map.h"
 #include "common.h"
 #include "output.h"
@@ -47,7 +48,7 @@ struct Batch_mesh
   std::string name; // the file's name without extension: names the pair folders
   Mesh mesh;
   std::optional<SAC::Input_report> report;
-  std::optional<SAC::Surface_analysis<Mesh>> analysis; // refers to `mesh`: a Batch_mesh never moves
+  std::unique_ptr<SAC::Surface_analysis<Mesh>> analysis; // refers to `mesh`: a Batch_mesh never moves
   double read_seconds = 0;
   int exit_code = exit_ok; // of reading or analysing it
   std::string error;
@@ -319,6 +320,82 @@ inline int exit_code_of(const std::function<int()>& f, std::string& error)
   }
 }
 
+// A word for a POSIX shell, in single quotes when it needs them
+inline std::string shell_word(const std::string& w)
+{
+  if (!w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=/.,:@%") ==
+                      std::string::npos)
+    return w;
+  std::string out = "'";
+  for (char c : w)
+    out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+inline std::string absolute_path(const std::string& p)
+{
+  return std::filesystem::absolute(p).lexically_normal().string();
+}
+
+// `symaxis batch --emit-jobs DIR`: the analyses, the pairs and the table as command lines, one a
+// line, with absolute paths so that they run from any folder of a shared file system
+inline int emit_jobs(const Arguments& args, const std::vector<std::string>& argv, const std::string& list,
+                     const std::vector<std::unique_ptr<Batch_mesh>>& meshes, const std::vector<Batch_pair>& pairs,
+                     const std::vector<std::size_t>& to_analyse, const std::vector<std::size_t>& to_map,
+                     const std::filesystem::path& out_dir)
+{
+  if (!args.has("cache"))
+    throw Usage_error("--emit-jobs needs --cache DIR: the jobs share their analyses through it");
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::canonical("/proc/self/exe", ec);
+  const std::string program = shell_word(ec ? std::string("symaxis") : self.string());
+  const std::string cache = shell_word(absolute_path(args.get("cache", "")));
+  std::string analysis_options, map_options;
+  for (const char* o : {"vertices", "wrap"})
+    if (args.has(o))
+      analysis_options += std::string(" --") + o + " " + shell_word(args.get(o, ""));
+  map_options = analysis_options;
+  for (const char* o : {"refinement", "refinement-stiffness", "refinement-scale-radius", "extremity-refit"})
+    if (args.has(o))
+      map_options += std::string(" --") + o + " " + shell_word(args.get(o, ""));
+  for (const char* o : {"no-fallback", "strict", "binary"})
+    if (args.has(o))
+      map_options += std::string(" --") + o;
+  const std::string threads = " --threads " + args.get("threads", "1") + " --quiet";
+  const std::filesystem::path dir = args.get("emit-jobs", "");
+  create_output_directory(dir);
+  write_output_file(dir / "analyses.txt", [&](std::ostream& out) {
+    for (std::size_t m : to_analyse)
+      out << program << " analyze " << shell_word(absolute_path(meshes[m]->file)) << " --cache " << cache
+          << analysis_options << threads << "\n";
+  });
+  write_output_file(dir / "pairs.txt", [&](std::ostream& out) {
+    for (std::size_t k : to_map) {
+      const Batch_pair& p = pairs[k];
+      out << program << " map " << shell_word(absolute_path(meshes[p.source]->file)) << " "
+          << shell_word(absolute_path(meshes[p.target]->file)) << " --cache " << cache << " -o "
+          << shell_word(absolute_path((out_dir / p.folder).string())) << map_options << threads << "\n";
+    }
+  });
+  // the table: this batch again, which finds every pair complete (or maps those that failed)
+  write_output_file(dir / "table.txt", [&](std::ostream& out) {
+    out << "cd " << shell_word(std::filesystem::current_path().string()) << " && " << program << " batch";
+    for (std::size_t i = 0; i < argv.size(); ++i) {
+      if (argv[i] == "--emit-jobs") {
+        ++i;
+        continue;
+      }
+      if (argv[i].compare(0, 12, "--emit-jobs=") == 0)
+        continue;
+      out << " " << shell_word(argv[i]);
+    }
+    out << "\n";
+  });
+  console() << "wrote " << to_analyse.size() << " analyses and " << to_map.size() << " pairs of " << list
+            << " as command lines in " << dir.string() << ": run analyses.txt, then pairs.txt, then table.txt\n";
+  return exit_ok;
+}
+
 } // namespace batch_detail
 
 /// The command line of `symaxis batch`.
@@ -334,6 +411,9 @@ inline const Command_spec& batch_spec()
         "the pairs: every ordered pair; every mesh to the mesh NAME (its name or path); or the\n"
         "source and target columns of the table PAIRS (named by a header line, else the first two)"},
        {"jobs", "N", "every core", "pairs mapped at once (each on --threads threads)"},
+       cache_option(),
+       {"emit-jobs", "DIR", "", "map nothing: write the work as command lines for another runner (GNU parallel,\n"
+                                "a Slurm array) in DIR/analyses.txt, DIR/pairs.txt, DIR/table.txt (needs --cache)"},
        vertices_option(), wrap_option(), binary_option(), strict_option(),
        {"no-fallback", "", "", "keep the symmetry-axis maps, never the Blended Intrinsic Maps ones"},
        {"refinement", "N", default_text(d.number_of_refinement_iterations),
@@ -408,6 +488,8 @@ inline int run_batch(const std::vector<std::string>& argv)
   for (std::size_t m = 0; m < meshes.size(); ++m)
     if (needed[m])
       to_analyse.push_back(m);
+  if (args.has("emit-jobs"))
+    return emit_jobs(args, argv, list, meshes, pairs, to_analyse, to_map, out_dir);
   console() << meshes.size() << " meshes, " << pairs.size() << " pairs (" << pairs.size() - to_map.size()
             << " complete from an earlier run), " << jobs << " job(s) of " << threads << " thread(s)\n";
 
@@ -424,7 +506,10 @@ inline int run_batch(const std::vector<std::string>& argv)
           t.start();
           m.report.emplace(SAC::read_input(m.file, m.mesh));
           m.read_seconds = t.time();
-          naming_file(m.file, [&] { m.analysis.emplace(m.mesh, np); });
+          if (args.has("cache"))
+            m.analysis = cached_analysis(m.file, m.mesh, args.get("cache", ""), np);
+          else
+            m.analysis = naming_file(m.file, [&] { return std::make_unique<SAC::Surface_analysis<Mesh>>(m.mesh, np); });
           return m.analysis->axes().empty() ? int(exit_no_symmetry) : int(exit_ok);
         },
         m.error);

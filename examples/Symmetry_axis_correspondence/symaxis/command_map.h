@@ -2,6 +2,7 @@
 #ifndef SYMAXIS_COMMAND_MAP_H
 #define SYMAXIS_COMMAND_MAP_H
 
+#include "analysis_cache.h"
 #include "common.h"
 #include "map_quality_output.h"
 #include "map_summary.h"
@@ -487,9 +488,17 @@ inline int run_map_symaxis(const Mapped_pair& p, const Arguments& args, const st
   if (args.has("feature-pairs"))
     feature_pairs = read_vertex_pairs(args.get("feature-pairs", ""), p.report_a, p.mesh_a, p.report_b, p.mesh_b);
   const auto np = SAC::parameters::number_of_work_vertices(target, SAC::parameters::wrap_mode(wrap_mode(args)));
-  progress("analysing " + p.file_a + " and " + p.file_b + ": work meshes, geodesics, flattening, symmetry axes");
-  std::optional<SAC::Surface_analysis<Mesh>> analysis_a, analysis_b;
-  SAC::run_both([&] { analysis_a.emplace(p.mesh_a, np); }, [&] { analysis_b.emplace(p.mesh_b, np); });
+  std::unique_ptr<SAC::Surface_analysis<Mesh>> analysis_a, analysis_b;
+  if (args.has("cache")) { // saved analyses, loaded, or computed and saved
+    const std::filesystem::path cache = args.get("cache", "");
+    progress("analysing " + p.file_a + " and " + p.file_b + " (or loading their analyses from " + cache.string() + ")");
+    SAC::run_both([&] { analysis_a = cached_analysis(p.file_a, p.mesh_a, cache, np); },
+                  [&] { analysis_b = cached_analysis(p.file_b, p.mesh_b, cache, np); });
+  } else {
+    progress("analysing " + p.file_a + " and " + p.file_b + ": work meshes, geodesics, flattening, symmetry axes");
+    SAC::run_both([&] { analysis_a = std::make_unique<SAC::Surface_analysis<Mesh>>(p.mesh_a, np); },
+                  [&] { analysis_b = std::make_unique<SAC::Surface_analysis<Mesh>>(p.mesh_b, np); });
+  }
   return map_analysed_pair(p, *analysis_a, *analysis_b, args, out_dir, read_timings, axis_pairs, feature_pairs,
                            progress, pictures);
 }
@@ -512,6 +521,7 @@ inline const Command_spec& map_spec()
        {"candidates", "N", default_text(SAC::Blended_intrinsic_map_settings().maximum_number_of_candidate_maps),
         "candidate triplet maps evaluated (--method bim)"},
        {"no-fallback", "", "", "keep the symmetry-axis map, never the Blended Intrinsic Maps one (--method symaxis)"},
+       cache_option(),
        {"axis-pairs", "FILE", "", "align the axes through these landmarks: one pair 'i j' of 0-based file vertex\n"
                                   "ids of A and B per line (at least 3; --method symaxis)"},
        {"feature-pairs", "FILE", "", "use these feature pairs, same format, instead of matching features\n"
@@ -543,7 +553,7 @@ inline int run_map(const std::vector<std::string>& argv)
 {
   using namespace map_detail;
   const Arguments args(argv, map_spec());
-  for (const char* option : {"no-fallback", "axis-pairs", "feature-pairs"})
+  for (const char* option : {"no-fallback", "axis-pairs", "feature-pairs", "cache"})
     if (args.has(option) && args.get("method", "symaxis") != "symaxis")
       throw Usage_error(std::string("--") + option + " is an option of --method symaxis");
   Pictures pictures(args); // checks --size, --view and --up before the long steps

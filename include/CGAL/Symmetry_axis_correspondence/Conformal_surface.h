@@ -18,6 +18,11 @@
 namespace CGAL {
 namespace Symmetry_axis_correspondence {
 
+namespace internal {
+template <class TriangleMesh>
+struct Analysis_io;
+} // namespace internal
+
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 ///
 /// \brief Everything the conformal stages need to know about one closed genus-zero work mesh,
@@ -96,6 +101,17 @@ public:
   const std::vector<std::pair<std::string, double>>& timings() const { return m_timings; }
 
 private:
+  template <class>
+  friend struct internal::Analysis_io;
+  // the analysis of `mesh` from its saved features and feature distances: the solver and the
+  // flattening, cheaper to build than to store, are built again
+  Conformal_surface(const TriangleMesh& mesh, Geodesic_features&& features,
+                    std::vector<std::vector<double>>&& feature_distances,
+                    std::vector<std::pair<std::string, double>> timings)
+    : m_mesh(mesh), m_timings(std::move(timings)), m_solver(mesh), m_features(std::move(features)),
+      m_flattening(timed_flattening()), m_feature_distances(std::move(feature_distances))
+  {}
+
   template <class F>
   auto timed(const char* name, F&& f) -> decltype(f())
   {

@@ -70,6 +70,53 @@ private:
   Input_problem m_problem;
 };
 
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief What is wrong with a saved analysis that `read_surface_analysis()` refuses.
+enum class Analysis_file_problem {
+  not_an_analysis,  ///< the file does not start as a saved analysis
+  other_version,    ///< written in another format version
+  truncated,        ///< shorter than its header says
+  corrupted,        ///< its bytes do not match their hash, or do not parse
+  other_parameters, ///< made with other settings than those asked for
+  other_input       ///< made from another input (mesh or file)
+};
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief The words of an `Analysis_file_problem`.
+/// \param p the problem
+/// \returns its name
+inline const char* to_string(Analysis_file_problem p)
+{
+  switch (p) {
+  case Analysis_file_problem::not_an_analysis: return "not_an_analysis";
+  case Analysis_file_problem::other_version: return "other_version";
+  case Analysis_file_problem::truncated: return "truncated";
+  case Analysis_file_problem::corrupted: return "corrupted";
+  case Analysis_file_problem::other_parameters: return "other_parameters";
+  case Analysis_file_problem::other_input: return "other_input";
+  }
+  return "unknown";
+}
+
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// \brief A saved analysis that cannot be used: `problem()` says why, `what()` in words.
+class Analysis_file_error : public std::runtime_error
+{
+public:
+  /// \brief the error of problem `p`, described by `what`.
+  /// \param p the problem
+  /// \param what the description
+  Analysis_file_error(Analysis_file_problem p, const std::string& what)
+    : std::runtime_error(what), m_problem(p)
+  {}
+  /// the problem
+  /// \returns the problem
+  Analysis_file_problem problem() const { return m_problem; }
+
+private:
+  Analysis_file_problem m_problem;
+};
+
 } // namespace Symmetry_axis_correspondence
 } // namespace CGAL
 

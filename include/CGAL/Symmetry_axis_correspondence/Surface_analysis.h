@@ -8,6 +8,7 @@
 #include <CGAL/Symmetry_axis_correspondence/Conformal_surface.h>
 #include <CGAL/Symmetry_axis_correspondence/Symmetry_axis.h>
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/analysis_parameters.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/vertex_neighbours.h>
 #include <CGAL/extract_symmetry_axes.h>
 
@@ -60,6 +61,7 @@ public:
     const Symmetry_axes_settings axes_settings = Symmetry_axes_settings::from_named_parameters(np);
     auto outputs = internal::Symmetry_axes_outputs<CGAL_NP_CLASS>::from_named_parameters(np);
     const Axis_descriptor_settings descriptor_settings = Axis_descriptor_settings::from_named_parameters(np);
+    m_parameters = internal::analysis_parameters_text(work_settings, features, axes_settings, descriptor_settings);
     CGAL::Real_timer timer;
     timer.start();
     m_work = std::make_unique<Work_mesh<TriangleMesh>>(input, work_settings);
@@ -105,6 +107,11 @@ public:
   const std::vector<std::pair<std::string, double>>& timings() const { return m_timings; }
 
 private:
+  template <class>
+  friend struct internal::Analysis_io;
+  Surface_analysis() = default; // filled by `internal::Analysis_io` from a saved analysis
+
+  std::string m_parameters; // `internal::analysis_parameters_text()` of the settings it was made with
   std::unique_ptr<Work_mesh<TriangleMesh>> m_work;
   std::unique_ptr<Conformal_surface<TriangleMesh>> m_surface;
   std::vector<Symmetry_axis<Point>> m_axes;

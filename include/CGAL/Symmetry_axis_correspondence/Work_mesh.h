@@ -20,6 +20,7 @@
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Real_timer.h>
+#include <CGAL/Symmetry_axis_correspondence/internal/canonical_mesh.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
@@ -125,6 +126,12 @@ struct Work_mesh_settings : Wrap_settings
     return s;
   }
 };
+
+namespace internal {
+template <class TriangleMesh>
+struct Analysis_io;
+struct Loading_tag {};
+} // namespace internal
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief The mesh every stage of the pipeline works on, with the correspondence between its
@@ -662,9 +669,10 @@ private:
   // the copies for an untouched work mesh, by closest point otherwise (and for the vertices of
   // no face, and the work vertices that fill holes).
   void locate_both_ways(const Closed_surface& closed,
-                        const std::vector<std::pair<vertex_descriptor, vertex_descriptor>>& closed_to_work)
+                        std::vector<std::pair<vertex_descriptor, vertex_descriptor>>& closed_to_work)
   {
     namespace PMP = CGAL::Polygon_mesh_processing;
+    make_canonical(&closed_to_work);
     auto vim_in = CGAL::get_initialized_vertex_index_map(m_input);
     auto vim_w = CGAL::get_initialized_vertex_index_map(m_work);
     Tree tree_w;
@@ -688,6 +696,25 @@ private:
       }
     }
     locate_work_by_closest_point(located);
+  }
+
+  // The work mesh rebuilt from its canonical soup (internal/canonical_mesh.h), the mesh a saved
+  // analysis is loaded onto; `closed_to_work` (if any) follows its vertices.
+  void make_canonical(std::vector<std::pair<vertex_descriptor, vertex_descriptor>>* closed_to_work)
+  {
+    const auto vim = CGAL::get_initialized_vertex_index_map(m_work);
+    std::vector<std::size_t> index_of_pair;
+    if (closed_to_work)
+      for (const auto& p : *closed_to_work)
+        index_of_pair.push_back(get(vim, p.second));
+    TriangleMesh canonical;
+    internal::mesh_from_soup(internal::canonical_soup(m_work), canonical);
+    m_work = std::move(canonical);
+    if (closed_to_work) {
+      const std::vector<vertex_descriptor> by_index(vertices(m_work).begin(), vertices(m_work).end());
+      for (std::size_t k = 0; k < closed_to_work->size(); ++k)
+        (*closed_to_work)[k].second = by_index[index_of_pair[k]];
+    }
   }
 
   // builds the input tree and `tree_w` (on the work mesh), and sizes the locations
@@ -754,6 +781,7 @@ private:
     m_timings.emplace_back("wrap", timer.time());
     timer.reset();
     m_edge_length = mean_edge_length(m_work);
+    make_canonical(nullptr);
     Tree tree_w;
     start_locations(tree_w);
     locate_input_by_closest_point(tree_w);
@@ -778,6 +806,13 @@ private:
     tree->accelerate_distance_queries(); // built now: parallel queries are then read-only
     m_input_tree = std::move(tree);
   }
+
+  template <class>
+  friend struct internal::Analysis_io;
+  // an empty work mesh of `input`, for `internal::Analysis_io` to fill from a saved analysis
+  Work_mesh(const TriangleMesh& input, const Work_mesh_settings& settings, internal::Loading_tag)
+    : m_input(input), m_settings(settings)
+  {}
 
   std::shared_ptr<const Tree> m_input_tree; // shared: the work mesh stays copyable
   const TriangleMesh& m_input;

@@ -122,6 +122,28 @@ def test_copies_of_the_arrays_give_the_same_map(meshes, analyses):
     assert c.summary()["source"] == "" and d.summary()["source"].endswith("legs_a.off")
 
 
+def test_saved_analysis_gives_the_same_map(pair, meshes, analyses):
+    d = pair["dir"]
+    paths = [str(d / ("saved_%d.analysis" % k)) for k in range(2)]
+    for a, p in zip(analyses, paths):
+        a.save(p)
+    loaded = [symaxis.load_analysis(p, m, number_of_work_vertices=VERTICES) for p, m in zip(paths, meshes)]
+    assert [len(x.axes) for x in loaded] == [len(x.axes) for x in analyses]
+    c = symaxis.find_surface_correspondence(*loaded)
+    e = symaxis.find_surface_correspondence(*analyses)
+    np.testing.assert_array_equal(c.p2p, e.p2p)
+    assert support.map_txt_lines(c) == support.map_txt_lines(e)
+    # another surface, other parameters, a damaged file: refused with the reason
+    with pytest.raises(ValueError, match="other_input"):
+        symaxis.load_analysis(paths[0], meshes[1], number_of_work_vertices=VERTICES)
+    with pytest.raises(ValueError, match="other_parameters"):
+        symaxis.load_analysis(paths[0], meshes[0], number_of_work_vertices=VERTICES - 1)
+    data = pathlib.Path(paths[0]).read_bytes()
+    pathlib.Path(paths[0]).write_bytes(data[:len(data) // 2])
+    with pytest.raises(ValueError, match="truncated"):
+        symaxis.load_analysis(paths[0], meshes[0], number_of_work_vertices=VERTICES)
+
+
 def test_results_do_not_depend_on_threads(meshes, analyses):
     one = symaxis.find_surface_correspondence(*analyses, blended_intrinsic_map_fallback=False, threads=1)
     every = symaxis.find_surface_correspondence(*analyses, blended_intrinsic_map_fallback=False)
