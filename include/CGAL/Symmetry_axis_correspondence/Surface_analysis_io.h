@@ -115,7 +115,17 @@ read_surface_analysis(std::istream& in, const TriangleMesh& input,
                       const CGAL_NP_CLASS& np = CGAL::parameters::default_values(),
                       std::optional<std::uint64_t> source_hash = std::nullopt)
 {
-  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<char> bytes;
+  const std::istream::pos_type start = in.tellg();
+  if (start != std::istream::pos_type(-1) && in.seekg(0, std::ios::end)) { // a file: one read of its size
+    bytes.resize(std::size_t(in.tellg() - start));
+    in.seekg(start);
+    in.read(bytes.data(), std::streamsize(bytes.size()));
+    bytes.resize(std::size_t(in.gcount()));
+  } else {
+    in.clear();
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
   if (bytes.size() < internal::analysis_header_size ||
       std::memcmp(bytes.data(), internal::analysis_magic, sizeof internal::analysis_magic) != 0)
     throw Analysis_file_error(Analysis_file_problem::not_an_analysis, "not a saved surface analysis");

@@ -20,7 +20,6 @@
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Real_timer.h>
-#include <CGAL/Symmetry_axis_correspondence/internal/canonical_mesh.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
@@ -669,10 +668,9 @@ private:
   // the copies for an untouched work mesh, by closest point otherwise (and for the vertices of
   // no face, and the work vertices that fill holes).
   void locate_both_ways(const Closed_surface& closed,
-                        std::vector<std::pair<vertex_descriptor, vertex_descriptor>>& closed_to_work)
+                        const std::vector<std::pair<vertex_descriptor, vertex_descriptor>>& closed_to_work)
   {
     namespace PMP = CGAL::Polygon_mesh_processing;
-    make_canonical(&closed_to_work);
     auto vim_in = CGAL::get_initialized_vertex_index_map(m_input);
     auto vim_w = CGAL::get_initialized_vertex_index_map(m_work);
     Tree tree_w;
@@ -696,25 +694,6 @@ private:
       }
     }
     locate_work_by_closest_point(located);
-  }
-
-  // The work mesh rebuilt from its canonical soup (internal/canonical_mesh.h), the mesh a saved
-  // analysis is loaded onto; `closed_to_work` (if any) follows its vertices.
-  void make_canonical(std::vector<std::pair<vertex_descriptor, vertex_descriptor>>* closed_to_work)
-  {
-    const auto vim = CGAL::get_initialized_vertex_index_map(m_work);
-    std::vector<std::size_t> index_of_pair;
-    if (closed_to_work)
-      for (const auto& p : *closed_to_work)
-        index_of_pair.push_back(get(vim, p.second));
-    TriangleMesh canonical;
-    internal::mesh_from_soup(internal::canonical_soup(m_work), canonical);
-    m_work = std::move(canonical);
-    if (closed_to_work) {
-      const std::vector<vertex_descriptor> by_index(vertices(m_work).begin(), vertices(m_work).end());
-      for (std::size_t k = 0; k < closed_to_work->size(); ++k)
-        (*closed_to_work)[k].second = by_index[index_of_pair[k]];
-    }
   }
 
   // builds the input tree and `tree_w` (on the work mesh), and sizes the locations
@@ -781,7 +760,6 @@ private:
     m_timings.emplace_back("wrap", timer.time());
     timer.reset();
     m_edge_length = mean_edge_length(m_work);
-    make_canonical(nullptr);
     Tree tree_w;
     start_locations(tree_w);
     locate_input_by_closest_point(tree_w);

@@ -78,7 +78,8 @@ def main():
             "ProctrackType=proctrack/linuxproc", "TaskPlugin=task/none", "MpiDefault=none",
             "SelectType=select/cons_tres", "SelectTypeParameters=CR_Core", "ReturnToService=2",
             "SchedulerType=sched/backfill", "JobCompType=jobcomp/none",
-            "AccountingStorageType=accounting_storage/none", "JobAcctGatherType=jobacctgather/none",
+            "AccountingStorageType=accounting_storage/none", "JobAcctGatherType=jobacct_gather/none",
+            "MailProg=/bin/true",
             "MinJobAge=2", "SlurmdTimeout=30",
             "NodeName=%s NodeAddr=127.0.0.1 CPUs=%d State=UNKNOWN" % (host, os.cpu_count() or 1),
             "PartitionName=test Nodes=%s Default=YES MaxTime=INFINITE State=UP" % host, ""]))

@@ -10,7 +10,7 @@
 //   header   "SYMAXIS-ANALYSIS" (16 bytes), u32 format version, u32 0x01020304 (byte order),
 //            u64 payload size, u64 FNV-1a hash of the payload
 //   payload  the parameters text, the source hash, the input's size and geometry hash; the work
-//            mesh (canonical soup, locations both ways, figures, wrap report); the geodesic
+//            mesh (its halfedge structure by index, locations both ways, figures, wrap report); the geodesic
 //            features and feature distances; the axes; the axis descriptors; the timings
 //
 // Every integer is a little-endian u64 (u32 in the header), every real an IEEE double, every
@@ -23,7 +23,10 @@
 #include <CGAL/Symmetry_axis_correspondence/internal/canonical_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/vertex_neighbours.h>
 
+#include <CGAL/boost/graph/helpers.h>
+
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <memory>
@@ -219,15 +222,21 @@ struct Analysis_io
     w.u(num_faces(wm.m_input));
     w.u(mesh_hash(wm.m_input));
     // the work mesh
-    const Triangle_soup soup = canonical_soup(wm.m_work);
-    w.u(soup.points.size());
-    for (const auto& p : soup.points)
+    const Halfedge_structure hs = halfedge_structure(wm.m_work);
+    w.u(hs.points.size());
+    for (const auto& p : hs.points)
       for (double c : p)
         w.d(c);
-    w.u(soup.triangles.size());
-    for (const auto& t : soup.triangles)
-      for (std::size_t v : t)
-        w.u(v);
+    w.uv(hs.vertex_halfedge);
+    w.u(hs.edge_halfedges.size());
+    for (const auto& e : hs.edge_halfedges)
+      for (std::size_t h : e)
+        w.u(h);
+    w.u(hs.halfedges.size());
+    for (const auto& h : hs.halfedges)
+      for (std::size_t x : h)
+        w.u(x);
+    w.uv(hs.face_halfedge);
     w.b(wm.m_remeshed);
     w.b(wm.m_wrapped);
     w.dv(wm.m_input_distance);
@@ -345,21 +354,30 @@ struct Analysis_io
                                   std::to_string(num_faces(input)) + ")");
     a->m_work.reset(new Work(input, work_settings, Loading_tag()));
     Work& wm = *a->m_work;
-    Triangle_soup soup;
-    soup.points.resize(r.count(24));
-    for (auto& p : soup.points)
-      for (double& c : p)
+    Halfedge_structure hs;
+    hs.points.resize(r.count(24));
+    for (auto& p : hs.points)
+      for (double& c : p) {
         c = r.d();
-    soup.triangles.resize(r.count(24));
-    for (auto& t : soup.triangles)
-      for (std::size_t& v : t) {
-        v = std::size_t(r.u());
-        if (v >= soup.points.size())
-          throw Analysis_file_error(Analysis_file_problem::corrupted, "a work-mesh triangle of a vertex that does not exist");
+        if (!std::isfinite(c))
+          throw Analysis_file_error(Analysis_file_problem::corrupted, "a work-mesh point is not finite");
       }
-    mesh_from_soup(soup, wm.m_work);
-    if (num_faces(wm.m_work) != soup.triangles.size())
-      throw Analysis_file_error(Analysis_file_problem::corrupted, "the work mesh is not a surface");
+    hs.vertex_halfedge = r.uv();
+    hs.edge_halfedges.resize(r.count(16));
+    for (auto& x : hs.edge_halfedges)
+      for (std::size_t& h : x)
+        h = std::size_t(r.u());
+    hs.halfedges.resize(r.count(24));
+    for (auto& x : hs.halfedges)
+      for (std::size_t& h : x)
+        h = std::size_t(r.u());
+    hs.face_halfedge = r.uv();
+    // a closed genus-zero triangle mesh, as every work mesh is (the hash guards against accidents;
+    // this, against a file written to break the program)
+    const long euler = long(hs.points.size()) - long(hs.edge_halfedges.size()) + long(hs.face_halfedge.size());
+    if (euler != 2 || !mesh_from_halfedge_structure(hs, wm.m_work) || !CGAL::is_valid_polygon_mesh(wm.m_work) ||
+        !CGAL::is_closed(wm.m_work) || !CGAL::is_triangle_mesh(wm.m_work))
+      throw Analysis_file_error(Analysis_file_problem::corrupted, "the work mesh is not a closed genus-zero triangle mesh");
     wm.m_remeshed = r.b();
     wm.m_wrapped = r.b();
     wm.m_input_distance = r.dv();
