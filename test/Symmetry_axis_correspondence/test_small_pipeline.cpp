@@ -29,12 +29,8 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 // copy bent in that plane: vertex i of one is vertex i of the other
 Point bent(const Point& p) { return Point(p.x(), p.y(), p.z() + 0.12 * p.x() * p.x()); }
 
-} // namespace
-
-// Work mesh, axes, alignment, features, blended conformal maps, the fallback and the map carried
-// to the input: the map sends each vertex near its true image, and its quality, measured on the
-// work meshes, says that it is good.
-TEST(SmallPipeline, WorkMeshToDenseMap)
+// a and b of the pipeline tests: the four-legged shape bent in x, and a copy bent further
+std::pair<Mesh, Mesh> bent_pair()
 {
   Mesh a = four_legged_shape(3).mesh;
   for (auto v : a.vertices()) {
@@ -44,6 +40,17 @@ TEST(SmallPipeline, WorkMeshToDenseMap)
   Mesh b = a;
   for (auto v : b.vertices())
     b.point(v) = bent(b.point(v));
+  return {a, b};
+}
+
+} // namespace
+
+// Work mesh, axes, alignment, features, blended conformal maps, the fallback and the map carried
+// to the input: the map sends each vertex near its true image, and its quality, measured on the
+// work meshes, says that it is good.
+TEST(SmallPipeline, WorkMeshToDenseMap)
+{
+  const auto [a, b] = bent_pair();
   ASSERT_LT(a.number_of_vertices(), 1000u);
   const auto np = SAC::parameters::number_of_work_vertices(std::size_t(400));
   const SAC::Surface_analysis<Mesh> sa(a, np), sb(b, np);
@@ -81,20 +88,6 @@ TEST(SmallPipeline, WorkMeshToDenseMap)
 }
 
 namespace {
-
-// a and b of the pipeline test: the bent four-legged shape and a copy bent further
-std::pair<Mesh, Mesh> bent_pair()
-{
-  Mesh a = four_legged_shape(3).mesh;
-  for (auto v : a.vertices()) {
-    const Point& p = a.point(v);
-    a.point(v) = Point(p.x() + 0.12 * p.x() * p.x(), p.y(), p.z());
-  }
-  Mesh b = a;
-  for (auto v : b.vertices())
-    b.point(v) = bent(b.point(v));
-  return {a, b};
-}
 
 std::string saved(const SAC::Surface_analysis<Mesh>& s, std::uint64_t source = 0)
 {

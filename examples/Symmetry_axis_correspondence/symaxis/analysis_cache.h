@@ -53,6 +53,19 @@ inline std::string hex16(std::uint64_t x)
   return s;
 }
 
+/// Writes `analysis` to `path` (`write_surface_analysis()`, through `Output_file`).
+inline void save_analysis_file(const std::filesystem::path& path, const SAC::Surface_analysis<Mesh>& analysis,
+                               std::uint64_t source)
+{
+  write_output_file(path, [&](std::ostream& out) {
+    try {
+      SAC::write_surface_analysis(out, analysis, source);
+    } catch (const std::ios_base::failure&) {
+      throw Output_error("cannot write " + path.string() + " (disk full or file system error)");
+    }
+  });
+}
+
 /// What `cached_analysis()` did: loaded the file, or analysed (and why).
 struct Cache_use
 {
@@ -93,13 +106,7 @@ std::unique_ptr<SAC::Surface_analysis<Mesh>> cached_analysis(const std::string& 
   }
   auto a = naming_file(file, [&] { return std::make_unique<SAC::Surface_analysis<Mesh>>(mesh, np); });
   create_output_directory(dir);
-  write_output_file(path, [&](std::ostream& out) {
-    try {
-      SAC::write_surface_analysis(out, *a, source);
-    } catch (const std::ios_base::failure&) {
-      throw Output_error("cannot write " + path.string() + " (disk full or file system error)");
-    }
-  });
+  save_analysis_file(path, *a, source);
   if (use)
     use->seconds = timer.time();
   return a;

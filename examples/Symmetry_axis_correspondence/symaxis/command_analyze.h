@@ -61,13 +61,7 @@ inline int run_analyze(const std::vector<std::string>& argv)
   const std::filesystem::path dir = output_directory(args, default_folder(file));
   create_output_directory(dir);
   const std::filesystem::path path = dir / (std::filesystem::path(file).stem().string() + ".analysis");
-  write_output_file(path, [&](std::ostream& out) {
-    try {
-      SAC::write_surface_analysis(out, *a, source);
-    } catch (const std::ios_base::failure&) {
-      throw Output_error("cannot write " + path.string() + " (disk full or file system error)");
-    }
-  });
+  save_analysis_file(path, *a, source);
   console() << file << ": analysed in " << std::fixed << std::setprecision(2) << seconds << " s"
             << std::defaultfloat << ", " << num_vertices(a->work_mesh().mesh()) << " work vertices, "
             << a->axes().size() << " symmetry axes; saved to " << path.string() << " ("

@@ -57,6 +57,19 @@ def write_moved_copy(src, dst):
         out.writelines("%d %d %d %d\n" % tuple(x) for x in f)
 
 
+def extract_meshes(archive, work):
+    """CGAL's camel and cow from the archive, and the moved camel, in WORK (emptied): their paths"""
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    with tarfile.open(archive) as t:
+        for m in ("data/meshes/camel.off", "data/meshes/cow.off"):
+            t.extract(m, work)
+    camel, cow = (os.path.join(work, "data", "meshes", m) for m in ("camel.off", "cow.off"))
+    moved = os.path.join(work, "moved_camel.off")
+    write_moved_copy(camel, moved)
+    return camel, cow, moved
+
+
 def run(cmd, **kw):
     return subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kw)
 
@@ -104,14 +117,7 @@ def main():
     if not os.path.exists(archive):
         print("skipped: no %s (Debian's libcgal-demo)" % archive)
         return 0
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
-    with tarfile.open(archive) as t:
-        for m in ("data/meshes/camel.off", "data/meshes/cow.off"):
-            t.extract(m, work)
-    camel, cow = (os.path.join(work, "data", "meshes", m) for m in ("camel.off", "cow.off"))
-    moved = os.path.join(work, "moved_camel.off")
-    write_moved_copy(camel, moved)
+    camel, cow, moved = extract_meshes(archive, work)
     bad = os.path.join(work, "broken.off")
     open(bad, "w").write("OFF\n3 1 0\n0 0 0\n1 0 0\n")  # cut short
     good = [camel, cow, moved]

@@ -14,11 +14,10 @@ import shutil
 import socket
 import subprocess
 import sys
-import tarfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from check_batch import write_moved_copy  # noqa: E402
+from check_batch import extract_meshes  # noqa: E402
 
 OPTIONS = ["--vertices", "1500", "--quiet"]
 
@@ -44,14 +43,7 @@ def main():
         print("skipped: needs root, Debian's munge, slurmctld, slurmd and slurm-client, and %s (missing: %s%s)" %
               (archive, ", ".join(missing) or "none", "" if os.geteuid() == 0 else "; not root"))
         return 0
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
-    with tarfile.open(archive) as t:
-        for m in ("data/meshes/camel.off", "data/meshes/cow.off"):
-            t.extract(m, work)
-    camel, cow = (os.path.join(work, "data", "meshes", m) for m in ("camel.off", "cow.off"))
-    moved = os.path.join(work, "moved_camel.off")
-    write_moved_copy(camel, moved)
+    camel, cow, moved = extract_meshes(archive, work)
     with open(os.path.join(work, "meshes.txt"), "w") as f:
         f.write("%s\n%s\n%s\n" % (camel, cow, moved))
 

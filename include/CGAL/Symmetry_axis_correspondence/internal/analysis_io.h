@@ -23,6 +23,7 @@
 #include <CGAL/Symmetry_axis_correspondence/internal/canonical_mesh.h>
 #include <CGAL/Symmetry_axis_correspondence/internal/vertex_neighbours.h>
 
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/boost/graph/helpers.h>
 
 #include <array>
@@ -75,7 +76,11 @@ class Byte_writer
 {
 public:
   std::vector<char> bytes;
-  void raw(const void* p, std::size_t n) { bytes.insert(bytes.end(), static_cast<const char*>(p), static_cast<const char*>(p) + n); }
+  void raw(const void* p, std::size_t n)
+  {
+    if (n > 0) // the data of an empty vector may be null
+      bytes.insert(bytes.end(), static_cast<const char*>(p), static_cast<const char*>(p) + n);
+  }
   void u(std::uint64_t x) { raw(&x, sizeof x); }
   void d(double x) { raw(&x, sizeof x); }
   void b(bool x) { u(x ? 1 : 0); }
@@ -105,6 +110,8 @@ public:
   {
     if (std::size_t(m_end - m_p) < n)
       throw Analysis_file_error(Analysis_file_problem::corrupted, "the payload ends inside a field");
+    if (n == 0) // the data of an empty vector may be null
+      return;
     std::memcpy(out, m_p, n);
     m_p += n;
   }
@@ -378,6 +385,9 @@ struct Analysis_io
     if (euler != 2 || !mesh_from_halfedge_structure(hs, wm.m_work) || !CGAL::is_valid_polygon_mesh(wm.m_work) ||
         !CGAL::is_closed(wm.m_work) || !CGAL::is_triangle_mesh(wm.m_work))
       throw Analysis_file_error(Analysis_file_problem::corrupted, "the work mesh is not a closed genus-zero triangle mesh");
+    for (auto f : faces(wm.m_work)) // the intrinsic Delaunay flips of the solver need proper triangles
+      if (CGAL::Polygon_mesh_processing::is_degenerate_triangle_face(f, wm.m_work))
+        throw Analysis_file_error(Analysis_file_problem::corrupted, "the work mesh has a degenerate triangle");
     wm.m_remeshed = r.b();
     wm.m_wrapped = r.b();
     wm.m_input_distance = r.dv();
@@ -448,8 +458,13 @@ struct Analysis_io
       sizes = sizes && field.size() == nw;
     if (!sizes)
       throw Analysis_file_error(Analysis_file_problem::corrupted, "the geodesic features do not match the work mesh");
-    a->m_surface.reset(new Surface(wm.m_work, std::move(features), std::move(feature_distances),
-                                   std::move(surface_timings)));
+    try { // the solver and the flattening refuse a degenerate surface
+      a->m_surface.reset(new Surface(wm.m_work, std::move(features), std::move(feature_distances),
+                                     std::move(surface_timings)));
+    } catch (const std::exception& e) {
+      throw Analysis_file_error(Analysis_file_problem::corrupted,
+                                std::string("the work mesh cannot be analysed again: ") + e.what());
+    }
 
     a->m_axes.resize(r.count(64));
     for (Symmetry_axis<Point>& x : a->m_axes) {
