@@ -816,14 +816,9 @@ Analysis_ptr analyze_mesh(const Mesh_ptr& mesh, const Params& p)
 // the source hash of an analysis made from arrays: the bytes of its vertices and faces as given
 std::uint64_t arrays_hash(const Mesh_data& m)
 {
-  std::vector<char> bytes(m.report.input_points.size() * sizeof(m.report.input_points[0]) +
-                          m.faces.size() * sizeof(Index));
-  if (!m.report.input_points.empty())
-    std::memcpy(bytes.data(), m.report.input_points.data(), m.report.input_points.size() * sizeof(m.report.input_points[0]));
-  if (!m.faces.empty())
-    std::memcpy(bytes.data() + m.report.input_points.size() * sizeof(m.report.input_points[0]), m.faces.data(),
-                m.faces.size() * sizeof(Index));
-  return SAC::analysis_source_hash(bytes.data(), bytes.size());
+  const std::uint64_t points = SAC::analysis_source_hash(m.report.input_points.data(),
+                                                         m.report.input_points.size() * sizeof(m.report.input_points[0]));
+  return SAC::analysis_source_hash(m.faces.data(), m.faces.size() * sizeof(Index), points);
 }
 
 // Analysis.save(path): written under a temporary name, renamed when whole

@@ -403,8 +403,7 @@ inline const Command_spec& batch_spec()
 {
   namespace SAC = CGAL::Symmetry_axis_correspondence;
   static const Command_spec spec = [] {
-    const SAC::Dense_map_settings d;
-    return Command_spec{
+    Command_spec s{
       "batch", "LIST", "symmetry-axis maps of many pairs of the meshes of LIST, each mesh analysed once",
       {out_option("LIST"),
        {"pairs", "all|template:NAME|file:PAIRS", "all",
@@ -416,14 +415,7 @@ inline const Command_spec& batch_spec()
                                 "a Slurm array) in DIR/analyses.txt, DIR/pairs.txt, DIR/table.txt (needs --cache)"},
        vertices_option(), wrap_option(), binary_option(), strict_option(),
        {"no-fallback", "", "", "keep the symmetry-axis maps, never the Blended Intrinsic Maps ones"},
-       {"refinement", "N", default_text(d.number_of_refinement_iterations),
-        "rounds of refinement of the blended maps by geodesic landmarks (0: none)"},
-       {"refinement-stiffness", "S", default_text(d.refinement_scale_stiffness),
-        "how strongly the refinement holds the local scale of distances at 1"},
-       {"refinement-scale-radius", "R", default_text(d.refinement_scale_radius),
-        "radius (fraction of sqrt(area)) over which the refinement averages the local scale"},
-       {"extremity-refit", "R", default_text(d.extremity_refit_radius),
-        "radius (fraction of sqrt(area)) of the disks around feature points refitted"}},
+      },
       1, 1,
       "LIST has one mesh file a line (paths relative to the current folder; '#' starts a comment).\n"
       "writes DIR/SOURCE_to_TARGET/ with the files of 'symaxis map' for each pair, and DIR/batch.csv:\n"
@@ -433,6 +425,9 @@ inline const Command_spec& batch_spec()
       "again, so that a run ended early and started again maps the rest. --threads is per job\n"
       "(default 1). Exit code 0 when every pair is mapped, 8 when some failed (the others are\n"
       "written); a failed pair never stops the batch"};
+    for (const Option& o : dense_map_options())
+      s.options.push_back(o);
+    return s;
   }();
   return spec;
 }

@@ -505,12 +505,28 @@ inline int run_map_symaxis(const Mapped_pair& p, const Arguments& args, const st
 
 } // namespace map_detail
 
+/// The options of the dense map (`refinement_parameters()`), shared by `map` and `batch`.
+inline std::vector<Option> dense_map_options()
+{
+  namespace SAC = CGAL::Symmetry_axis_correspondence;
+  const SAC::Dense_map_settings d;
+  return {{"refinement", "N", default_text(d.number_of_refinement_iterations),
+           "rounds of refinement of the blended map by geodesic landmarks (0: none)"},
+          {"refinement-stiffness", "S", default_text(d.refinement_scale_stiffness),
+           "how strongly the refinement holds the local scale of distances at 1 (inf: nearly isometric\n"
+           "surfaces; 0.3 for shapes of different proportions)"},
+          {"refinement-scale-radius", "R", default_text(d.refinement_scale_radius),
+           "radius (fraction of sqrt(area)) over which the refinement averages the local scale (0: scale 1)"},
+          {"extremity-refit", "R", default_text(d.extremity_refit_radius),
+           "radius (fraction of sqrt(area)) of the disks around feature points refitted before the\n"
+           "refinement (0: none)"}};
+}
+
 /// The command line of `symaxis map`.
 inline const Command_spec& map_spec()
 {
   namespace SAC = CGAL::Symmetry_axis_correspondence;
   static const Command_spec spec = [] {
-    const SAC::Dense_map_settings d;
     Command_spec s{
       "map", "A B", "dense map from A to B, by the symmetry axes (or Blended Intrinsic Maps)",
       {out_option("A_to_B"),
@@ -526,22 +542,15 @@ inline const Command_spec& map_spec()
                                   "ids of A and B per line (at least 3; --method symaxis)"},
        {"feature-pairs", "FILE", "", "use these feature pairs, same format, instead of matching features\n"
                                      "(--method symaxis)"},
-       {"refinement", "N", default_text(d.number_of_refinement_iterations),
-        "rounds of refinement of the blended map by geodesic landmarks (0: none)"},
-       {"refinement-stiffness", "S", default_text(d.refinement_scale_stiffness),
-        "how strongly the refinement holds the local scale of distances at 1 (inf: nearly isometric\n"
-        "surfaces; 0.3 for shapes of different proportions)"},
-       {"refinement-scale-radius", "R", default_text(d.refinement_scale_radius),
-        "radius (fraction of sqrt(area)) over which the refinement averages the local scale (0: scale 1)"},
-       {"extremity-refit", "R", default_text(d.extremity_refit_radius),
-        "radius (fraction of sqrt(area)) of the disks around feature points refitted before the\n"
-        "refinement (0: none)"}},
+      },
       2, 2,
       "writes in the output folder: map.txt (per file vertex of A: target vertex, face, three barycentric\n"
       "weights), p2p.txt (the target vertex alone), summary.json (with the map's quality and verdict),\n"
       "A.colored.ply (with the quality per vertex), B.colored.ply (A.source.colored.ply and A.target.colored.ply\n"
       "when both files are named A), map.ply, vertex_quality.txt (per file vertex of A, 1 reliable, 0 not),\n"
       "quality.ply and, for the symmetry-axis method, axes.ply; progress goes to stderr"};
+    for (const Option& o : dense_map_options())
+      s.options.push_back(o);
     for (const Option& o : picture_options(true))
       s.options.push_back(o);
     return s;

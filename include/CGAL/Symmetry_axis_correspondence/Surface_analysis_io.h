@@ -51,10 +51,11 @@ std::string surface_analysis_parameters(const CGAL_NP_CLASS& np = CGAL::paramete
 /// for the `source_hash` of `write_surface_analysis()`.
 /// \param data the bytes
 /// \param size their number
+/// \param previous the hash of the bytes before these, to hash several buffers as one (0: none)
 /// \returns the hash
-inline std::uint64_t analysis_source_hash(const void* data, std::size_t size)
+inline std::uint64_t analysis_source_hash(const void* data, std::size_t size, std::uint64_t previous = 0)
 {
-  return internal::fnv1a(data, size);
+  return previous == 0 ? internal::fnv1a(data, size) : internal::fnv1a(data, size, previous);
 }
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
