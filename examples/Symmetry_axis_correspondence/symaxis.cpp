@@ -27,6 +27,7 @@
 #include "symaxis/command_transfer.h"
 #include "symaxis/command_wrap.h"
 #include "symaxis/common.h"
+#include "symaxis/huge_pages.h"
 
 #include <CGAL/Symmetry_axis_correspondence/Input_error.h>
 #include <CGAL/Symmetry_axis_correspondence/Work_mesh.h>
@@ -104,6 +105,7 @@ const Command* find_command(const std::string& name)
 
 int main(int argc, char** argv)
 {
+  symaxis::use_huge_pages(argv);
   std::signal(SIGINT, end_on_signal);
   std::signal(SIGTERM, end_on_signal);
   if (argc < 2) {

@@ -11,6 +11,7 @@
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -118,6 +119,13 @@ TEST(SmallPipeline, SavedAnalysisGivesTheSameMap)
   EXPECT_EQ(saved(*la, 7), bytes_a);
   EXPECT_EQ(la->axes().size(), sa.axes().size());
   EXPECT_EQ(la->conformal_surface().feature_points(), sa.conformal_surface().feature_points());
+  // the solver from its saved factors and the flattening from its saved harmonic function
+  const auto& ca = sa.conformal_surface();
+  const auto& cl = la->conformal_surface();
+  EXPECT_EQ(cl.solver().distances_from_many_indices({0, 17, 250}), ca.solver().distances_from_many_indices({0, 17, 250}));
+  ASSERT_EQ(cl.flattening().number_of_vertices(), ca.flattening().number_of_vertices());
+  for (std::size_t i = 0; i < ca.flattening().number_of_vertices(); ++i)
+    ASSERT_EQ(cl.flattening().vertex_image(i), ca.flattening().vertex_image(i)) << "vertex " << i;
   const SAC::Surface_correspondence<Mesh> r = SAC::find_surface_correspondence(sa, sb, np);
   const SAC::Surface_correspondence<Mesh> s = SAC::find_surface_correspondence(*la, *lb, np);
   ASSERT_EQ(r.map.size(), s.map.size());
@@ -127,6 +135,68 @@ TEST(SmallPipeline, SavedAnalysisGivesTheSameMap)
   for (std::size_t i = 0; i < r.map.size(); ++i)
     different += r.map.image(i).first != s.map.image(i).first || r.map.image(i).second != s.map.image(i).second;
   EXPECT_EQ(different, 0u) << "images differ between the analysis and its saved copy";
+}
+
+// A stream that cannot seek, as a pipe: the reader reads it whole first.
+class Unseekable_buffer : public std::stringbuf
+{
+public:
+  explicit Unseekable_buffer(const std::string& s) : std::stringbuf(s, std::ios::in | std::ios::binary) {}
+
+protected:
+  pos_type seekoff(off_type, std::ios::seekdir, std::ios::openmode) override { return pos_type(off_type(-1)); }
+  pos_type seekpos(pos_type, std::ios::openmode) override { return pos_type(off_type(-1)); }
+};
+
+TEST(SmallPipeline, SavedAnalysisReadsFromAStreamThatCannotSeek)
+{
+  const auto [a, b] = bent_pair();
+  const auto np = SAC::parameters::number_of_work_vertices(std::size_t(400));
+  const SAC::Surface_analysis<Mesh> sa(a, np);
+  const std::string bytes = saved(sa, 7);
+  Unseekable_buffer whole(bytes), cut(bytes.substr(0, bytes.size() - 100));
+  std::istream in(&whole), in_cut(&cut);
+  EXPECT_EQ(saved(*SAC::read_surface_analysis(in, a, np, std::uint64_t(7)), 7), bytes);
+  try {
+    SAC::read_surface_analysis(in_cut, a, np);
+    ADD_FAILURE() << "a truncated file loaded";
+  } catch (const SAC::Analysis_file_error& e) {
+    EXPECT_EQ(e.problem(), SAC::Analysis_file_problem::truncated);
+  }
+  (void)b;
+}
+
+// The hash of the file: the same whatever pieces the bytes come in, changed by any changed bit,
+// any added zero byte and any other seed.
+TEST(SmallPipeline, SavedAnalysisHash)
+{
+  std::string bytes(1000, '\0');
+  std::uint64_t x = 88172645463325252ull;
+  for (char& c : bytes) {
+    x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+    c = char(x);
+  }
+  const std::uint64_t whole = SAC::analysis_source_hash(bytes.data(), bytes.size());
+  for (std::size_t step : {1, 3, 8, 31, 32, 33, 100, 999}) {
+    SAC::internal::Word_hash h;
+    for (std::size_t i = 0; i < bytes.size(); i += step)
+      h.update(bytes.data() + i, std::min(step, bytes.size() - i));
+    EXPECT_EQ(h.digest(), whole) << "pieces of " << step;
+  }
+  // a hash continued from another depends on it (the Python module hashes points, then faces)
+  EXPECT_NE(SAC::analysis_source_hash(bytes.data() + 600, 400, SAC::analysis_source_hash(bytes.data(), 600)),
+            SAC::analysis_source_hash(bytes.data() + 600, 400, SAC::analysis_source_hash(bytes.data() + 1, 600)));
+  EXPECT_NE(SAC::analysis_source_hash(bytes.data(), bytes.size(), 1), whole);
+  for (std::size_t n : {0, 1, 7, 8, 9, 31, 32, 33})
+    EXPECT_NE(SAC::analysis_source_hash(std::string(n + 1, '\0').data(), n + 1),
+              SAC::analysis_source_hash(std::string(n, '\0').data(), n)) << n << " zero bytes";
+  std::size_t unchanged = 0;
+  for (std::size_t bit = 0; bit < 8 * bytes.size(); ++bit) {
+    std::string flipped = bytes;
+    flipped[bit / 8] = char(flipped[bit / 8] ^ (1 << (bit % 8)));
+    unchanged += SAC::analysis_source_hash(flipped.data(), flipped.size()) == whole;
+  }
+  EXPECT_EQ(unchanged, 0u);
 }
 
 // A saved analysis that is not one, of another version, cut short, with a changed byte, made

@@ -103,13 +103,15 @@ public:
 private:
   template <class>
   friend struct internal::Analysis_io;
-  // the analysis of `mesh` from its saved features and feature distances: the solver and the
-  // flattening, cheaper to build than to store, are built again
-  Conformal_surface(const TriangleMesh& mesh, Geodesic_features&& features,
-                    std::vector<std::vector<double>>&& feature_distances,
+  // the analysis of `mesh` from its saved parts: the features and their distances, the state of
+  // the solver's factored engine and the flattening's harmonic function (all checked against
+  // `mesh` by the reader), so that neither factorisation is made again
+  Conformal_surface(const TriangleMesh& mesh, internal::Factored_heat_state&& heat_state, Geodesic_features&& features,
+                    const std::vector<double>& harmonic, std::vector<std::vector<double>>&& feature_distances,
                     std::vector<std::pair<std::string, double>> timings)
-    : m_mesh(mesh), m_timings(std::move(timings)), m_solver(mesh), m_features(std::move(features)),
-      m_flattening(timed_flattening()), m_feature_distances(std::move(feature_distances))
+    : m_mesh(mesh), m_timings(std::move(timings)), m_solver(mesh, std::move(heat_state)),
+      m_features(std::move(features)), m_flattening(loaded_flattening(harmonic)),
+      m_feature_distances(std::move(feature_distances))
   {}
 
   template <class F>
@@ -127,6 +129,10 @@ private:
   {
     m_flattening_timer.start();
     return Flattening(m_mesh, m_solver.vertex(m_features.minimum));
+  }
+  Flattening loaded_flattening(const std::vector<double>& harmonic)
+  {
+    return Flattening(m_mesh, m_solver.vertex(m_features.minimum), harmonic);
   }
 
   const TriangleMesh& m_mesh;

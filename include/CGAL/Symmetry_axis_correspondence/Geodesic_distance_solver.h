@@ -36,6 +36,13 @@
 namespace CGAL {
 namespace Symmetry_axis_correspondence {
 
+template <class TriangleMesh>
+class Conformal_surface;
+namespace internal {
+template <class TriangleMesh>
+struct Analysis_io;
+} // namespace internal
+
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// \brief Implementation tag of `Geodesic_distance_solver` (the default): CGAL's heat-method
 /// discretisation (the intrinsic Delaunay triangulation of
@@ -194,7 +201,26 @@ public:
   /// @}
 
 private:
-  void initialize()
+  template <class>
+  friend class Conformal_surface;
+  template <class>
+  friend struct internal::Analysis_io;
+
+  // the solver of `tm` from the saved state of its factored engine, which must fit `tm`
+  // (`internal::Factored_heat_state::fits()`): the same fields, without the intrinsic Delaunay
+  // flips and the factorisations
+  Geodesic_distance_solver(const TriangleMesh& tm, internal::Factored_heat_state&& state)
+    : m_tm(tm), m_vpm(get(CGAL::vertex_point, tm)), m_vim(CGAL::get_initialized_vertex_index_map(tm))
+  {
+    static_assert(std::is_same<Implementation, Factored_heat_operators>::value,
+                  "only the factored engine has a saved state");
+    initialize(&state);
+  }
+
+  // what the factored engine is built from
+  internal::Factored_heat_state heat_state() const { return m_engine->state(); }
+
+  void initialize(internal::Factored_heat_state* state = nullptr)
   {
     const TriangleMesh& tm = m_tm;
     if (num_vertices(tm) == 0 || num_faces(tm) == 0)
@@ -202,6 +228,11 @@ private:
     m_by_index = internal::geodesics_indexed_vertices(tm, m_vim);
     m_mesh = internal::geodesics_surface_mesh_copy<Point_3>(tm, m_vpm, m_vim, m_by_index);
     compute_vertex_areas();
+    if constexpr (std::is_same<Implementation, Factored_heat_operators>::value)
+      if (state) {
+        m_engine.reset(new Engine(m_by_index.size(), std::move(*state)));
+        return;
+      }
     m_engine.reset(new Engine(m_mesh));
   }
 

@@ -28,6 +28,13 @@
 namespace CGAL {
 namespace Symmetry_axis_correspondence {
 
+template <class TriangleMesh>
+class Conformal_surface;
+namespace internal {
+template <class TriangleMesh>
+struct Analysis_io;
+} // namespace internal
+
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 ///
 /// \brief The mid-edge uniformization of a closed genus-zero triangle mesh: a discrete conformal
@@ -266,78 +273,35 @@ private:
     return {{1.0 - a1 - a2, a1, a2}};
   }
 
-  void build(face_descriptor puncture)
+  template <class>
+  friend class Conformal_surface;
+  template <class>
+  friend struct internal::Analysis_io;
+
+  // the flattening punctured next to `v` from its saved harmonic function (`harmonic_function()`),
+  // which must have a finite value per vertex: the same flattening without the factorisation
+  Mid_edge_flattening(const TriangleMesh& tm, vertex_descriptor v, const std::vector<double>& harmonic)
+    : m_tm(tm), m_vpm(get(CGAL::vertex_point, tm))
   {
-    const TriangleMesh& tm = m_tm;
-    m_vim = CGAL::get_initialized_vertex_index_map(tm);
-    m_fim = CGAL::get_initialized_face_index_map(tm);
-    const auto eim = CGAL::get_initialized_edge_index_map(tm);
-    const std::size_t nv = static_cast<std::size_t>(std::distance(vertices(tm).begin(), vertices(tm).end()));
-    const std::size_t ne = static_cast<std::size_t>(std::distance(edges(tm).begin(), edges(tm).end()));
-    m_faces.assign(faces(tm).begin(), faces(tm).end());
-    const std::size_t nf = m_faces.size();
-    if (nf < 4)
-      throw std::invalid_argument("Mid_edge_flattening: the mesh needs at least 4 faces");
-    std::vector<Vec> p(nv);
-    for (vertex_descriptor v : vertices(tm)) {
-      const auto& q = get(m_vpm, v);
-      p[get(m_vim, v)] = {{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}};
-    }
-    m_puncture = nf;
-    m_corners.resize(nf);
-    m_opposite_edges.resize(nf);
-    m_edge_faces.assign(ne, {});
-    for (std::size_t f = 0; f < nf; ++f) {
-      if (get(m_fim, m_faces[f]) != f)
-        throw std::invalid_argument("Mid_edge_flattening: face indices must follow faces()");
-      if (m_faces[f] == puncture)
-        m_puncture = f;
-      const auto h = halfedge(m_faces[f], tm);
-      const auto h1 = next(h, tm), h2 = next(h1, tm);
-      if (next(h2, tm) != h)
-        throw std::invalid_argument("Mid_edge_flattening: the mesh must be a triangle mesh");
-      m_corners[f] = {{get(m_vim, source(h, tm)), get(m_vim, target(h, tm)), get(m_vim, target(h1, tm))}};
-      // corner 0 = source(h) faces the edge of h1, corner 1 = target(h) that of h2, corner 2 that of h
-      m_opposite_edges[f] = {{get(eim, edge(h1, tm)), get(eim, edge(h2, tm)), get(eim, edge(h, tm))}};
-      for (std::size_t e : m_opposite_edges[f])
-        m_edge_faces[e].push_back(f);
-    }
-    if (m_puncture == nf)
-      throw std::invalid_argument("Mid_edge_flattening: the puncture is not a face of the mesh");
+    auto h = halfedge(v, tm);
+    if (is_border(h, tm))
+      h = opposite(h, tm);
+    build(face(h, tm), &harmonic);
+  }
 
-    // cotangent Laplacian of the punctured mesh
+  // the real part u of the flattening at every vertex index (-1 and +1 at two corners of the
+  // puncture), the solution of the one linear system of the construction
+  const std::vector<double>& harmonic_function() const { return m_harmonic; }
+
+  // u of the cotangent Laplacian of the punctured mesh (edge weights `edge_weight`, edge
+  // endpoints `ends`), -1 at `fixed_a`, +1 at `fixed_b`, natural elsewhere
+  static std::vector<double> solve_harmonic(std::size_t nv, std::size_t fixed_a, std::size_t fixed_b,
+                                            const std::vector<double>& edge_weight,
+                                            const std::vector<std::array<std::size_t, 2>>& ends)
+  {
+    const std::size_t ne = edge_weight.size();
     std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(nf * 9);
-    std::vector<double> edge_weight(ne, 0.0);
-    std::vector<double> face_area(nf, 0.0);
-    double total_area = 0.0;
-    for (std::size_t f = 0; f < nf; ++f) {
-      const auto& c = m_corners[f];
-      face_area[f] = 0.5 * std::sqrt(dot(cross(sub(p[c[1]], p[c[0]]), sub(p[c[2]], p[c[0]])),
-                                         cross(sub(p[c[1]], p[c[0]]), sub(p[c[2]], p[c[0]]))));
-      total_area += face_area[f];
-      if (f == m_puncture)
-        continue;
-      for (int k = 0; k < 3; ++k) {
-        const Vec a = sub(p[c[(k + 1) % 3]], p[c[k]]), b = sub(p[c[(k + 2) % 3]], p[c[k]]);
-        const double s = std::sqrt(dot(cross(a, b), cross(a, b)));
-        const double cot = s > 0.0 ? dot(a, b) / s : 0.0;
-        edge_weight[m_opposite_edges[f][k]] += 0.5 * cot;
-      }
-    }
-    if (!(total_area > 0.0))
-      throw std::invalid_argument("Mid_edge_flattening: the mesh has zero area");
-    // edge endpoints
-    std::vector<std::array<std::size_t, 2>> ends(ne);
-    for (auto e : edges(tm))
-      ends[get(eim, e)] = {{get(m_vim, source(halfedge(e, tm), tm)), get(m_vim, target(halfedge(e, tm), tm))}};
-    m_non_delaunay = 0;
-    for (std::size_t e = 0; e < ne; ++e)
-      if (edge_weight[e] < 0.0)
-        ++m_non_delaunay;
-
-    // Dirichlet u = -1, +1 at two corners of the puncture; the third stays free (natural condition)
-    const std::size_t fixed_a = m_corners[m_puncture][0], fixed_b = m_corners[m_puncture][1];
+    entries.reserve(ne * 4);
     std::vector<double> u(nv, 0.0);
     u[fixed_a] = -1.0;
     u[fixed_b] = 1.0;
@@ -377,6 +341,86 @@ private:
     for (std::size_t i = 0; i < nv; ++i)
       if (unknown[i] >= 0)
         u[i] = x[unknown[i]];
+    return u;
+  }
+
+  void build(face_descriptor puncture, const std::vector<double>* harmonic = nullptr)
+  {
+    const TriangleMesh& tm = m_tm;
+    m_vim = CGAL::get_initialized_vertex_index_map(tm);
+    m_fim = CGAL::get_initialized_face_index_map(tm);
+    const auto eim = CGAL::get_initialized_edge_index_map(tm);
+    const std::size_t nv = static_cast<std::size_t>(std::distance(vertices(tm).begin(), vertices(tm).end()));
+    const std::size_t ne = static_cast<std::size_t>(std::distance(edges(tm).begin(), edges(tm).end()));
+    m_faces.assign(faces(tm).begin(), faces(tm).end());
+    const std::size_t nf = m_faces.size();
+    if (nf < 4)
+      throw std::invalid_argument("Mid_edge_flattening: the mesh needs at least 4 faces");
+    std::vector<Vec> p(nv);
+    for (vertex_descriptor v : vertices(tm)) {
+      const auto& q = get(m_vpm, v);
+      p[get(m_vim, v)] = {{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}};
+    }
+    m_puncture = nf;
+    m_corners.resize(nf);
+    m_opposite_edges.resize(nf);
+    m_edge_faces.assign(ne, {});
+    for (std::size_t f = 0; f < nf; ++f) {
+      if (get(m_fim, m_faces[f]) != f)
+        throw std::invalid_argument("Mid_edge_flattening: face indices must follow faces()");
+      if (m_faces[f] == puncture)
+        m_puncture = f;
+      const auto h = halfedge(m_faces[f], tm);
+      const auto h1 = next(h, tm), h2 = next(h1, tm);
+      if (next(h2, tm) != h)
+        throw std::invalid_argument("Mid_edge_flattening: the mesh must be a triangle mesh");
+      m_corners[f] = {{get(m_vim, source(h, tm)), get(m_vim, target(h, tm)), get(m_vim, target(h1, tm))}};
+      // corner 0 = source(h) faces the edge of h1, corner 1 = target(h) that of h2, corner 2 that of h
+      m_opposite_edges[f] = {{get(eim, edge(h1, tm)), get(eim, edge(h2, tm)), get(eim, edge(h, tm))}};
+      for (std::size_t e : m_opposite_edges[f])
+        m_edge_faces[e].push_back(f);
+    }
+    if (m_puncture == nf)
+      throw std::invalid_argument("Mid_edge_flattening: the puncture is not a face of the mesh");
+
+    // cotangent Laplacian of the punctured mesh
+    std::vector<double> edge_weight(ne, 0.0);
+    std::vector<double> face_area(nf, 0.0);
+    double total_area = 0.0;
+    for (std::size_t f = 0; f < nf; ++f) {
+      const auto& c = m_corners[f];
+      face_area[f] = 0.5 * std::sqrt(dot(cross(sub(p[c[1]], p[c[0]]), sub(p[c[2]], p[c[0]])),
+                                         cross(sub(p[c[1]], p[c[0]]), sub(p[c[2]], p[c[0]]))));
+      total_area += face_area[f];
+      if (f == m_puncture)
+        continue;
+      for (int k = 0; k < 3; ++k) {
+        const Vec a = sub(p[c[(k + 1) % 3]], p[c[k]]), b = sub(p[c[(k + 2) % 3]], p[c[k]]);
+        const double s = std::sqrt(dot(cross(a, b), cross(a, b)));
+        const double cot = s > 0.0 ? dot(a, b) / s : 0.0;
+        edge_weight[m_opposite_edges[f][k]] += 0.5 * cot;
+      }
+    }
+    if (!(total_area > 0.0))
+      throw std::invalid_argument("Mid_edge_flattening: the mesh has zero area");
+    // edge endpoints
+    std::vector<std::array<std::size_t, 2>> ends(ne);
+    for (auto e : edges(tm))
+      ends[get(eim, e)] = {{get(m_vim, source(halfedge(e, tm), tm)), get(m_vim, target(halfedge(e, tm), tm))}};
+    m_non_delaunay = 0;
+    for (std::size_t e = 0; e < ne; ++e)
+      if (edge_weight[e] < 0.0)
+        ++m_non_delaunay;
+
+    // Dirichlet u = -1, +1 at two corners of the puncture; the third stays free (natural condition)
+    const std::size_t fixed_a = m_corners[m_puncture][0], fixed_b = m_corners[m_puncture][1];
+    if (harmonic) {
+      if (harmonic->size() != nv)
+        throw std::invalid_argument("Mid_edge_flattening: a harmonic function of another mesh");
+      m_harmonic = *harmonic;
+    } else
+      m_harmonic = solve_harmonic(nv, fixed_a, fixed_b, edge_weight, ends);
+    const std::vector<double>& u = m_harmonic;
 
     // harmonic conjugate on edge midpoints, propagated face to face from one face
     std::vector<double> v(ne, 0.0);
@@ -514,6 +558,7 @@ private:
   std::vector<Complex> m_edge_image;
   std::vector<Complex> m_vertex_image;
   std::vector<double> m_vertex_log_factor;
+  std::vector<double> m_harmonic;
   internal::Planar_kd_tree m_tree;
   std::size_t m_fold_overs = 0;
   std::size_t m_non_delaunay = 0;

@@ -21,6 +21,7 @@
 #include <memory>
 #include <optional>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -47,24 +48,25 @@ std::string surface_analysis_parameters(const CGAL_NP_CLASS& np = CGAL::paramete
 }
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// \brief a 64-bit hash (FNV-1a) of a sequence of bytes, such as the contents of an input file,
-/// for the `source_hash` of `write_surface_analysis()`.
+/// \brief a 64-bit hash of a sequence of bytes, such as the contents of an input file, for the
+/// `source_hash` of `write_surface_analysis()` (an integrity check, not a cryptographic hash).
 /// \param data the bytes
 /// \param size their number
 /// \param previous the hash of the bytes before these, to hash several buffers as one (0: none)
 /// \returns the hash
 inline std::uint64_t analysis_source_hash(const void* data, std::size_t size, std::uint64_t previous = 0)
 {
-  return previous == 0 ? internal::fnv1a(data, size) : internal::fnv1a(data, size, previous);
+  return internal::word_hash(data, size, previous);
 }
 
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
-/// \brief writes `analysis` to `out` in the binary format of a saved analysis (format version 1).
+/// \brief writes `analysis` to `out` in the binary format of a saved analysis (format version 2).
 ///
 /// The file holds everything the pairwise steps use: the work mesh and the locations of the
 /// input vertices on it and back, the geodesic samples with their distance fields, the features
-/// and their distances, the symmetry axes with their self-maps, the axis descriptors and the
-/// timings; the geodesic solver and the flattening are built again on loading. It records the
+/// and their distances, the two factors of the geodesic solver, the harmonic function of the
+/// flattening, the symmetry axes with their self-maps, the axis descriptors and the timings, so
+/// that loading makes no factorisation. It records the
 /// format version, the settings of the analysis (`surface_analysis_parameters()`), the size and
 /// a hash of the input mesh, `source_hash`, and a hash of its contents. About 2.4 kB per work
 /// vertex (30 MB for a 12,500-vertex work mesh), most of it the 256 geodesic distance fields.
@@ -87,7 +89,7 @@ void write_surface_analysis(std::ostream& out, const Surface_analysis<TriangleMe
   header.raw(&version, sizeof version);
   header.raw(&order, sizeof order);
   header.u(payload.bytes.size());
-  header.u(internal::fnv1a(payload.bytes.data(), payload.bytes.size()));
+  header.u(internal::word_hash(payload.bytes.data(), payload.bytes.size()));
   out.write(header.bytes.data(), std::streamsize(header.bytes.size()));
   out.write(payload.bytes.data(), std::streamsize(payload.bytes.size()));
   if (!out)
@@ -116,43 +118,46 @@ read_surface_analysis(std::istream& in, const TriangleMesh& input,
                       const CGAL_NP_CLASS& np = CGAL::parameters::default_values(),
                       std::optional<std::uint64_t> source_hash = std::nullopt)
 {
-  std::vector<char> bytes;
-  const std::istream::pos_type start = in.tellg();
-  if (start != std::istream::pos_type(-1) && in.seekg(0, std::ios::end)) { // a file: one read of its size
-    bytes.resize(std::size_t(in.tellg() - start));
+  // a stream that cannot seek (a pipe) is read whole first, so that the sizes can be checked
+  std::unique_ptr<std::istringstream> whole;
+  std::istream* stream = &in;
+  std::istream::pos_type start = in.tellg();
+  std::istream::pos_type end = -1;
+  if (start != std::istream::pos_type(-1) && in.seekg(0, std::ios::end)) {
+    end = in.tellg();
     in.seekg(start);
-    in.read(bytes.data(), std::streamsize(bytes.size()));
-    bytes.resize(std::size_t(in.gcount()));
   } else {
     in.clear();
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    whole.reset(new std::istringstream(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>())));
+    stream = whole.get();
+    start = 0;
+    end = std::istream::pos_type(std::streamoff(whole->str().size()));
   }
-  if (bytes.size() < internal::analysis_header_size ||
-      std::memcmp(bytes.data(), internal::analysis_magic, sizeof internal::analysis_magic) != 0)
+  const std::uint64_t file_size = std::uint64_t(std::streamoff(end - start));
+  char header[internal::analysis_header_size];
+  if (file_size < internal::analysis_header_size || !stream->read(header, sizeof header) ||
+      std::memcmp(header, internal::analysis_magic, sizeof internal::analysis_magic) != 0)
     throw Analysis_file_error(Analysis_file_problem::not_an_analysis, "not a saved surface analysis");
-  internal::Byte_reader header(bytes.data() + sizeof internal::analysis_magic,
-                               internal::analysis_header_size - sizeof internal::analysis_magic);
   std::uint32_t version = 0, order = 0;
-  header.raw(&version, sizeof version);
-  header.raw(&order, sizeof order);
+  std::uint64_t size = 0, hash = 0;
+  std::memcpy(&version, header + 16, 4);
+  std::memcpy(&order, header + 20, 4);
+  std::memcpy(&size, header + 24, 8);
+  std::memcpy(&hash, header + 32, 8);
   if (order != internal::analysis_byte_order)
     throw Analysis_file_error(Analysis_file_problem::other_version, "written on a machine of the other byte order");
   if (version != internal::analysis_format_version)
     throw Analysis_file_error(Analysis_file_problem::other_version,
                               "format version " + std::to_string(version) + ", this program reads version " +
                                 std::to_string(internal::analysis_format_version));
-  const std::uint64_t size = header.u(), hash = header.u();
-  const std::size_t available = bytes.size() - internal::analysis_header_size;
+  const std::uint64_t available = file_size - internal::analysis_header_size;
   if (size > available)
     throw Analysis_file_error(Analysis_file_problem::truncated, std::to_string(available) + " of its " +
                                                                   std::to_string(size) + " bytes");
   if (size < available)
     throw Analysis_file_error(Analysis_file_problem::corrupted, "bytes after its end");
-  const char* payload = bytes.data() + internal::analysis_header_size;
-  if (internal::fnv1a(payload, std::size_t(size)) != hash)
-    throw Analysis_file_error(Analysis_file_problem::corrupted, "its bytes do not match their hash");
-  internal::Byte_reader r(payload, std::size_t(size));
-  return internal::Analysis_io<TriangleMesh>::read(r, input, surface_analysis_parameters<TriangleMesh>(np),
+  internal::Byte_reader r(*stream, size);
+  return internal::Analysis_io<TriangleMesh>::read(r, hash, input, surface_analysis_parameters<TriangleMesh>(np),
                                                    Work_mesh_settings::from_named_parameters(np), source_hash);
 }
 

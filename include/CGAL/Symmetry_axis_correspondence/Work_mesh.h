@@ -24,6 +24,7 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
 #include <algorithm>
@@ -32,6 +33,7 @@
 #include <cstddef>
 #include <iterator>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -262,7 +264,7 @@ public:
     // the tree on the input (serial, a few seconds on millions of faces) is built on another
     // thread while the work mesh is made (serial too)
     tbb::task_group input_tree_task;
-    input_tree_task.run([this] { build_input_tree(); });
+    input_tree_task.run([this] { input_tree(); });
 
     // The closed surface: the input, with its holes (if any) triangulated and refined. The
     // input's vertices stay where they are, so their locations remain exact.
@@ -393,7 +395,7 @@ public:
   /// \returns a face of the input mesh and barycentric coordinates in it
   Face_location locate_on_input(const Point& p) const
   {
-    return CGAL::Polygon_mesh_processing::locate_with_AABB_tree(p, *m_input_tree, m_input);
+    return CGAL::Polygon_mesh_processing::locate_with_AABB_tree(p, input_tree(), m_input);
   }
 
   /// the point of the work mesh at `loc`.
@@ -701,8 +703,7 @@ private:
   {
     m_input_on_work.resize(num_vertices(m_input));
     m_work_on_input.resize(num_vertices(m_work));
-    if (!m_input_tree)
-      build_input_tree();
+    input_tree();
     CGAL::Polygon_mesh_processing::build_AABB_tree(m_work, tree_w);
     tree_w.accelerate_distance_queries(); // built now: parallel queries are then read-only
   }
@@ -734,7 +735,7 @@ private:
   void locate_work_by_closest_point(const std::vector<char>& located)
   {
     auto vim_w = CGAL::get_initialized_vertex_index_map(m_work);
-    const Tree& tree_in = *m_input_tree;
+    const Tree& tree_in = input_tree();
     const std::vector<vertex_descriptor> vw(vertices(m_work).begin(), vertices(m_work).end());
     tbb::parallel_for(std::size_t(0), vw.size(), [&](std::size_t k) {
       const vertex_descriptor w = vw[k];
@@ -770,20 +771,29 @@ private:
 public:
   /// the type of `input_tree()`.
   using Input_tree = Tree;
-  /// an AABB tree on the faces of the input mesh, its distance queries accelerated, built once
-  /// here (to locate the work vertices on the input) and shared with whatever locates points
-  /// on the input later (the map carried to the input).
+  /// an AABB tree on the faces of the input mesh, its distance queries accelerated, built once,
+  /// when first asked for (to locate the work vertices on the input, or the map carried to the
+  /// input), and shared by the copies of the work mesh. Safe to call from several threads.
   /// \returns the tree
-  const Input_tree& input_tree() const { return *m_input_tree; }
+  const Input_tree& input_tree() const
+  {
+    std::call_once(m_input_tree->built, [this] {
+      // isolated: while this thread waits for its own parallel work, it must not take up a
+      // task that waits for the tree
+      tbb::this_task_arena::isolate([this] {
+        CGAL::Polygon_mesh_processing::build_AABB_tree(m_input, m_input_tree->tree);
+        m_input_tree->tree.accelerate_distance_queries(); // built now: parallel queries are then read-only
+      });
+    });
+    return m_input_tree->tree;
+  }
 
 private:
-  void build_input_tree()
+  struct Input_tree_holder
   {
-    auto tree = std::make_shared<Tree>();
-    CGAL::Polygon_mesh_processing::build_AABB_tree(m_input, *tree);
-    tree->accelerate_distance_queries(); // built now: parallel queries are then read-only
-    m_input_tree = std::move(tree);
-  }
+    std::once_flag built;
+    Tree tree;
+  };
 
   template <class>
   friend struct internal::Analysis_io;
@@ -792,7 +802,8 @@ private:
     : m_input(input), m_settings(settings)
   {}
 
-  std::shared_ptr<const Tree> m_input_tree; // shared: the work mesh stays copyable
+  // shared: the work mesh stays copyable
+  std::shared_ptr<Input_tree_holder> m_input_tree = std::make_shared<Input_tree_holder>();
   const TriangleMesh& m_input;
   Work_mesh_settings m_settings;
   TriangleMesh m_work;

@@ -53,14 +53,13 @@ foreach(format off obj ply stl)
 endforeach()
 symaxis_fuzz_target(fuzz_surface_map fuzz_surface_map.cpp)
 symaxis_fuzz_target(fuzz_pipeline fuzz_pipeline.cpp)
-# the reader of saved analyses: built, not timed (known_issues/README.md)
 symaxis_fuzz_target(fuzz_read_analysis fuzz_read_analysis.cpp)
 
 # Each target: its time, its largest input, its per-input timeout (seconds) and memory limit.
 enable_testing()
 set(SYMAXIS_FUZZ_TARGETS
   "fuzz_read_off 4096 10" "fuzz_read_obj 4096 10" "fuzz_read_ply 4096 10" "fuzz_read_stl 4096 10"
-  "fuzz_surface_map 2048 10" "fuzz_pipeline 8192 30")
+  "fuzz_surface_map 2048 10" "fuzz_pipeline 8192 30" "fuzz_read_analysis 262144 10")
 foreach(entry IN LISTS SYMAXIS_FUZZ_TARGETS)
   separate_arguments(entry)
   list(GET entry 0 target)

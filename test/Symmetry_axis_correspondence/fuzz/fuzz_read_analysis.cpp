@@ -38,7 +38,7 @@ std::string with_header(const std::string& payload)
 {
   std::string out(SAC::internal::analysis_magic, sizeof SAC::internal::analysis_magic);
   const std::uint32_t version = SAC::internal::analysis_format_version, order = SAC::internal::analysis_byte_order;
-  const std::uint64_t size = payload.size(), hash = SAC::internal::fnv1a(payload.data(), payload.size());
+  const std::uint64_t size = payload.size(), hash = SAC::internal::word_hash(payload.data(), payload.size());
   out.append(reinterpret_cast<const char*>(&version), sizeof version);
   out.append(reinterpret_cast<const char*>(&order), sizeof order);
   out.append(reinterpret_cast<const char*>(&size), sizeof size);
@@ -69,6 +69,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     require(a->conformal_surface().features().agd.size() == num_vertices(w), "an AGD per work vertex");
     require(a->work_mesh().carry_to_input(std::vector<std::array<double, 3>>(num_vertices(w))).size() ==
               num_vertices(octahedron()), "a point per input vertex");
+    // the solver rebuilt from its saved factors answers (any values: the factors may be tampered)
+    require(a->conformal_surface().solver().distances_from_many_indices({0}).front().size() == num_vertices(w),
+            "a distance per work vertex");
   } catch (const SAC::Analysis_file_error&) {
   }
   return 0;

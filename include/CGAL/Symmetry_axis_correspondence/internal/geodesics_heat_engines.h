@@ -98,6 +98,102 @@ private:
   mutable std::mutex m_mutex;
 };
 
+// What a `Geodesics_factored_engine` is built from, kept with a saved analysis so that loading
+// needs neither the intrinsic Delaunay flips nor the two factorisations: the corner indices and
+// face-local coordinates of every face, and each factor P A P^T = L D L^T as L's compressed
+// columns (unit diagonal included as Eigen stores it), D and P's indices.
+struct Factored_heat_state
+{
+  struct Factor
+  {
+    std::vector<int> outer, inner, permutation;
+    std::vector<double> values, diagonal;
+  };
+  std::vector<std::array<int, 3>> corners;
+  std::vector<std::array<std::array<double, 3>, 3>> coords;
+  Factor heat, poisson;
+
+  // whether the state can be used on `n` vertices: every index in range, every column's rows in
+  // range, every permutation one (a saved analysis may have been written to break the program)
+  bool fits(std::size_t n) const
+  {
+    auto fits_factor = [n](const Factor& f) {
+      if (f.outer.size() != n + 1 || f.outer.front() != 0 || f.diagonal.size() != n || f.permutation.size() != n ||
+          std::size_t(f.outer.back()) != f.inner.size() || f.values.size() != f.inner.size())
+        return false;
+      for (std::size_t i = 0; i < n; ++i)
+        if (f.outer[i] > f.outer[i + 1])
+          return false;
+      for (int r : f.inner)
+        if (r < 0 || std::size_t(r) >= n)
+          return false;
+      std::vector<char> seen(n, 0);
+      for (int p : f.permutation) {
+        if (p < 0 || std::size_t(p) >= n || seen[std::size_t(p)])
+          return false;
+        seen[std::size_t(p)] = 1;
+      }
+      return true;
+    };
+    if (n == 0 || n > std::size_t((std::numeric_limits<int>::max)()) || corners.size() != coords.size())
+      return false;
+    for (const auto& c : corners)
+      for (int v : c)
+        if (v < 0 || std::size_t(v) >= n)
+          return false;
+    for (const auto& c : coords)
+      for (const auto& p : c)
+        for (double x : p)
+          if (!std::isfinite(x))
+            return false;
+    return fits_factor(heat) && fits_factor(poisson);
+  }
+};
+
+// Eigen's SimplicialLDLT, which can also be set from a saved factor (`Factored_heat_state`).
+class Restorable_ldlt : public Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>
+{
+  typedef Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> Base;
+
+public:
+  Factored_heat_state::Factor saved() const
+  {
+    Factored_heat_state::Factor f;
+    const CholMatrixType& l = m_matrix;
+    const Eigen::Index n = l.cols();
+    f.outer.assign(1, 0);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Eigen::Index b = l.outerIndexPtr()[i];
+      const Eigen::Index e = l.innerNonZeroPtr() ? b + l.innerNonZeroPtr()[i] : l.outerIndexPtr()[i + 1];
+      f.inner.insert(f.inner.end(), l.innerIndexPtr() + b, l.innerIndexPtr() + e);
+      f.values.insert(f.values.end(), l.valuePtr() + b, l.valuePtr() + e);
+      f.outer.push_back(static_cast<int>(f.inner.size()));
+    }
+    f.diagonal.assign(m_diag.data(), m_diag.data() + m_diag.size());
+    f.permutation.assign(m_P.indices().data(), m_P.indices().data() + m_P.indices().size());
+    return f;
+  }
+
+  // `f` must fit (`Factored_heat_state::fits()`)
+  void restore(const Factored_heat_state::Factor& f)
+  {
+    const Eigen::Index n = static_cast<Eigen::Index>(f.diagonal.size());
+    m_matrix.resize(n, n);
+    m_matrix.resizeNonZeros(static_cast<Eigen::Index>(f.inner.size()));
+    std::copy(f.outer.begin(), f.outer.end(), m_matrix.outerIndexPtr());
+    std::copy(f.inner.begin(), f.inner.end(), m_matrix.innerIndexPtr());
+    std::copy(f.values.begin(), f.values.end(), m_matrix.valuePtr());
+    m_diag = Eigen::Map<const Eigen::VectorXd>(f.diagonal.data(), n);
+    m_P.resize(n);
+    std::copy(f.permutation.begin(), f.permutation.end(), m_P.indices().data());
+    m_Pinv = m_P.inverse();
+    m_info = Eigen::Success;
+    m_analysisIsOk = m_factorizationIsOk = true;
+    // private in SimplicialCholeskyBase by a using-declaration, protected in the class it names
+    this->Eigen::SparseSolverBase<Base>::m_isInitialized = true;
+  }
+};
+
 // Engine 2: the same discretisation as CGAL's class (same intrinsic Delaunay triangulation, built
 // by CGAL's Intrinsic_Delaunay_triangulation_3, same matrices, time step and regularisation),
 // with the per-face gradient and divergence coefficients precomputed and the two factorisations
@@ -110,7 +206,7 @@ class Geodesics_factored_engine
   typedef typename Mesh::Vertex_index Vertex;
   typedef typename CGAL::Kernel_traits<Point_3>::Kernel Traits;
   typedef Eigen::SparseMatrix<double> Matrix;
-  typedef Eigen::SimplicialLDLT<Matrix> Factor;
+  typedef Restorable_ldlt Factor;
   typedef std::array<double, 3> V3;
 
   struct Face_data
@@ -165,57 +261,16 @@ public:
     m_n = static_cast<std::size_t>(mesh.number_of_vertices());
     // Corner indices and coordinates of every face: face-local 2D coordinates of CGAL's intrinsic
     // Delaunay triangulation, or the 3D points in Direct mode.
-    std::vector<std::array<int, 3>> corners;
-    std::vector<std::array<V3, 3>> coords;
     double edge_sum = 0.0;
     std::size_t edges = 0;
-    collect(mesh, corners, coords, edge_sum, edges, Mode());
+    collect(mesh, m_corners, m_coords, edge_sum, edges, Mode());
     double t = edge_sum / double(edges);
     t = t * t;
 
     std::vector<Eigen::Triplet<double>> lt, mt;
-    lt.reserve(corners.size() * 15);
-    mt.reserve(corners.size() * 3);
-    m_faces.resize(corners.size());
-    for (std::size_t f = 0; f < corners.size(); ++f) {
-      const int i = corners[f][0], j = corners[f][1], k = corners[f][2];
-      const V3 &pi = coords[f][0], &pj = coords[f][1], &pk = coords[f][2];
-      const double cot_i = cotangent(pk, pi, pj), cot_j = cotangent(pk, pj, pi),
-                   cot_k = cotangent(pj, pk, pi);
-      auto add_cot = [&](int a, int b, double c) {
-        lt.emplace_back(a, b, -0.5 * c);
-        lt.emplace_back(b, a, -0.5 * c);
-        lt.emplace_back(a, a, 0.5 * c);
-        lt.emplace_back(b, b, 0.5 * c);
-      };
-      add_cot(j, k, cot_i);
-      add_cot(i, k, cot_j);
-      add_cot(i, j, cot_k);
-      const V3 v_ij = sub(pj, pi), v_ik = sub(pk, pi), v_jk = sub(pk, pj);
-      const V3 c = cross(v_ij, v_ik);
-      const double n_cross = norm(c);
-      for (int a : {i, j, k}) {
-        mt.emplace_back(a, a, n_cross / 6.0);
-        lt.emplace_back(a, a, 1e-8);
-      }
-      Face_data& fd = m_faces[f];
-      fd.v = {i, j, k};
-      const double area = 0.5 * n_cross;
-      if (n_cross > 0.0) {
-        const V3 unit = scale(c, 1.0 / n_cross);
-        fd.g[0] = scale(cross(unit, v_jk), 1.0 / area);
-        fd.g[1] = scale(cross(unit, sub(pi, pk)), 1.0 / area);
-        fd.g[2] = scale(cross(unit, v_ij), 1.0 / area);
-      } else {
-        fd.g[0] = fd.g[1] = fd.g[2] = V3{0.0, 0.0, 0.0};
-      }
-      const V3 v_ji = scale(v_ij, -1.0), v_ki = scale(v_ik, -1.0), v_kj = scale(v_jk, -1.0);
-      for (int d = 0; d < 3; ++d) {
-        fd.w[0][d] = 0.5 * (v_ij[d] * cot_k + v_ik[d] * cot_j);
-        fd.w[1][d] = 0.5 * (v_jk[d] * cot_i + v_ji[d] * cot_k);
-        fd.w[2][d] = 0.5 * (v_ki[d] * cot_j + v_kj[d] * cot_i);
-      }
-    }
+    lt.reserve(m_corners.size() * 15);
+    mt.reserve(m_corners.size() * 3);
+    build_faces(&lt, &mt);
     const Eigen::Index n = static_cast<Eigen::Index>(m_n);
     Matrix L(n, n), M(n, n);
     L.setFromTriplets(lt.begin(), lt.end());
@@ -227,13 +282,29 @@ public:
     m_poisson.compute(L);
     if (m_poisson.info() != Eigen::Success)
       throw std::runtime_error("Geodesic_distance_solver: factorisation of L failed");
-    view(m_heat, m_heat_view);
-    view(m_poisson, m_poisson_view);
-    for (Face_data& fd : m_faces)
-      for (int c = 0; c < 3; ++c) {
-        fd.hv[c] = m_heat_view.perm[fd.v[c]];
-        fd.pv[c] = m_poisson_view.perm[fd.v[c]];
-      }
+    make_views();
+  }
+
+  // The engine of `n` vertices from its saved state, which must fit (`Factored_heat_state::fits()`):
+  // the same factors, hence the same fields bit for bit.
+  Geodesics_factored_engine(std::size_t n, Factored_heat_state&& state)
+    : m_n(n), m_corners(std::move(state.corners)), m_coords(std::move(state.coords))
+  {
+    build_faces(nullptr, nullptr);
+    m_heat.restore(state.heat);
+    m_poisson.restore(state.poisson);
+    make_views();
+  }
+
+  // What the engine is built from (`Factored_heat_state`).
+  Factored_heat_state state() const
+  {
+    Factored_heat_state s;
+    s.corners = m_corners;
+    s.coords = m_coords;
+    s.heat = m_heat.saved();
+    s.poisson = m_poisson.saved();
+    return s;
   }
 
   // The largest number of fields solved together by solve_singles().
@@ -285,6 +356,66 @@ public:
   std::size_t number_of_factorisations() const { return 1; }
 
 private:
+  // The gradient and divergence coefficients of every face from its corners and coordinates,
+  // and, when asked, the triplets of the cotangent Laplacian L (with its regularisation) and of
+  // the lumped mass matrix M.
+  void build_faces(std::vector<Eigen::Triplet<double>>* lt, std::vector<Eigen::Triplet<double>>* mt)
+  {
+    m_faces.resize(m_corners.size());
+    for (std::size_t f = 0; f < m_corners.size(); ++f) {
+      const int i = m_corners[f][0], j = m_corners[f][1], k = m_corners[f][2];
+      const V3 &pi = m_coords[f][0], &pj = m_coords[f][1], &pk = m_coords[f][2];
+      const double cot_i = cotangent(pk, pi, pj), cot_j = cotangent(pk, pj, pi),
+                   cot_k = cotangent(pj, pk, pi);
+      const V3 v_ij = sub(pj, pi), v_ik = sub(pk, pi), v_jk = sub(pk, pj);
+      const V3 c = cross(v_ij, v_ik);
+      const double n_cross = norm(c);
+      if (lt) {
+        auto add_cot = [&](int a, int b, double w) {
+          lt->emplace_back(a, b, -0.5 * w);
+          lt->emplace_back(b, a, -0.5 * w);
+          lt->emplace_back(a, a, 0.5 * w);
+          lt->emplace_back(b, b, 0.5 * w);
+        };
+        add_cot(j, k, cot_i);
+        add_cot(i, k, cot_j);
+        add_cot(i, j, cot_k);
+        for (int a : {i, j, k}) {
+          mt->emplace_back(a, a, n_cross / 6.0);
+          lt->emplace_back(a, a, 1e-8);
+        }
+      }
+      Face_data& fd = m_faces[f];
+      fd.v = {i, j, k};
+      const double area = 0.5 * n_cross;
+      if (n_cross > 0.0) {
+        const V3 unit = scale(c, 1.0 / n_cross);
+        fd.g[0] = scale(cross(unit, v_jk), 1.0 / area);
+        fd.g[1] = scale(cross(unit, sub(pi, pk)), 1.0 / area);
+        fd.g[2] = scale(cross(unit, v_ij), 1.0 / area);
+      } else {
+        fd.g[0] = fd.g[1] = fd.g[2] = V3{0.0, 0.0, 0.0};
+      }
+      const V3 v_ji = scale(v_ij, -1.0), v_ki = scale(v_ik, -1.0), v_kj = scale(v_jk, -1.0);
+      for (int d = 0; d < 3; ++d) {
+        fd.w[0][d] = 0.5 * (v_ij[d] * cot_k + v_ik[d] * cot_j);
+        fd.w[1][d] = 0.5 * (v_jk[d] * cot_i + v_ji[d] * cot_k);
+        fd.w[2][d] = 0.5 * (v_ki[d] * cot_j + v_kj[d] * cot_i);
+      }
+    }
+  }
+
+  void make_views()
+  {
+    view(m_heat, m_heat_view);
+    view(m_poisson, m_poisson_view);
+    for (Face_data& fd : m_faces)
+      for (int c = 0; c < 3; ++c) {
+        fd.hv[c] = m_heat_view.perm[fd.v[c]];
+        fd.pv[c] = m_poisson_view.perm[fd.v[c]];
+      }
+  }
+
   void view(const Factor& factor, Factor_view& f) const
   {
     const int n = static_cast<int>(m_n);
@@ -311,8 +442,9 @@ private:
     f.row = inner;
     f.value = values;
     f.inv_d.resize(m_n);
+    const Eigen::VectorXd d = factor.vectorD(); // a copy: once, not per entry
     for (std::size_t i = 0; i < m_n; ++i)
-      f.inv_d[i] = 1.0 / factor.vectorD()[static_cast<Eigen::Index>(i)]; // as D.inverse() * x
+      f.inv_d[i] = 1.0 / d[static_cast<Eigen::Index>(i)]; // as D.inverse() * x
     // Eigen's dest = P * b puts b[i] at P.indices()[i], and x = Pinv * dest takes x[i] back from
     // there (Pinv is the inverse of P). An empty P is the identity.
     const bool permuted = factor.permutationP().size() > 0;
@@ -553,6 +685,8 @@ private:
   }
 
   std::size_t m_n = 0;
+  std::vector<std::array<int, 3>> m_corners;
+  std::vector<std::array<V3, 3>> m_coords;
   std::vector<Face_data> m_faces;
   Factor m_heat, m_poisson;
   Factor_view m_heat_view, m_poisson_view;
