@@ -68,8 +68,8 @@ inline std::uint64_t analysis_source_hash(const void* data, std::size_t size, st
 /// flattening, the symmetry axes with their self-maps, the axis descriptors and the timings, so
 /// that loading makes no factorisation. It records the
 /// format version, the settings of the analysis (`surface_analysis_parameters()`), the size and
-/// a hash of the input mesh, `source_hash`, and a hash of its contents. About 2.4 kB per work
-/// vertex (30 MB for a 12,500-vertex work mesh), most of it the 256 geodesic distance fields.
+/// a hash of the input mesh, `source_hash`, and a hash of its contents. About 2.9 kB per work
+/// vertex (36 MB for a 12,500-vertex work mesh), most of it the 256 geodesic distance fields.
 ///
 /// \tparam TriangleMesh the mesh type of the analysis
 /// \param out the stream, opened in binary mode

@@ -693,9 +693,15 @@ struct Analysis_io
           return false;
       return true;
     };
+    const std::size_t ni = num_vertices(input), ns = gs.samples.size();
+    if ((!wm.m_input_distance.empty() || wm.m_wrapped) && wm.m_input_distance.size() != ni)
+      throw Analysis_file_error(Analysis_file_problem::corrupted, "the input distances do not match the input");
     bool sizes = features.minimum < nw && features.agd.size() == nw && in_range(gs.samples) &&
-                 in_range(features.features) && gs.nearest_sample.size() == nw &&
+                 in_range(features.features) && gs.nearest_sample.size() == nw && gs.distances.size() == ns &&
+                 gs.covering_radii.size() == ns && gs.voronoi_areas.size() == ns &&
                  feature_distances.size() == features.features.size();
+    for (std::size_t j : gs.nearest_sample)
+      sizes = sizes && j < ns;
     for (const auto& field : gs.distances)
       sizes = sizes && field.size() == nw;
     for (const auto& field : feature_distances)
@@ -709,11 +715,17 @@ struct Analysis_io
       finite = finite && std::isfinite(x);
     if (!finite)
       throw Analysis_file_error(Analysis_file_problem::corrupted, "the flattening does not match the work mesh");
-    for (const Symmetry_axis<Point>& x : a->m_axes)
-      if (!in_range(x.loop) || !in_range(x.work_map) || x.work_map.size() != nw)
-        throw Analysis_file_error(Analysis_file_problem::corrupted, "an axis does not match the work mesh");
+    for (const Symmetry_axis<Point>& x : a->m_axes) {
+      bool fits = in_range(x.loop) && in_range(x.work_map) && x.work_map.size() == nw &&
+                  (x.image_distance.empty() || x.image_distance.size() == nw) &&
+                  (x.input_map.empty() || x.input_map.size() == ni);
+      for (std::size_t i : x.input_map)
+        fits = fits && i < ni;
+      if (!fits)
+        throw Analysis_file_error(Analysis_file_problem::corrupted, "an axis does not match the meshes");
+    }
     for (const Sampled_axis<Point>& x : a->m_descriptors.axes)
-      if (!in_range(x.nearest_vertex) ||
+      if (!in_range(x.nearest_vertex) || x.nearest_vertex.size() != x.points.size() ||
           x.descriptors.size() != x.points.size() * Axis_descriptors<Point>::dimension)
         throw Analysis_file_error(Analysis_file_problem::corrupted, "an axis descriptor does not match its axis");
     try { // the flattening refuses a degenerate surface
