@@ -12,7 +12,7 @@ byte-identical to (a)'s. Then, per mesh, the time to analyse it and save the ana
 time to load it (`symaxis analyze MESH --cache C --threads 1`, cold then warm), and the size of
 the saved analysis.
 
-usage: run_collections.py SYMAXIS [--data DIR] [--out DIR] [--workers 1,2] [--repeat N]
+usage: run_collections.py SYMAXIS [--data DIR] [--out DIR] [--workers 1,2] [--repeat N] [--analyses-only]
 The data folder is ../shared/data (or $SYMAXIS_DATA_DIR); without it the benchmark is skipped.
 """
 import argparse
@@ -64,17 +64,24 @@ def batch(symaxis, meshes, out, workers, cache):
     return wall, peak, failed, len(meshes) * (len(meshes) - 1)
 
 
-def analysis_times(symaxis, meshes, cache):
-    """per mesh: seconds to analyse and save, seconds to load, bytes of the file"""
+def analysis_times(symaxis, meshes, cache, repeat):
+    """per mesh: median seconds to analyse and save (the entry removed before each run), median
+    seconds to load, bytes of the file"""
+    def run(m):
+        p = subprocess.run([symaxis, "analyze", m, "--cache", cache, "--threads", "1"], stdout=subprocess.PIPE,
+                           text=True)
+        return float(p.stdout.split(" in ")[1].split(" s")[0])
     out = []
     for m in meshes:
-        row = []
-        for _ in range(2):
-            p = subprocess.run([symaxis, "analyze", m, "--cache", cache, "--threads", "1"], stdout=subprocess.PIPE,
-                               text=True)
-            row.append(float(p.stdout.split(" in ")[1].split(" s")[0]))
-        name = [f for f in os.listdir(cache) if f.startswith(stem(m) + "-")][0]
-        out.append((stem(m), row[0], row[1], os.path.getsize(os.path.join(cache, name))))
+        entry = lambda: [f for f in os.listdir(cache) if f.startswith(stem(m) + "-")] if os.path.isdir(cache) else []
+        make = []
+        for _ in range(repeat):
+            for f in entry():
+                os.remove(os.path.join(cache, f))
+            make.append(run(m))
+        load = [run(m) for _ in range(repeat)]
+        out.append((stem(m), statistics.median(make), statistics.median(load),
+                    os.path.getsize(os.path.join(cache, entry()[0]))))
     return out
 
 
@@ -92,6 +99,8 @@ def main():
     ap.add_argument("--work", default=None, help="folder of the maps (default: OUT/maps)")
     ap.add_argument("--workers", default="1,2")
     ap.add_argument("--repeat", type=int, default=1, help="runs of each configuration (the median is reported)")
+    ap.add_argument("--analyses-only", action="store_true",
+                    help="only the per-mesh times to analyse and to load, written to OUT/analyses.md")
     a = ap.parse_args()
     folder = os.path.join(a.data, "klf11", "SCAPE", "Meshes")
     meshes = [os.path.join(folder, "mesh%03d.off" % k) for k in range(10)]
@@ -102,7 +111,7 @@ def main():
     rows, mismatches = [], []
     modes = (("separate", "90 separate `symaxis map`"), ("cold", "`symaxis batch --cache`, cold cache"),
              ("warm", "`symaxis batch --cache`, warm cache"))
-    for w in [int(x) for x in a.workers.split(",")]:
+    for w in ([] if a.analyses_only else [int(x) for x in a.workers.split(",")]):
         figures = {}
         for mode, _ in modes:
             walls, peaks, fails = [], [], 0
@@ -137,23 +146,26 @@ def main():
             rows.append((title, w, wall, 60.0 * n / wall, peak, figures["separate"][0] / wall, fails))
     cache = os.path.join(work, "cache_analyze")
     shutil.rmtree(cache, ignore_errors=True)
-    times = analysis_times(a.symaxis, meshes, cache)
+    times = analysis_times(a.symaxis, meshes, cache, a.repeat)
     os.makedirs(a.out, exist_ok=True)
     lines = ["# Collections: the 90 ordered pairs of the 10 SCAPE meshes", "",
-             "Written by run_collections.py (%d run(s) of each configuration, median wall time)." % a.repeat, "",
+             "Written by run_collections.py (%d run(s) of each configuration, median wall time)." % a.repeat, ""] + ([
+             "The pairs were not mapped (--analyses-only).", ""] if a.analyses_only else [
              "| mode | workers | wall s | pairs / min | peak MB (a process) | speed-up over separate | failed |",
-             "|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|"])
     for title, w, wall, ppm, peak, ratio, fails in rows:
         lines.append("| %s | %d | %.1f | %.1f | %.0f | %.2f | %d |" % (title, w, wall, ppm, peak, ratio, fails))
-    lines += ["", "Maps of the batches byte-identical to the separate calls' (map.txt, every pair mapped): %s." %
-              ("yes" if not mismatches else "no: " + ", ".join(mismatches)), "",
-              "Per mesh (`symaxis analyze MESH --cache C --threads 1`, cold then warm):", "",
+    if not a.analyses_only:
+        lines += ["", "Maps of the batches byte-identical to the separate calls' (map.txt, every pair mapped): %s." %
+                  ("yes" if not mismatches else "no: " + ", ".join(mismatches))]
+    lines += ["", "Per mesh (`symaxis analyze MESH --cache C --threads 1`, cold then warm, median of %d):" % a.repeat, "",
               "| mesh | analyse and save s | load s | load / analyse | file MB |", "|---|---|---|---|---|"]
     for name, t_make, t_load, size in times:
         lines.append("| %s | %.2f | %.3f | %.1f%% | %.1f |" % (name, t_make, t_load, 100 * t_load / t_make, size / 1e6))
     med = lambda k: statistics.median(t[k] for t in times)
     lines.append("| median | %.2f | %.3f | %.1f%% | %.1f |" % (med(1), med(2), 100 * med(2) / med(1), med(3) / 1e6))
-    open(os.path.join(a.out, "collections.md"), "w").write("\n".join(lines) + "\n")
+    # the full run's table is kept when only the analyses are timed
+    open(os.path.join(a.out, "analyses.md" if a.analyses_only else "collections.md"), "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
     return 1 if mismatches else 0
 

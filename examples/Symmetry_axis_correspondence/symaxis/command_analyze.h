@@ -51,7 +51,7 @@ inline int run_analyze(const std::vector<std::string>& argv)
     Cache_use use;
     const auto a = cached_analysis(file, mesh, args.get("cache", ""), np, &use);
     console() << file << ": " << (use.loaded ? "analysis loaded from " : "analysed and saved to ")
-              << use.file.string() << " in " << std::fixed << std::setprecision(2) << use.seconds << " s"
+              << use.file.string() << " in " << std::fixed << std::setprecision(3) << use.seconds << " s"
               << std::defaultfloat << " (" << a->axes().size() << " symmetry axes)\n";
     return exit_ok;
   }

@@ -32,6 +32,7 @@
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -432,16 +433,21 @@ struct Analysis_io
     w.items(heat.corners.data(), heat.corners.size(), sizeof(heat.corners[0]));
     w.items(heat.coords.data(), heat.coords.size(), sizeof(heat.coords[0]));
     // the two matrices have one sparsity pattern, hence (same ordering) factors of one pattern
-    const bool one_pattern = heat.heat.outer == heat.poisson.outer && heat.heat.inner == heat.poisson.inner &&
+    auto same = [](const int* a, const int* b, Eigen::Index n) { return n == 0 || std::equal(a, a + n, b); };
+    const auto &lh = heat.heat.lower, &lp = heat.poisson.lower;
+    const bool one_pattern = lh.cols() == lp.cols() && lh.nonZeros() == lp.nonZeros() &&
+                             same(lh.outerIndexPtr(), lp.outerIndexPtr(), lh.cols() + 1) &&
+                             same(lh.innerIndexPtr(), lp.innerIndexPtr(), lh.nonZeros()) &&
                              heat.heat.permutation == heat.poisson.permutation;
     w.b(one_pattern);
     for (const Factored_heat_state::Factor* f : {&heat.heat, &heat.poisson}) {
+      const auto& l = f->lower;
       if (f == &heat.heat || !one_pattern) {
-        w.iv(f->outer);
-        w.iv(f->inner);
+        w.items(l.outerIndexPtr(), std::size_t(l.cols()) + 1, sizeof(int));
+        w.items(l.innerIndexPtr(), std::size_t(l.nonZeros()), sizeof(int));
         w.iv(f->permutation);
       }
-      w.dv(f->values);
+      w.items(l.valuePtr(), std::size_t(l.nonZeros()), sizeof(double));
       w.dv(f->diagonal);
     }
     w.dv(cs.m_flattening.harmonic_function());
@@ -599,16 +605,24 @@ struct Analysis_io
     heat.coords = r.items<std::array<std::array<double, 3>, 3>>();
     const bool one_pattern = r.b();
     for (Factored_heat_state::Factor* f : {&heat.heat, &heat.poisson}) {
+      auto& l = f->lower;
       if (f == &heat.heat || !one_pattern) {
-        f->outer = r.iv();
-        f->inner = r.iv();
+        const std::vector<int> outer = r.iv();
+        if (outer.empty())
+          throw Analysis_file_error(Analysis_file_problem::corrupted, "a factor of no column");
+        const std::size_t nnz = r.count(sizeof(int));
+        l.resize(Eigen::Index(outer.size() - 1), Eigen::Index(outer.size() - 1));
+        l.resizeNonZeros(Eigen::Index(nnz));
+        std::copy(outer.begin(), outer.end(), l.outerIndexPtr());
+        r.raw(l.innerIndexPtr(), nnz * sizeof(int)); // straight into the matrix: no copy
         f->permutation = r.iv();
       } else {
-        f->outer = heat.heat.outer;
-        f->inner = heat.heat.inner;
+        l = heat.heat.lower;
         f->permutation = heat.heat.permutation;
       }
-      f->values = r.dv();
+      if (r.count(sizeof(double)) != std::size_t(l.nonZeros()))
+        throw Analysis_file_error(Analysis_file_problem::corrupted, "a factor of other sizes");
+      r.raw(l.valuePtr(), std::size_t(l.nonZeros()) * sizeof(double));
       f->diagonal = r.dv();
     }
     const std::vector<double> harmonic = r.dv();

@@ -100,14 +100,15 @@ private:
 
 // What a `Geodesics_factored_engine` is built from, kept with a saved analysis so that loading
 // needs neither the intrinsic Delaunay flips nor the two factorisations: the corner indices and
-// face-local coordinates of every face, and each factor P A P^T = L D L^T as L's compressed
-// columns (unit diagonal included as Eigen stores it), D and P's indices.
+// face-local coordinates of every face, and each factor P A P^T = L D L^T as L (compressed
+// columns, as Eigen stores it), D and P's indices.
 struct Factored_heat_state
 {
   struct Factor
   {
-    std::vector<int> outer, inner, permutation;
-    std::vector<double> values, diagonal;
+    Eigen::SparseMatrix<double, Eigen::ColMajor, int> lower;
+    std::vector<double> diagonal;
+    std::vector<int> permutation;
   };
   std::vector<std::array<int, 3>> corners;
   std::vector<std::array<std::array<double, 3>, 3>> coords;
@@ -118,14 +119,15 @@ struct Factored_heat_state
   bool fits(std::size_t n) const
   {
     auto fits_factor = [n](const Factor& f) {
-      if (f.outer.size() != n + 1 || f.outer.front() != 0 || f.diagonal.size() != n || f.permutation.size() != n ||
-          std::size_t(f.outer.back()) != f.inner.size() || f.values.size() != f.inner.size())
+      const auto& l = f.lower;
+      if (std::size_t(l.rows()) != n || std::size_t(l.cols()) != n || !l.isCompressed() || f.diagonal.size() != n ||
+          f.permutation.size() != n || l.outerIndexPtr()[0] != 0 || l.outerIndexPtr()[n] != l.nonZeros())
         return false;
       for (std::size_t i = 0; i < n; ++i)
-        if (f.outer[i] > f.outer[i + 1])
+        if (l.outerIndexPtr()[i] > l.outerIndexPtr()[i + 1])
           return false;
-      for (int r : f.inner)
-        if (r < 0 || std::size_t(r) >= n)
+      for (Eigen::Index p = 0; p < l.nonZeros(); ++p)
+        if (l.innerIndexPtr()[p] < 0 || std::size_t(l.innerIndexPtr()[p]) >= n)
           return false;
       std::vector<char> seen(n, 0);
       for (int p : f.permutation) {
@@ -159,30 +161,18 @@ public:
   Factored_heat_state::Factor saved() const
   {
     Factored_heat_state::Factor f;
-    const CholMatrixType& l = m_matrix;
-    const Eigen::Index n = l.cols();
-    f.outer.assign(1, 0);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const Eigen::Index b = l.outerIndexPtr()[i];
-      const Eigen::Index e = l.innerNonZeroPtr() ? b + l.innerNonZeroPtr()[i] : l.outerIndexPtr()[i + 1];
-      f.inner.insert(f.inner.end(), l.innerIndexPtr() + b, l.innerIndexPtr() + e);
-      f.values.insert(f.values.end(), l.valuePtr() + b, l.valuePtr() + e);
-      f.outer.push_back(static_cast<int>(f.inner.size()));
-    }
+    f.lower = m_matrix;
+    f.lower.makeCompressed();
     f.diagonal.assign(m_diag.data(), m_diag.data() + m_diag.size());
     f.permutation.assign(m_P.indices().data(), m_P.indices().data() + m_P.indices().size());
     return f;
   }
 
-  // `f` must fit (`Factored_heat_state::fits()`)
-  void restore(const Factored_heat_state::Factor& f)
+  // `f` must fit (`Factored_heat_state::fits()`); its matrix is taken, not copied
+  void restore(Factored_heat_state::Factor& f)
   {
     const Eigen::Index n = static_cast<Eigen::Index>(f.diagonal.size());
-    m_matrix.resize(n, n);
-    m_matrix.resizeNonZeros(static_cast<Eigen::Index>(f.inner.size()));
-    std::copy(f.outer.begin(), f.outer.end(), m_matrix.outerIndexPtr());
-    std::copy(f.inner.begin(), f.inner.end(), m_matrix.innerIndexPtr());
-    std::copy(f.values.begin(), f.values.end(), m_matrix.valuePtr());
+    m_matrix.swap(f.lower);
     m_diag = Eigen::Map<const Eigen::VectorXd>(f.diagonal.data(), n);
     m_P.resize(n);
     std::copy(f.permutation.begin(), f.permutation.end(), m_P.indices().data());
