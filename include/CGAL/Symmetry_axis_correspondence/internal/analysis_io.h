@@ -16,12 +16,11 @@
 //            axis descriptors; the timings
 //
 // Every integer is a little-endian u64 (u32 in the header, the work mesh's halfedge structure
-// and the engine's index arrays),
-// every real an IEEE double, every vector its u64 size then its elements, every string its u64
-// size then its bytes. With the factors saved, loading makes no factorisation: it reads the
-// file once, the large fields straight into their vectors, and rebuilds the meshes, the face coefficients of the solver and the
-// flattening's midpoint images, which are cheap. Nothing read is used before the whole payload has
-// matched its hash.
+// and the engine's index arrays), every real an IEEE double, every vector its u64 size then its
+// elements, every string its u64 size then its bytes. With the factors saved, loading makes no
+// factorisation: it reads the file once, the large fields straight into their vectors, and
+// rebuilds the meshes, the solver's face coefficients and the flattening's midpoint images, which
+// are cheap. Nothing read is used before the whole payload has matched its hash.
 
 #include <CGAL/Symmetry_axis_correspondence/Input_error.h>
 #include <CGAL/Symmetry_axis_correspondence/Surface_analysis.h>
