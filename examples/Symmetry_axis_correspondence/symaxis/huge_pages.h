@@ -1,6 +1,7 @@
-// Transparent huge pages for the program's heap. A map touches some hundred megabytes of fresh
-// memory, and a fault per 4 kB page costs a third of the run on a virtual machine (SCAPE mesh000
-// to mesh001: 2.75 s with 4 kB pages, 1.93 s with huge pages). glibc (2.35 and later) puts its
+// Transparent huge pages for the program's heap. An analysis touches some hundred megabytes of
+// fresh memory, and on a virtual machine a fault per 4 kB page is costly (SCAPE mesh001, one
+// thread: `analyze` 1.04 s with 4 kB pages, 0.73 s with huge pages; loading its saved analysis
+// 0.16 s and 0.07 s; a `map` on 2 threads 5% faster). glibc (2.35 and later) puts its
 // heap on huge pages when the tunable glibc.malloc.hugetlb=1 is set, but reads its tunables at
 // start-up only: the program starts itself again, once, with the tunable added. Nothing it
 // computes depends on the pages. SYMAXIS_NO_HUGE_PAGES (set to anything) turns this off, for
