@@ -150,7 +150,7 @@ protected:
 
 TEST(SmallPipeline, SavedAnalysisReadsFromAStreamThatCannotSeek)
 {
-  const auto [a, b] = bent_pair();
+  const Mesh a = bent_pair().first;
   const auto np = SAC::parameters::number_of_work_vertices(std::size_t(400));
   const SAC::Surface_analysis<Mesh> sa(a, np);
   const std::string bytes = saved(sa, 7);
@@ -163,7 +163,6 @@ TEST(SmallPipeline, SavedAnalysisReadsFromAStreamThatCannotSeek)
   } catch (const SAC::Analysis_file_error& e) {
     EXPECT_EQ(e.problem(), SAC::Analysis_file_problem::truncated);
   }
-  (void)b;
 }
 
 // The hash of the file: the same whatever pieces the bytes come in, changed by any changed bit,

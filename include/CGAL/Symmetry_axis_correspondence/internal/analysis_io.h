@@ -202,6 +202,7 @@ public:
 };
 
 static_assert(sizeof(int) == 4, "the engine's index arrays are saved as 32-bit integers");
+static_assert(sizeof(std::size_t) == 8, "indices are saved as 64-bit integers and read in place");
 
 // Reads a payload of a known size from a stream, hashing its bytes as they arrive: the small
 // fields through a buffer, the large ones straight into their place.
@@ -285,11 +286,7 @@ public:
       out[i / k][i % k] = x[i] == 0xffffffffu ? none : std::size_t(x[i]);
     return out;
   }
-  std::vector<std::size_t> uv()
-  {
-    std::vector<std::uint64_t> x = items<std::uint64_t>();
-    return std::vector<std::size_t>(x.begin(), x.end());
-  }
+  std::vector<std::size_t> uv() { return items<std::size_t>(); } // u64 on disk and in memory
   std::vector<std::pair<std::string, double>> timings()
   {
     std::vector<std::pair<std::string, double>> t(count(16));
