@@ -330,6 +330,7 @@ constexpr unsigned g_pair = g_alignment | g_dense | g_bim | g_extrapolation | g_
   X(gap_cost, g_alignment, alignment.gap_cost)                                                \
   X(axis_quality_exponent, g_alignment, alignment.axis_quality_exponent)                      \
   X(cyclic_alignment, g_alignment, alignment.cyclic_alignment)                                \
+  X(curvature_direction_margin, g_alignment, alignment.curvature_direction_margin)            \
   X(maximum_number_of_blended_maps, g_axes | g_dense, dense.maximum_number_of_blended_maps)   \
   X(consistency_radius, g_axes | g_dense, dense.consistency_radius)                           \
   X(agreement_radius, g_dense, dense.agreement_radius)                                        \
@@ -353,6 +354,7 @@ constexpr unsigned g_pair = g_alignment | g_dense | g_bim | g_extrapolation | g_
   X(triplet_axis_spacing, g_extrapolation, extrapolation.triplet_axis_spacing)                \
   X(given_feature_pairs, g_extrapolation, extrapolation.given_feature_pairs)                  \
   X(blended_intrinsic_map_fallback, g_correspondence, correspondence.blended_intrinsic_map_fallback) \
+  X(fallback_disagreement, g_correspondence, correspondence.fallback_disagreement)            \
   X(axis_landmarks, g_correspondence, correspondence.axis_landmarks)
 
 // The names of the values of the enumerations taken as strings (to_string() where it exists).
@@ -1411,12 +1413,14 @@ class NoSymmetryError(RuntimeError):
   py::class_<Alignment_data, Alignment_ptr>(
     m, "Alignment",
     "The alignment of a symmetry axis of each surface (C++ Axis_alignment): axis_a and axis_b (their\n"
-    "positions among the analyses' axes), reversed, start, cost (the edit distance D), score (Q),\n"
+    "positions among the analyses' axes), reversed, turned_by_curvature (the direction chosen by the\n"
+    "curvature profiles, curvature_direction_margin), start, cost (the edit distance D), score (Q),\n"
     "sample_pairs (k x 2 axis samples), vertex_pairs (the axis correspondences as file vertex ids, k x 2),\n"
     "axes (the two Axis objects), candidates (the best alignment of every pair of axes) and timings.")
     .def_property_readonly("axis_a", [](const Alignment_data& a) { return a.alignment.axis_1; })
     .def_property_readonly("axis_b", [](const Alignment_data& a) { return a.alignment.axis_2; })
     .def_property_readonly("reversed", [](const Alignment_data& a) { return a.alignment.reversed; })
+    .def_property_readonly("turned_by_curvature", [](const Alignment_data& a) { return a.alignment.turned_by_curvature; })
     .def_property_readonly("start", [](const Alignment_data& a) { return a.alignment.start; })
     .def_property_readonly("cost", [](const Alignment_data& a) { return a.alignment.cost; })
     .def_property_readonly("score", [](const Alignment_data& a) { return a.alignment.score; })
@@ -1462,6 +1466,7 @@ class NoSymmetryError(RuntimeError):
     "  barycentric  float64 (n_A, 3): the weights of the image in that face, in the order of the row of F\n"
     "  method       'symaxis' or 'bim': the method whose map was kept\n"
     "  confidence   its confidence; symmetry_axis_confidence, bim_confidence (None when not computed)\n"
+    "  map_disagreement  the mean distance between the two maps' images over sqrt(area) (None when not both)\n"
     "  axes         (Axis of A, Axis of B) aligned by the symmetry-axis method, or None\n"
     "  axis_correspondences, feature_pairs  k x 2 file vertex ids (A, B); feature_pair_costs\n"
     "  timings      dict: seconds of each step ('A: ...' and 'B: ...' per surface)\n"
@@ -1507,6 +1512,12 @@ class NoSymmetryError(RuntimeError):
                              if (c.symaxis->blended_intrinsic_map_confidence < 0)
                                return py::none();
                              return py::float_(c.symaxis->blended_intrinsic_map_confidence);
+                           })
+    .def_property_readonly("map_disagreement",
+                           [](const Correspondence_data& c) -> py::object {
+                             if (!c.symaxis || c.symaxis->map_disagreement < 0)
+                               return py::none();
+                             return py::float_(c.symaxis->map_disagreement);
                            })
     .def_property_readonly("axes",
                            [](const Correspondence_data& c) -> py::object {
@@ -1627,8 +1638,9 @@ class NoSymmetryError(RuntimeError):
     "align_symmetry_axes",
     [](py::object A, py::object B, py::kwargs kw) {
       const unsigned allowed = pair_groups(A, B, g_alignment, g_analysis);
-      if (kw.contains("blended_intrinsic_map_fallback"))
-        throw py::type_error("align_symmetry_axes() got an unexpected keyword argument 'blended_intrinsic_map_fallback'");
+      for (const char* name : {"blended_intrinsic_map_fallback", "fallback_disagreement"})
+        if (kw.contains(name))
+          throw py::type_error(std::string("align_symmetry_axes() got an unexpected keyword argument '") + name + "'");
       Params p = parse_parameters(kw, allowed | g_correspondence, "align_symmetry_axes", g_analysis);
       Analysis_ptr a, b;
       std::tie(a, b) = analyses_of(A, B, p);

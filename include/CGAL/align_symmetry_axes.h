@@ -47,6 +47,13 @@ namespace Symmetry_axis_correspondence {
 /// axes' QAxis as much as the alignment's evidence, and an intrinsic self-map gone wrong can
 /// have a long zero set (a large QAxis) and win against a right axis of lower cost; a = 1/2
 /// lets the cost decide more, a = 0 ignores the axes' quality.
+/// The direction of the pair of axes kept is then checked on the curvature profiles alone (the
+/// descriptor features after the distance histogram): when they align that pair in the other
+/// direction at a cost D lower by more than the fraction `curvature_direction_margin`, the
+/// alignment of the other direction is kept instead (`Axis_alignment::turned_by_curvature`). The
+/// distance histograms are global: between shapes of other proportions (a gorilla and a person)
+/// they change along the whole axis and can prefer the front-to-back turn of the body, which the
+/// local curvature of the face, the chest and the back tells apart.
 /// By default (`Cyclic_alignment::divide_and_conquer`) the costs of all start points of a pair
 /// of axes come from Maes' divide and conquer in O(N^2 log N) time, in parallel over pairs and
 /// directions; `Cyclic_alignment::every_start` warps every start point, sixteen at a time by a
@@ -76,6 +83,12 @@ namespace Symmetry_axis_correspondence {
 ///     \cgalParamDescription{how the start points of each cyclic alignment are searched (same result)}
 ///     \cgalParamType{`Cyclic_alignment`}
 ///     \cgalParamDefault{`Cyclic_alignment::divide_and_conquer`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{curvature_direction_margin}
+///     \cgalParamDescription{the fraction by which the curvature profiles alone must align the kept pair of
+///       axes better in the other direction for that direction to be taken (1 or more: never)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.05}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 /// \pre both have at least one axis of at least one sample.
@@ -141,6 +154,11 @@ Axis_alignment align_symmetry_axes(const Axis_descriptors<Point>& d1, const Axis
 ///     \cgalParamDescription{see the overload taking descriptors}
 ///     \cgalParamType{`Cyclic_alignment`}
 ///     \cgalParamDefault{`Cyclic_alignment::divide_and_conquer`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{curvature_direction_margin}
+///     \cgalParamDescription{see the overload taking descriptors}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.05}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 /// \returns the alignment, with `work_vertex_pairs` on the meshes given and `vertex_pairs` empty.

@@ -22,7 +22,9 @@
 
 #include <CGAL/Real_timer.h>
 
+#include <cmath>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -37,6 +39,9 @@ struct Correspondence_settings
 {
   /// whether the pair's Blended Intrinsic Maps are computed too and kept when more confident
   bool blended_intrinsic_map_fallback = true;
+  /// the mean distance between the images of the two maps, over the square root of the target's
+  /// area, above which the symmetry-axis map is kept whatever the two confidences
+  double fallback_disagreement = 0.215;
   /// known correspondences of points on the axes (input vertex pairs) to align through (empty:
   /// the axes are aligned by their descriptors)
   std::vector<std::pair<std::size_t, std::size_t>> axis_landmarks;
@@ -53,6 +58,8 @@ struct Correspondence_settings
     Correspondence_settings s;
     s.blended_intrinsic_map_fallback =
       choose_parameter(get_parameter(np, internal_np::blended_intrinsic_map_fallback), s.blended_intrinsic_map_fallback);
+    s.fallback_disagreement =
+      choose_parameter(get_parameter(np, internal_np::fallback_disagreement), s.fallback_disagreement);
     s.axis_landmarks = choose_parameter(get_parameter(np, internal_np::axis_landmarks), s.axis_landmarks);
     return s;
   }
@@ -76,6 +83,13 @@ struct Correspondence_settings
 /// feature points on each surface: with fewer, the symmetry-axis map is kept and
 /// `blended_intrinsic_map_confidence` stays -1.
 ///
+/// Two maps that disagree as a whole, one of them turned front to back or upside down, can have
+/// the same confidence: between shapes of other proportions (a gorilla and a person) the
+/// distortion of the right map is as large as that of the wrong one. When the mean distance
+/// between the images of the two blends exceeds `fallback_disagreement` times the square root of
+/// the target's area, the symmetry-axis map, whose direction the curvature profiles of the axes
+/// checked, is kept whatever the confidences (`map_disagreement` reports the distance).
+///
 /// \param a the analysis of the source surface
 /// \param b the analysis of the target surface
 /// \param np named parameters of `align_symmetry_axes()`, `extrapolate_correspondences()` and
@@ -86,6 +100,13 @@ struct Correspondence_settings
 ///       kept when more confident than the symmetry-axis map}
 ///     \cgalParamType{`bool`}
 ///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{fallback_disagreement}
+///     \cgalParamDescription{the mean distance between the images of the symmetry-axis and Blended
+///       Intrinsic Maps blends, over the square root of the target's area, above which the
+///       symmetry-axis map is kept whatever the confidences (infinity: always the more confident)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.215}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{axis_landmarks}
 ///     \cgalParamDescription{known correspondences of points on the symmetry axes (pairs of
@@ -114,6 +135,8 @@ find_surface_correspondence(const Surface_analysis<TriangleMesh>& a, const Surfa
                             const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
   const Correspondence_settings settings = Correspondence_settings::from_named_parameters(np);
+  if (!(settings.fallback_disagreement >= 0.0))
+    throw std::invalid_argument("find_surface_correspondence: fallback_disagreement must be non-negative");
   const Extrapolation_settings extrapolation = Extrapolation_settings::from_named_parameters(np);
   const Dense_map_settings dense_map = Dense_map_settings::from_named_parameters(np);
   if (a.axes().empty())
@@ -158,7 +181,11 @@ find_surface_correspondence(const Surface_analysis<TriangleMesh>& a, const Surfa
       out.timings.emplace_back("fallback: " + t.first, t.second);
     bim.timings.clear();
     out.blended_intrinsic_map_confidence = bim.mean_confidence;
-    if (bim.mean_confidence > out.confidence || points.empty()) {
+    if (!points.empty())
+      out.map_disagreement =
+        internal::mean_image_distance(points, bim_points) / std::sqrt(b.conformal_surface().area());
+    const bool disagree = !(out.map_disagreement <= settings.fallback_disagreement);
+    if (points.empty() || (bim.mean_confidence > out.confidence && !disagree)) {
       out.confidence = bim.mean_confidence;
       out.method = Correspondence_method::blended_intrinsic_maps;
       kept = std::move(bim);

@@ -28,16 +28,20 @@ struct Pair_figures
   double below_005 = 0, below_025 = 0;
 };
 
-/// One line of pairs.tsv with the original program's figures from the README table.
+/// One line of pairs.tsv with the figures of its row in the README tables: the original BIM
+/// program's (pairs.tsv), or BCICP's (pairs_nonisometric.tsv).
 struct Baseline_pair
 {
   std::string name, source, target, kind, file_1, file_2;
   Pair_figures original;
 };
 
-/// The pairs of `pairs_file`, each with its figures from the table of README.md beside it.
-/// \throws std::runtime_error when a pair has no row in the table
-inline std::vector<Baseline_pair> read_baseline_pairs(const std::filesystem::path& pairs_file)
+/// The pairs of `pairs_file`, each with its figures (within 0.05, within 0.25: the first two
+/// numbers of its row) from the tables of README.md beside it. A row is found by the pair's name
+/// or, with `row_by_meshes`, by "SOURCE → TARGET" (the file stems, the BCICP table).
+/// \throws std::runtime_error when a pair has no row in the tables
+inline std::vector<Baseline_pair> read_baseline_pairs(const std::filesystem::path& pairs_file,
+                                                      bool row_by_meshes = false)
 {
   std::map<std::string, Pair_figures> table;
   {
@@ -70,9 +74,13 @@ inline std::vector<Baseline_pair> read_baseline_pairs(const std::filesystem::pat
     std::istringstream ls(line);
     Baseline_pair p;
     ls >> p.name >> p.source >> p.target >> p.kind >> p.file_1 >> p.file_2;
-    const auto row = table.find(p.name);
+    const std::string key = row_by_meshes ? std::filesystem::path(p.source).stem().string() + " \u2192 " +
+                                              std::filesystem::path(p.target).stem().string()
+                                          : p.name;
+    const auto row = table.find(key);
     if (row == table.end())
-      throw std::runtime_error(p.name + " has no figures in " + (pairs_file.parent_path() / "README.md").string());
+      throw std::runtime_error(p.name + " has no figures (row " + key + ") in " +
+                               (pairs_file.parent_path() / "README.md").string());
     p.original = row->second;
     out.push_back(p);
   }
@@ -93,6 +101,9 @@ protocol_ground_truth(const Baseline_pair& p, const std::filesystem::path& data,
   else if (p.kind == "rows")
     gt = SAC::read_row_ground_truth((data / p.file_1).string(), (data / p.file_2).string(), ra.input_points.size(),
                                     rb.input_points.size());
+  else if (p.kind == "rows_1based")
+    gt = SAC::read_row_ground_truth((data / p.file_1).string(), (data / p.file_2).string(), ra.input_points.size(),
+                                    rb.input_points.size(), 1);
   else
     gt = SAC::read_vertex_map_ground_truth((data / p.file_1).string(), ra.input_points.size(), rb.input_points.size());
   return SAC::to_mesh_vertices(SAC::evenly_chosen_pairs(gt), ra.input_vertex_to_mesh_vertex,

@@ -327,6 +327,44 @@ TEST(AlignmentDtw, QualityExponentWeighsTheAxesAgainstTheCost)
     EXPECT_TRUE(c.score >= 0.0) << "score " << c.score;
 }
 
+TEST(AlignmentDtw, CurvatureProfilesTurnTheDirection)
+{
+  // B's distance histograms are those of A traversed backwards, its curvature profiles those of
+  // A forwards with a shift: the whole descriptors prefer the backwards direction, the curvature
+  // profiles alone the forwards one by far, and they decide unless the margin forbids it
+  std::mt19937 gen(9);
+  const std::size_t n = 90, shift = 23, first = Descriptors::histogram_bins;
+  const SAC::Sampled_axis<Point> a = random_axis(n, gen);
+  std::vector<std::size_t> forwards(n), backwards(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    forwards[j] = (j + n - shift) % n;
+    backwards[j] = (shift + n - j) % n;
+  }
+  const SAC::Sampled_axis<Point> f = remapped(a, forwards, 0.02, gen);
+  SAC::Sampled_axis<Point> b = remapped(a, backwards, 0.02, gen);
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t d = first; d < Dim; ++d)
+      b.descriptors[j * Dim + d] = f.descriptors[j * Dim + d];
+  const SAC::Axis_alignment whole =
+    SAC::align_symmetry_axes(one_axis(a), one_axis(b), SAC::parameters::curvature_direction_margin(1.0));
+  EXPECT_TRUE(whole.reversed);
+  EXPECT_FALSE(whole.turned_by_curvature);
+  const SAC::Axis_alignment turned = SAC::align_symmetry_axes(one_axis(a), one_axis(b));
+  EXPECT_FALSE(turned.reversed);
+  EXPECT_TRUE(turned.turned_by_curvature);
+  EXPECT_EQ(turned.start, shift);
+  ASSERT_EQ(turned.candidates.size(), 2u);
+  EXPECT_EQ(turned.cost, turned.candidates[0].cost); // the forwards candidate, kept as it is
+  EXPECT_EQ(turned.score, turned.candidates[0].score);
+  EXPECT_GT(turned.cost, whole.cost);
+  // a copy whose every block agrees is never turned; a negative margin is refused
+  const SAC::Axis_alignment plain = SAC::align_symmetry_axes(one_axis(a), one_axis(f));
+  EXPECT_FALSE(plain.reversed);
+  EXPECT_FALSE(plain.turned_by_curvature);
+  EXPECT_THROW(SAC::align_symmetry_axes(one_axis(a), one_axis(b), SAC::parameters::curvature_direction_margin(-0.1)),
+               std::invalid_argument);
+}
+
 TEST(AlignmentDescriptors, EquatorOfASphere)
 {
   // the equator of a sphere as an axis (a polyline near the surface; its loop is left to the

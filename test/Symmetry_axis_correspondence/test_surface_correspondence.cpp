@@ -253,6 +253,21 @@ TEST(SurfaceCorrespondence, FallbackKeepsTheMoreConfidentMap)
   with.map.write(kept);
   (bim_kept ? bim.map : without.map).write(expected);
   EXPECT_EQ(kept.str(), expected.str());
+  // two right maps lie close together; a disagreement bound below their distance keeps the
+  // symmetry-axis map whatever the confidences, and a negative bound is refused
+  EXPECT_GT(with.map_disagreement, 0.0);
+  EXPECT_LT(with.map_disagreement, 0.05);
+  EXPECT_EQ(without.map_disagreement, -1.0);
+  const SAC::Surface_correspondence<Mesh> strict = SAC::find_surface_correspondence(
+    sa, sb, SAC::parameters::fallback_disagreement(0.5 * with.map_disagreement));
+  EXPECT_EQ(strict.method, SAC::Correspondence_method::symmetry_axes);
+  EXPECT_EQ(strict.confidence, without.confidence);
+  std::ostringstream strict_map, without_map;
+  strict.map.write(strict_map);
+  without.map.write(without_map);
+  EXPECT_EQ(strict_map.str(), without_map.str());
+  EXPECT_THROW(SAC::find_surface_correspondence(sa, sb, SAC::parameters::fallback_disagreement(-0.1)),
+               std::invalid_argument);
   // whichever is kept, it is a good map of the pair
   const Errors e = euclidean_errors(with.map, a, [&](Mesh::Vertex_index v) { return deformed(a.point(v)); });
   EXPECT_LT(e.mean, 0.03);
@@ -557,6 +572,58 @@ TEST(SurfaceCorrespondenceRealData, BaselinePairs)
   }
   std::cout << "  " << mapped << " of " << pairs.size() << " pairs mapped\n";
   EXPECT_EQ(mapped, pairs.size()); // every surface has an axis (extrinsic or intrinsic) and a work mesh
+}
+
+// The pairs of a gorilla and a person (../shared/baselines/pairs_nonisometric.tsv, 1-based rows
+// of the BCICP dataset), with BCICP's published figures beside. The method is below BCICP within
+// 0.05 on every pair, so the figures measured here are asserted as regression floors 0.02 below;
+// the maps right as a whole (at least 0.9 within 0.25) must also keep their left and right, which
+// the flip-tolerant errors of the dataset's mirror rows (`.sym.vts`) show.
+TEST(SurfaceCorrespondenceRealData, NonisometricPairs)
+{
+  SYMAXIS_REQUIRE_DATA(pairs_file, "../baselines/pairs_nonisometric.tsv");
+  const std::filesystem::path data = data_dir();
+  const std::map<std::string, Pair_figures> measured = {
+    {"tosca_noniso_gorilla_01_man_01", {0.212, 0.990}},   {"tosca_noniso_gorilla_01_woman_01", {0.200, 0.975}},
+    {"tosca_noniso_gorilla_03_man_05", {0.168, 0.978}},   {"tosca_noniso_gorilla_02_woman_07", {0.180, 0.955}},
+    {"tosca_noniso_man_01_gorilla_01", {0.343, 1.000}},   {"tosca_noniso_woman_01_gorilla_01", {0.297, 1.000}}};
+  const std::vector<Baseline_pair> pairs = read_baseline_pairs(pairs_file, true);
+  ASSERT_EQ(pairs.size(), measured.size());
+  for (const Baseline_pair& p : pairs) {
+    Mesh a, b;
+    const SAC::Input_report ra = SAC::read_input((data / p.source).string(), a);
+    const SAC::Input_report rb = SAC::read_input((data / p.target).string(), b);
+    const Analysis sa(a), sb(b);
+    const SAC::Surface_correspondence<Mesh> r = SAC::find_surface_correspondence(sa, sb);
+    const SAC::Ground_truth gt = protocol_ground_truth(p, data, ra, rb);
+    const SAC::Error_summary s =
+      SAC::summarize_errors(SAC::correspondence_errors(r.map, gt, SAC::Edge_graph_dijkstra()).errors);
+    std::cout << "  " << p.name << ": <=0.05 " << s.fraction_below(0.05) << " (BCICP " << p.original.below_005
+              << ")  <=0.25 " << s.fraction_below(0.25) << " (" << p.original.below_025 << ")  mean " << s.mean
+              << ", " << (r.method == SAC::Correspondence_method::symmetry_axes ? "symmetry-axis map" : "BIM map")
+              << (r.alignment.turned_by_curvature ? ", direction by the curvature profiles" : "")
+              << ", maps " << r.map_disagreement << " apart\n";
+    const Pair_figures& floor = measured.at(p.name);
+    EXPECT_GE(s.fraction_below(0.05), floor.below_005 - 0.02) << p.name;
+    EXPECT_GE(s.fraction_below(0.25), floor.below_025 - 0.02) << p.name;
+    if (s.fraction_below(0.25) >= 0.9) { // right as a whole: left and right kept too
+      SAC::Ground_truth rows = SAC::read_row_ground_truth((data / p.file_1).string(), (data / p.file_2).string(),
+                                                          ra.input_points.size(), rb.input_points.size(), 1);
+      const std::string mirrors = (data / p.file_2).replace_extension(".sym.vts").string();
+      const SAC::Ground_truth mirror_rows =
+        SAC::read_row_ground_truth(mirrors, mirrors, rb.input_points.size(), rb.input_points.size(), 1);
+      ASSERT_EQ(mirror_rows.size(), rows.size()) << mirrors;
+      for (std::size_t k = 0; k < rows.size(); ++k)
+        rows.pairs[k].mirror = mirror_rows.pairs[k].target;
+      const SAC::Ground_truth mirrored = SAC::to_mesh_vertices(SAC::evenly_chosen_pairs(rows), ra.input_vertex_to_mesh_vertex,
+                                                               rb.input_vertex_to_mesh_vertex);
+      const SAC::Correspondence_errors e = SAC::correspondence_errors(r.map, mirrored, SAC::Edge_graph_dijkstra());
+      const double plain = SAC::summarize_errors(e.errors).mean;
+      const double tolerant = SAC::summarize_errors(e.flip_tolerant_errors).mean;
+      std::cout << "    mean error " << plain << ", flip-tolerant " << tolerant << "\n";
+      EXPECT_LT(plain, 2.0 * tolerant) << p.name << ": left and right swapped";
+    }
+  }
 }
 
 // FAUST pairs with hands held near the symmetry plane, by the symmetry-axis map alone.

@@ -44,7 +44,7 @@ METHODS = {
     "gt-axis+feature-pairs": (["--method", "symaxis", "--no-fallback"], "axis+feature"),
 }
 ABLATION = ["symaxis-nofallback", "gt-axis-pairs", "gt-axis+feature-pairs"]
-DATASETS = ["scape", "tosca", "shrec07", "faust", "lion_cat"]
+DATASETS = ["scape", "tosca_noniso", "tosca", "shrec07", "faust", "lion_cat"]
 # Figure 6 of the paper: SCAPE blue, Animals (TOSCA) black, Humans (SHREC'07) green; the rest ours
 COLOURS = {"scape": "#1f4fd0", "tosca": "#000000", "shrec07": "#1a9a1a", "faust": "#c02aa0",
            "lion_cat": "#d07000", "other": "#808080"}
@@ -73,6 +73,19 @@ def baseline_table(readme):
         m = re.match(r"\|\s*(\w+)\s*\|\s*([\d.]+)\s*\|\s*([\d.]+)\s*\|\s*([\d.]+)\s*\|\s*(\d+)\s*\|\s*(\d+)\s*\|", line)
         if m:
             rows[m.group(1)] = tuple(float(x) for x in m.groups()[1:])
+    return rows
+
+
+def bcicp_table(readme):
+    """BCICP's published figures (within 0.05, within 0.25, mean) by (source stem, target stem),
+    from the rows "| SOURCE → TARGET | ... |" of the baselines' README."""
+    rows = {}
+    if not os.path.exists(readme):
+        return rows
+    for line in open(readme):
+        m = re.match(r"\|\s*(\w+)\s*→\s*(\w+)\s*\|\s*([\d.]+)\s*\|\s*([\d.]+)\s*\|\s*([\d.]+)\s*\|", line)
+        if m:
+            rows[(m.group(1), m.group(2))] = tuple(float(x) for x in m.groups()[2:])
     return rows
 
 
@@ -322,6 +335,7 @@ def main():
             print(msg)
             notes.append(msg)
     base = baseline_table(os.path.join(a.baselines, "README.md"))
+    bcicp = bcicp_table(os.path.join(a.baselines, "README.md"))
     pairs = read_pairs(pairs_file)
     tables = []
 
@@ -388,6 +402,7 @@ def main():
                 for k, v in json.load(open(os.path.join(out, "summary.json")))["timings_s"].items():
                     steps.setdefault(k, []).append(v)
             b = base.get(name)
+            bc = bcicp.get((os.path.splitext(os.path.basename(src))[0], os.path.splitext(os.path.basename(tgt))[0]))
             r = {"pair": name, "dataset": dataset, "method": method, "failed": failed}
             results.append(r)
             if failed:
@@ -396,6 +411,7 @@ def main():
                 json.dump(r, open(record, "w"))
                 continue
             gt = {"identity": ["--gt-identity"], "rows": ["--gt-rows", os.path.join(a.data, f1), os.path.join(a.data, f2)],
+                  "rows_1based": ["--gt-rows-1based", os.path.join(a.data, f1), os.path.join(a.data, f2)],
                   "vertex_map": ["--gt-map", os.path.join(a.data, f1)]}[kind]
             mapfile = os.path.join(out, "map.txt")
             try:
@@ -447,6 +463,9 @@ def main():
                 r["row"] = ("| %s | %s | %.3f (%.3f) | %.3f (%.3f) | %.4f (%.4f) | %.1f (%d) | %.0f× | %.0f (%d) | %s |" %
                      (name, method, fb["0.05"], b[0], fb["0.25"], b[1], ev["mean"], b[2], wall, b[3], b[3] / wall,
                       r["mem"], b[4], stxt))
+            elif bc:
+                r["row"] = ("| %s | %s | %.3f (BCICP %.3f) | %.3f (BCICP %.3f) | %.4f (BCICP %.4f) | %.1f (–) | | %.0f (–) | %s |" %
+                     (name, method, fb["0.05"], bc[0], fb["0.25"], bc[1], ev["mean"], bc[2], wall, r["mem"], stxt))
             else:
                 r["row"] = ("| %s | %s | %.3f (–) | %.3f (–) | %.4f (–) | %.1f (–) | | %.0f (–) | %s |" %
                      (name, method, fb["0.05"], fb["0.25"], ev["mean"], wall, r["mem"], stxt))

@@ -334,7 +334,7 @@ def build_jobs(a, methods):
     for f in lists:
         if not os.path.exists(f):
             raise SystemExit("calibrate_quality.py: missing pair list %s" % f)
-        labelled += read_pairs(f)
+        labelled += [q for q in read_pairs(f) if q[0] not in {l[0] for l in labelled}]
     known = set()
     for name, src, tgt, kind, f1, f2 in labelled:
         known.add((src, tgt))

@@ -77,7 +77,10 @@ inline const Command_spec& align_spec()
         "samples along each axis (at least 3)"},
        {"gap", "G", default_text(d.gap_cost), "cost of a skipped sample in the alignment"},
        {"quality-exponent", "E", default_text(d.axis_quality_exponent),
-        "exponent of the two axes' quality in the score (1: the paper's score)"}},
+        "exponent of the two axes' quality in the score (1: the paper's score)"},
+       {"direction-margin", "M", default_text(d.curvature_direction_margin),
+        "the other direction is taken when the curvature profiles alone align that way at a cost lower by "
+        "more than this fraction (1: never)"}},
       2, 2, "writes alignment.json and alignment.ply in the output folder"};
     for (const Option& o : picture_options(true))
       s.options.push_back(o);
@@ -104,6 +107,8 @@ inline int run_align(const std::vector<std::string>& argv)
   // the exponent of the two axes' quality in the score (1: the paper's score)
   const double quality_exponent =
     non_negative_option(args, "quality-exponent", alignment_defaults.axis_quality_exponent);
+  const double direction_margin =
+    non_negative_option(args, "direction-margin", alignment_defaults.curvature_direction_margin);
   Aligned_input a, b;
   a.file = args.positional()[0];
   b.file = args.positional()[1];
@@ -122,7 +127,9 @@ inline int run_align(const std::vector<std::string>& argv)
     *a.work, a.axes, *b.work, b.axes,
     SAC::parameters::number_of_axis_samples(
       std::size_t(n_samples),
-      SAC::parameters::gap_cost(gap, SAC::parameters::axis_quality_exponent(quality_exponent))));
+      SAC::parameters::gap_cost(
+        gap, SAC::parameters::axis_quality_exponent(
+               quality_exponent, SAC::parameters::curvature_direction_margin(direction_margin)))));
   timings.insert(timings.end(), al.timings.begin(), al.timings.end());
   CGAL::Real_timer timer;
   timer.start();
@@ -177,9 +184,11 @@ inline int run_align(const std::vector<std::string>& argv)
        << "],\n  \"work_vertices\": [" << num_vertices(a.work->mesh()) << ", " << num_vertices(b.work->mesh())
        << "],\n  \"axes\": [" << a.axes.size() << ", " << b.axes.size() << "],\n  \"axis_a\": " << al.axis_1
        << ",\n  \"axis_b\": " << al.axis_2 << ",\n  \"direction\": " << json_string(al.reversed ? "backwards" : "forwards")
+       << ",\n  \"direction_turned_by_curvature\": " << (al.turned_by_curvature ? "true" : "false")
        << ",\n  \"start\": " << al.start << ",\n  \"number_of_axis_samples\": [" << al.number_of_samples_1 << ", "
        << al.number_of_samples_2 << "],\n  \"gap_cost\": " << json_number(gap) << ",\n  \"axis_quality_exponent\": "
-       << json_number(quality_exponent) << ",\n  \"cost\": "
+       << json_number(quality_exponent) << ",\n  \"curvature_direction_margin\": " << json_number(direction_margin)
+       << ",\n  \"cost\": "
        << json_number(al.cost) << ",\n  \"score\": " << json_number(al.score) << ",\n  \"candidates\": [";
     for (std::size_t k = 0; k < al.candidates.size(); ++k) {
       const auto& c = al.candidates[k];

@@ -376,10 +376,12 @@ inline void write_symaxis_direction(const Mapped_pair& p, const SAC::Surface_ana
             << ", confidence " << std::setprecision(3) << result.confidence;
   if (result.blended_intrinsic_map_confidence >= 0)
     console() << " (symmetry axes " << result.symmetry_axis_confidence << ", Blended Intrinsic Maps "
-              << result.blended_intrinsic_map_confidence << ")";
+              << result.blended_intrinsic_map_confidence << "; the two maps " << result.map_disagreement
+              << " sqrt(area) apart)";
   console() << "\n  work meshes " << num_vertices(a.work_mesh().mesh()) << " / " << num_vertices(b.work_mesh().mesh())
             << " vertices; axes " << a.axes().size() << " / " << b.axes().size() << ", aligned axis " << al.axis_1
-            << " with axis " << al.axis_2 << " " << (al.reversed ? "backwards" : "forwards") << ", cost "
+            << " with axis " << al.axis_2 << " " << (al.reversed ? "backwards" : "forwards")
+            << (al.turned_by_curvature ? " (by the curvature profiles)" : "") << ", cost "
             << std::setprecision(4) << al.cost << "\n"
             << "  axis correspondences " << al.vertex_pairs.size() << ", features " << result.features_1.size()
             << " / " << result.features_2.size() << ", feature correspondences " << result.feature_pairs.size()

@@ -106,6 +106,7 @@ inline std::string symaxis_summary_json(const Mapped_pair& p, const SAC::Surface
      << json_string(a.axes()[al.axis_1].kind == SAC::Symmetry_kind::extrinsic ? "extrinsic" : "intrinsic") << ", "
      << json_string(b.axes()[al.axis_2].kind == SAC::Symmetry_kind::extrinsic ? "extrinsic" : "intrinsic")
      << "],\n  \"direction\": " << json_string(al.reversed ? "backwards" : "forwards")
+     << ",\n  \"direction_turned_by_curvature\": " << (al.turned_by_curvature ? "true" : "false")
      << ",\n  \"alignment_cost\": " << json_number(al.cost) << ",\n  \"given_axis_pairs\": " << given_axis_pairs
      << ",\n  \"given_feature_pairs\": " << given_feature_pairs
      << ",\n  \"number_of_axis_correspondences\": " << al.vertex_pairs.size()
@@ -126,7 +127,9 @@ inline std::string symaxis_summary_json(const Mapped_pair& p, const SAC::Surface
      << ",\n  \"symmetry_axis_confidence\": " << json_number(result.symmetry_axis_confidence)
      << ",\n  \"bim_confidence\": "
      << (result.blended_intrinsic_map_confidence < 0 ? std::string("null")
-                                                     : json_number(result.blended_intrinsic_map_confidence));
+                                                     : json_number(result.blended_intrinsic_map_confidence))
+     << ",\n  \"map_disagreement\": "
+     << (result.map_disagreement < 0 ? std::string("null") : json_number(result.map_disagreement));
   write_summary_tail(js, kept, quality, timings);
   return js.str();
 }

@@ -38,6 +38,9 @@ struct Axis_alignment_settings
   double axis_quality_exponent = 0.5;
   /// how the start points of each cyclic alignment are searched (both give the same alignment)
   Cyclic_alignment cyclic_alignment = Cyclic_alignment::divide_and_conquer;
+  /// the chosen pair of axes is aligned in the other direction when the curvature profiles
+  /// alone align that way at a cost lower by more than this fraction (1 or more: never)
+  double curvature_direction_margin = 0.05;
 
   /// \brief reads the named parameters of the alignment, each absent one taking the member's
   /// initial value.
@@ -53,6 +56,8 @@ struct Axis_alignment_settings
     s.gap_cost = choose_parameter(get_parameter(np, internal_np::gap_cost), s.gap_cost);
     s.axis_quality_exponent = choose_parameter(get_parameter(np, internal_np::axis_quality_exponent), s.axis_quality_exponent);
     s.cyclic_alignment = choose_parameter(get_parameter(np, internal_np::cyclic_alignment), s.cyclic_alignment);
+    s.curvature_direction_margin =
+      choose_parameter(get_parameter(np, internal_np::curvature_direction_margin), s.curvature_direction_margin);
     return s;
   }
 };
@@ -73,6 +78,9 @@ struct Axis_alignment
   std::size_t axis_2 = 0;
   /// whether the second axis is traversed against its sample order
   bool reversed = false;
+  /// whether `reversed` is the direction of larger Q for these axes, turned by the curvature
+  /// profiles (`curvature_direction_margin` of `align_symmetry_axes()`)
+  bool turned_by_curvature = false;
   /// the sample of the second axis where the alignment starts (paired with sample 0 of the
   /// first unless the warping leaves it out)
   std::size_t start = 0;

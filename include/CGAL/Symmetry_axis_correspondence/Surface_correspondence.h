@@ -173,12 +173,15 @@ struct Surface_correspondence
   /// the area-weighted mean confidence of the blended map on the first work mesh, in [0, 1]
   double confidence = 0;
   /// the method that made `map`: the symmetry-axis method unless `find_surface_correspondence()`
-  /// found the Blended Intrinsic Maps more confident
+  /// found the Blended Intrinsic Maps more confident and in agreement with it (`map_disagreement`)
   Correspondence_method method = Correspondence_method::symmetry_axes;
   /// the confidence of the symmetry-axis map (equal to `confidence` when it is the one kept)
   double symmetry_axis_confidence = 0;
   /// the confidence of the Blended Intrinsic Maps fallback, or -1 when it was not computed
   double blended_intrinsic_map_confidence = -1;
+  /// the mean distance between the images of the symmetry-axis and Blended Intrinsic Maps blends
+  /// over the square root of the target's area, or -1 when they were not both computed
+  double map_disagreement = -1;
   /// seconds of each step, prefixed by the surface ("A: ", "B: ") for the per-surface ones
   std::vector<std::pair<std::string, double>> timings;
 

@@ -169,6 +169,11 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(axis_quality_exponent)
 /// alignment).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(cyclic_alignment)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// Fraction by which the curvature profiles alone must align the chosen pair of axes better in
+/// the other direction for the alignment to take that direction (default 0.05; 1 or more: never).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(curvature_direction_margin)
 // Dense maps: covering set, blend, extremity refit, refinement (every method)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Largest number of conformal maps blended into a dense map (default 25).
@@ -304,6 +309,12 @@ CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(given_feature_pairs)
 /// and keeps the more confident of the two maps (default `true`).
 /// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
 CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(blended_intrinsic_map_fallback)
+/// \ingroup PkgSymmetryAxisCorrespondenceRef
+/// The mean distance between the images of the symmetry-axis and Blended Intrinsic Maps blends,
+/// over the square root of the target's area, above which `find_surface_correspondence()` keeps
+/// the symmetry-axis map whatever the confidences (default 0.215).
+/// \returns a named parameter object, which CGAL's named parameters chain after (see \ref bgl_namedparameters)
+CGAL_SYMMETRY_AXIS_CORRESPONDENCE_NAMED_PARAMETER(fallback_disagreement)
 /// \ingroup PkgSymmetryAxisCorrespondenceRef
 /// Correspondences of points on the symmetry axes, pairs of input vertex ids of the source and
 /// target surfaces, from which `find_surface_correspondence()` builds the alignment

@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <set>
 #include <stdexcept>
 #include <utility>
@@ -103,26 +104,27 @@ Axis_alignment align_axis_descriptors(const Axis_descriptors<Point>& d1, const A
     for (std::size_t a2 = 0; a2 < d2.axes.size(); ++a2)
       for (int r = 0; r < 2; ++r)
         jobs.push_back({a1, a2, r == 1});
-  std::vector<internal::Doubled_costs> costs(jobs.size());
-  tbb::parallel_for(std::size_t(0), jobs.size(), [&](std::size_t q) {
+  // the doubled matrix of descriptor distances over the features [first, D) of job q
+  auto cost_matrix = [&](std::size_t q, std::size_t first, internal::Doubled_costs& c) {
     const Sampled_axis<Point>& A = d1.axes[jobs[q].a1];
     const Sampled_axis<Point>& B = d2.axes[jobs[q].a2];
     if (A.size() == 0 || B.size() == 0)
       throw std::invalid_argument("align_symmetry_axes: an axis has no sample");
-    internal::Doubled_costs& c = costs[q];
     c = internal::Doubled_costs(A.size(), B.size());
     for (std::size_t i = 0; i < A.size(); ++i) {
       const double* x = A.descriptor(i, D);
       for (std::size_t m = 0; m < B.size(); ++m) {
         const double* y = B.descriptor(internal::rotated_index(m, 0, jobs[q].reversed, B.size()), D);
         double s = 0;
-        for (std::size_t k = 0; k < D; ++k)
+        for (std::size_t k = first; k < D; ++k)
           s += (x[k] - y[k]) * (x[k] - y[k]);
         c.values[i * c.width + m] = float(std::sqrt(s));
       }
     }
     c.wrap();
-  });
+  };
+  std::vector<internal::Doubled_costs> costs(jobs.size());
+  tbb::parallel_for(std::size_t(0), jobs.size(), [&](std::size_t q) { cost_matrix(q, 0, costs[q]); });
   result.timings.emplace_back("cost matrices", timer.time());
   timer.reset();
 
@@ -168,6 +170,35 @@ Axis_alignment align_axis_descriptors(const Axis_descriptors<Point>& d1, const A
       best_score = score;
       best_job = q;
       best_start = s_best;
+    }
+  }
+
+  // The direction of the chosen axes, checked on the curvature profiles alone. On shapes of
+  // other proportions (a gorilla and a person) the distance histograms change along the whole
+  // axis and can prefer the front-to-back turn of the body; the curvature profiles are local
+  // and keep the face, the chest and the back apart. Jobs come in pairs, forwards then backwards.
+  const double margin = settings.curvature_direction_margin;
+  if (!(margin >= 0.0) || !std::isfinite(margin))
+    throw std::invalid_argument("align_symmetry_axes: curvature_direction_margin must be finite and non-negative");
+  if (margin < 1.0) {
+    const std::size_t first = Axis_descriptors<Point>::histogram_bins;
+    double curvature_cost[2];
+    const std::size_t pair_jobs[2] = {best_job, best_job ^ std::size_t(1)};
+    tbb::parallel_for(0, 2, [&](int k) {
+      internal::Doubled_costs c;
+      cost_matrix(pair_jobs[k], first, c);
+      std::vector<double> t;
+      internal::dtw_all_rotations(c, gap, t);
+      curvature_cost[k] = *std::min_element(t.begin(), t.begin() + std::ptrdiff_t(c.nb));
+    });
+    if (curvature_cost[1] < (1.0 - margin) * curvature_cost[0]) {
+      best_job = pair_jobs[1];
+      best_start = 0;
+      for (std::size_t s = 1; s < costs[best_job].nb; ++s)
+        if (totals[best_job][s] < totals[best_job][best_start])
+          best_start = s;
+      best_score = result.candidates[best_job].score;
+      result.turned_by_curvature = true;
     }
   }
 

@@ -202,6 +202,19 @@ std::vector<Point3> blend_on_work_meshes(const std::vector<Conformal_map<Triangl
   return blended;
 }
 
+// The mean Euclidean distance between the images x[i] and y[i] of the same vertices under two maps
+// (sequential: the same sum for any thread count).
+inline double mean_image_distance(const std::vector<Point3>& x, const std::vector<Point3>& y)
+{
+  if (x.empty() || x.size() != y.size())
+    return std::numeric_limits<double>::infinity();
+  double sum = 0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    sum += std::sqrt((x[i][0] - y[i][0]) * (x[i][0] - y[i][0]) + (x[i][1] - y[i][1]) * (x[i][1] - y[i][1]) +
+                     (x[i][2] - y[i][2]) * (x[i][2] - y[i][2]));
+  return sum / double(x.size());
+}
+
 } // namespace internal
 } // namespace Symmetry_axis_correspondence
 } // namespace CGAL
