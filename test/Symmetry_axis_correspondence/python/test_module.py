@@ -88,7 +88,7 @@ def test_map_equals_the_cli(pair, meshes):
 def test_symmetry_axis_map_equals_the_cli(pair, analyses):
     # the analyses reused, without the fallback: the symmetry-axis map itself
     c = symaxis.find_surface_correspondence(*analyses, blended_intrinsic_map_fallback=False)
-    assert c.method == "symaxis" and c.bim_confidence is None
+    assert c.method == "symaxis" and c.bim_confidence is None and c.map_disagreement is None
     assert_same_map(c, cli_map(pair, "cli_no_fallback", "--no-fallback"))
     s = c.summary()
     assert c.feature_pairs.shape == (s["number_of_feature_correspondences"], 2)
@@ -199,6 +199,17 @@ def test_alignment_is_that_of_the_map(analyses):
     s = c.summary()
     assert (al.axis_a, al.axis_b, al.cost) == (s["axis_a"], s["axis_b"], s["alignment_cost"])
     assert al.reversed == (s["direction"] == "backwards")
+    assert al.turned_by_curvature == s["direction_turned_by_curvature"]
+    # the curvature check off: the direction of the larger score Q among the candidates
+    whole = symaxis.align_symmetry_axes(*analyses, curvature_direction_margin=1.0)
+    assert not whole.turned_by_curvature
+    assert whole.score == max(c["score"] for c in whole.candidates)
+    # with the fallback, the distance between the two maps is reported, as in the CLI's summary
+    kept = symaxis.find_surface_correspondence(*analyses)
+    assert kept.map_disagreement == pytest.approx(kept.summary()["map_disagreement"], rel=1e-9)
+    assert kept.map_disagreement >= 0
+    with pytest.raises(TypeError, match="unexpected keyword argument 'fallback_disagreement'"):
+        symaxis.align_symmetry_axes(*analyses, fallback_disagreement=0.1)
     assert al.vertex_pairs.tolist() == s["axis_correspondences"]
     assert len(al.candidates) == 2 * 2 * 2  # every pair of axes, both directions
     # through landmarks: three of the pairs found give an alignment of the same axes
