@@ -101,9 +101,6 @@ protocol_ground_truth(const Baseline_pair& p, const std::filesystem::path& data,
   else if (p.kind == "rows")
     gt = SAC::read_row_ground_truth((data / p.file_1).string(), (data / p.file_2).string(), ra.input_points.size(),
                                     rb.input_points.size());
-  else if (p.kind == "rows_1based")
-    gt = SAC::read_row_ground_truth((data / p.file_1).string(), (data / p.file_2).string(), ra.input_points.size(),
-                                    rb.input_points.size(), 1);
   else
     gt = SAC::read_vertex_map_ground_truth((data / p.file_1).string(), ra.input_points.size(), rb.input_points.size());
   return SAC::to_mesh_vertices(SAC::evenly_chosen_pairs(gt), ra.input_vertex_to_mesh_vertex,

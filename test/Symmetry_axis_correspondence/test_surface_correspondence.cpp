@@ -258,6 +258,8 @@ TEST(SurfaceCorrespondence, FallbackKeepsTheMoreConfidentMap)
   EXPECT_GT(with.map_disagreement, 0.0);
   EXPECT_LT(with.map_disagreement, 0.05);
   EXPECT_EQ(without.map_disagreement, -1.0);
+  // (the BIM map, a little more confident here, is the one kept, so that the bound changes the choice)
+  EXPECT_EQ(with.method, SAC::Correspondence_method::blended_intrinsic_maps);
   const SAC::Surface_correspondence<Mesh> strict = SAC::find_surface_correspondence(
     sa, sb, SAC::parameters::fallback_disagreement(0.5 * with.map_disagreement));
   EXPECT_EQ(strict.method, SAC::Correspondence_method::symmetry_axes);
@@ -595,9 +597,21 @@ TEST(SurfaceCorrespondenceRealData, NonisometricPairs)
     const SAC::Input_report rb = SAC::read_input((data / p.target).string(), b);
     const Analysis sa(a), sb(b);
     const SAC::Surface_correspondence<Mesh> r = SAC::find_surface_correspondence(sa, sb);
-    const SAC::Ground_truth gt = protocol_ground_truth(p, data, ra, rb);
-    const SAC::Error_summary s =
-      SAC::summarize_errors(SAC::correspondence_errors(r.map, gt, SAC::Edge_graph_dijkstra()).errors);
+    // the protocol's 400 rows, each with the mirror of its target point (the target's .sym.vts)
+    ASSERT_EQ(p.kind, "rows_1based") << p.name;
+    SAC::Ground_truth rows = SAC::read_row_ground_truth((data / p.file_1).string(), (data / p.file_2).string(),
+                                                        ra.input_points.size(), rb.input_points.size(), 1);
+    const std::string mirrors = (data / p.file_2).replace_extension(".sym.vts").string();
+    const SAC::Ground_truth mirror_rows =
+      SAC::read_row_ground_truth(mirrors, mirrors, rb.input_points.size(), rb.input_points.size(), 1);
+    ASSERT_EQ(mirror_rows.size(), rows.size()) << mirrors;
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      rows.pairs[k].mirror = mirror_rows.pairs[k].target;
+    const SAC::Ground_truth gt = SAC::to_mesh_vertices(SAC::evenly_chosen_pairs(rows), ra.input_vertex_to_mesh_vertex,
+                                                       rb.input_vertex_to_mesh_vertex);
+    ASSERT_TRUE(gt.has_symmetry()) << p.name << ": no mirror read"; // else the flip check could not fail
+    const SAC::Correspondence_errors e = SAC::correspondence_errors(r.map, gt, SAC::Edge_graph_dijkstra());
+    const SAC::Error_summary s = SAC::summarize_errors(e.errors);
     std::cout << "  " << p.name << ": <=0.05 " << s.fraction_below(0.05) << " (BCICP " << p.original.below_005
               << ")  <=0.25 " << s.fraction_below(0.25) << " (" << p.original.below_025 << ")  mean " << s.mean
               << ", " << (r.method == SAC::Correspondence_method::symmetry_axes ? "symmetry-axis map" : "BIM map")
@@ -607,18 +621,7 @@ TEST(SurfaceCorrespondenceRealData, NonisometricPairs)
     EXPECT_GE(s.fraction_below(0.05), floor.below_005 - 0.02) << p.name;
     EXPECT_GE(s.fraction_below(0.25), floor.below_025 - 0.02) << p.name;
     if (s.fraction_below(0.25) >= 0.9) { // right as a whole: left and right kept too
-      SAC::Ground_truth rows = SAC::read_row_ground_truth((data / p.file_1).string(), (data / p.file_2).string(),
-                                                          ra.input_points.size(), rb.input_points.size(), 1);
-      const std::string mirrors = (data / p.file_2).replace_extension(".sym.vts").string();
-      const SAC::Ground_truth mirror_rows =
-        SAC::read_row_ground_truth(mirrors, mirrors, rb.input_points.size(), rb.input_points.size(), 1);
-      ASSERT_EQ(mirror_rows.size(), rows.size()) << mirrors;
-      for (std::size_t k = 0; k < rows.size(); ++k)
-        rows.pairs[k].mirror = mirror_rows.pairs[k].target;
-      const SAC::Ground_truth mirrored = SAC::to_mesh_vertices(SAC::evenly_chosen_pairs(rows), ra.input_vertex_to_mesh_vertex,
-                                                               rb.input_vertex_to_mesh_vertex);
-      const SAC::Correspondence_errors e = SAC::correspondence_errors(r.map, mirrored, SAC::Edge_graph_dijkstra());
-      const double plain = SAC::summarize_errors(e.errors).mean;
+      const double plain = s.mean;
       const double tolerant = SAC::summarize_errors(e.flip_tolerant_errors).mean;
       std::cout << "    mean error " << plain << ", flip-tolerant " << tolerant << "\n";
       EXPECT_LT(plain, 2.0 * tolerant) << p.name << ": left and right swapped";

@@ -65,28 +65,21 @@ STAGES = [
 ]
 
 
-def baseline_table(readme):
-    rows = {}
+def baseline_tables(readme):
+    """The two tables of the baselines' README: the original BIM program's figures (within 0.05,
+    within 0.25, mean, seconds, MB) by pair name, and BCICP's published ones (within 0.05, within
+    0.25, mean) by (source stem, target stem), from its rows "| SOURCE → TARGET | ... |"."""
+    bim, bcicp = {}, {}
     if not os.path.exists(readme):
-        return rows
+        return bim, bcicp
     for line in open(readme):
         m = re.match(r"\|\s*(\w+)\s*\|\s*([\d.]+)\s*\|\s*([\d.]+)\s*\|\s*([\d.]+)\s*\|\s*(\d+)\s*\|\s*(\d+)\s*\|", line)
         if m:
-            rows[m.group(1)] = tuple(float(x) for x in m.groups()[1:])
-    return rows
-
-
-def bcicp_table(readme):
-    """BCICP's published figures (within 0.05, within 0.25, mean) by (source stem, target stem),
-    from the rows "| SOURCE → TARGET | ... |" of the baselines' README."""
-    rows = {}
-    if not os.path.exists(readme):
-        return rows
-    for line in open(readme):
+            bim[m.group(1)] = tuple(float(x) for x in m.groups()[1:])
         m = re.match(r"\|\s*(\w+)\s*→\s*(\w+)\s*\|\s*([\d.]+)\s*\|\s*([\d.]+)\s*\|\s*([\d.]+)\s*\|", line)
         if m:
-            rows[(m.group(1), m.group(2))] = tuple(float(x) for x in m.groups()[2:])
-    return rows
+            bcicp[(m.group(1), m.group(2))] = tuple(float(x) for x in m.groups()[2:])
+    return bim, bcicp
 
 
 def read_pairs(pairs_file):
@@ -334,8 +327,7 @@ def main():
             msg = "symaxis has no --axis-pairs: ablation skipped (%s)" % ", ".join(dropped)
             print(msg)
             notes.append(msg)
-    base = baseline_table(os.path.join(a.baselines, "README.md"))
-    bcicp = bcicp_table(os.path.join(a.baselines, "README.md"))
+    base, bcicp = baseline_tables(os.path.join(a.baselines, "README.md"))
     pairs = read_pairs(pairs_file)
     tables = []
 

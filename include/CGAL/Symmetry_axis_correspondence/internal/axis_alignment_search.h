@@ -20,7 +20,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <iterator>
 #include <set>
 #include <stdexcept>
 #include <utility>
@@ -86,6 +85,9 @@ Axis_alignment align_axis_descriptors(const Axis_descriptors<Point>& d1, const A
   const double epsilon = 1e-9;
   if (!(quality_exponent >= 0.0) || !std::isfinite(quality_exponent))
     throw std::invalid_argument("align_symmetry_axes: axis_quality_exponent must be finite and non-negative");
+  const double margin = settings.curvature_direction_margin;
+  if (!(margin >= 0.0) || !std::isfinite(margin))
+    throw std::invalid_argument("align_symmetry_axes: curvature_direction_margin must be finite and non-negative");
   if (d1.axes.empty() || d2.axes.empty())
     throw std::invalid_argument("align_symmetry_axes: a mesh has no axis");
 
@@ -152,10 +154,11 @@ Axis_alignment align_axis_descriptors(const Axis_descriptors<Point>& d1, const A
   timer.reset();
 
   // the best start of each job, then the best job (sequential: a fixed order)
-  std::size_t best_job = 0, best_start = 0;
+  std::size_t best_job = 0;
   double best_score = -1;
+  std::vector<std::size_t> best_starts(jobs.size(), 0);
   for (std::size_t q = 0; q < jobs.size(); ++q) {
-    std::size_t s_best = 0;
+    std::size_t& s_best = best_starts[q];
     for (std::size_t s = 1; s < costs[q].nb; ++s)
       if (totals[q][s] < totals[q][s_best])
         s_best = s;
@@ -169,7 +172,6 @@ Axis_alignment align_axis_descriptors(const Axis_descriptors<Point>& d1, const A
     if (score > best_score) {
       best_score = score;
       best_job = q;
-      best_start = s_best;
     }
   }
 
@@ -177,9 +179,6 @@ Axis_alignment align_axis_descriptors(const Axis_descriptors<Point>& d1, const A
   // other proportions (a gorilla and a person) the distance histograms change along the whole
   // axis and can prefer the front-to-back turn of the body; the curvature profiles are local
   // and keep the face, the chest and the back apart. Jobs come in pairs, forwards then backwards.
-  const double margin = settings.curvature_direction_margin;
-  if (!(margin >= 0.0) || !std::isfinite(margin))
-    throw std::invalid_argument("align_symmetry_axes: curvature_direction_margin must be finite and non-negative");
   if (margin < 1.0) {
     const std::size_t first = Axis_descriptors<Point>::histogram_bins;
     double curvature_cost[2];
@@ -193,16 +192,13 @@ Axis_alignment align_axis_descriptors(const Axis_descriptors<Point>& d1, const A
     });
     if (curvature_cost[1] < (1.0 - margin) * curvature_cost[0]) {
       best_job = pair_jobs[1];
-      best_start = 0;
-      for (std::size_t s = 1; s < costs[best_job].nb; ++s)
-        if (totals[best_job][s] < totals[best_job][best_start])
-          best_start = s;
       best_score = result.candidates[best_job].score;
       result.turned_by_curvature = true;
     }
   }
 
   const Job& job = jobs[best_job];
+  const std::size_t best_start = best_starts[best_job];
   const internal::Doubled_costs& c = costs[best_job];
   std::vector<internal::Dtw_step> path;
   result.cost = internal::dtw_traceback(c, best_start, gap, path);

@@ -210,8 +210,7 @@ inline double mean_image_distance(const std::vector<Point3>& x, const std::vecto
     return std::numeric_limits<double>::infinity();
   double sum = 0;
   for (std::size_t i = 0; i < x.size(); ++i)
-    sum += std::sqrt((x[i][0] - y[i][0]) * (x[i][0] - y[i][0]) + (x[i][1] - y[i][1]) * (x[i][1] - y[i][1]) +
-                     (x[i][2] - y[i][2]) * (x[i][2] - y[i][2]));
+    sum += std::sqrt(squared_distance3(x[i], y[i]));
   return sum / double(x.size());
 }
 
